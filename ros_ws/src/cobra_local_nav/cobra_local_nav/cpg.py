@@ -1,0 +1,102 @@
+"""Central Pattern Generator of the paper's equations 1-2 (after Bing et al. 2017).
+
+    phi_dot = omega + A(mu) phi + B theta                  (eq. 1)
+    r_ddot  = a * (a/4 * (R - r) - r_dot)
+    x       = r * sin(phi) + delta
+
+with n channels (one per joint), the coupling A(mu) = tridiagonal rows
+(mu_i, -2 mu_i, mu_i) and first/last rows (-mu_1, mu_1) / (mu_n, -mu_n), and B the n x (n-1)
+matrix with 1 on its diagonal and -1 below it (eq. 2).
+
+What the equations imply, which the tests check:
+- amplitude: r follows R as a critically damped second-order system (time constant 2/a);
+- phase: at equilibrium A phi = -B theta (up to a common drift), which for equal mu_i gives
+  phi_i - phi_{i+1} = theta_i / mu. With mu = 1 (our default) theta *is* the phase lag
+  between neighbouring channels. The slowest phase mode relaxes with rate mu * lambda_1,
+  lambda_1 = 2 (1 - cos(pi / n)) (0.081 for n = 11, i.e. about 12 s), so ``reset`` starts
+  the oscillator at the equilibrium of its first inputs;
+- frequency: with equal omega_i every channel runs at omega (rad/s).
+
+Integration: semi-implicit Euler at the step it is really advanced by (the control tick; a
+pitfall others hit is integrating with one dt and advancing with another). phi is kept
+unwrapped: wrapping it mod 2 pi would break the linear coupling term A phi.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def coupling_matrices(n: int, mu) -> tuple[np.ndarray, np.ndarray]:
+    """A(mu) (n x n) and B (n x n-1) of eq. 2."""
+    mu = np.broadcast_to(np.asarray(mu, float), (n,))
+    A = np.zeros((n, n))
+    idx = np.arange(n)
+    A[idx[1:], idx[:-1]] = mu[1:]           # sub-diagonal
+    A[idx[:-1], idx[1:]] = mu[:-1]          # super-diagonal
+    A[idx, idx] = -A.sum(axis=1)            # rows sum to zero: -mu_1, -2 mu_i, ..., -mu_n
+    B = np.zeros((n, n - 1))
+    B[idx[:-1], idx[:-1]] = 1.0
+    B[idx[1:], idx[:-1]] = -1.0
+    return A, B
+
+
+class CPG:
+    """n coupled oscillators; ``step(dt)`` advances them and returns the output x (rad)."""
+
+    def __init__(self, n: int = 11, a: float = 20.0, mu: float = 1.0, dt: float = 0.01):
+        if not (isinstance(n, int) and n >= 2):
+            raise ValueError(f"n: expected an integer >= 2, got {n!r}")
+        for name, value in (("a", a), ("mu", mu), ("dt", dt)):
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"{name}: expected a positive number, got {value!r}")
+        # Stability of the explicit phase update needs dt * max|eig(A)| = dt * 4 mu < 2, and
+        # the amplitude update needs a * dt < 1 to stay well damped.
+        if dt * 4 * mu >= 2 or a * dt >= 1:
+            raise ValueError(f"dt: {dt} s is too coarse for a={a}, mu={mu} "
+                             "(need 4*mu*dt < 2 and a*dt < 1)")
+        self.n, self.a, self.mu, self.dt = n, float(a), float(mu), float(dt)
+        self.A, self.B = coupling_matrices(n, mu)
+        self.R = np.zeros(n)
+        self.omega = np.zeros(n)
+        self.theta = np.zeros(n - 1)
+        self.delta = np.zeros(n)
+        self.reset()
+
+    def set_inputs(self, R, omega, theta, delta) -> None:
+        """Set the CPG inputs (R: rad, omega: rad/s, theta: rad, delta: rad)."""
+        values = {"R": (R, self.n), "omega": (omega, self.n), "theta": (theta, self.n - 1),
+                  "delta": (delta, self.n)}
+        checked = {}
+        for name, (value, size) in values.items():
+            arr = np.asarray(value, dtype=float)
+            if arr.shape != (size,):
+                raise ValueError(f"{name}: expected {size} values, got shape {arr.shape}")
+            if not np.all(np.isfinite(arr)):
+                raise ValueError(f"{name}: values must be finite, got {arr.tolist()}")
+            checked[name] = arr.copy()
+        self.R, self.omega, self.theta, self.delta = (checked[k] for k in ("R", "omega", "theta", "delta"))
+
+    def equilibrium_phase(self) -> np.ndarray:
+        """Phases with phi_i - phi_{i+1} = theta_i / mu (channel 0 at phase 0)."""
+        return -np.concatenate([[0.0], np.cumsum(self.theta / self.mu)])
+
+    def reset(self, at_equilibrium: bool = True) -> None:
+        """Zero amplitude; phases at the equilibrium of the current theta (or all zero)."""
+        self.phi = self.equilibrium_phase() if at_equilibrium else np.zeros(self.n)
+        self.r = np.zeros(self.n)
+        self.r_dot = np.zeros(self.n)
+
+    def step(self, dt: float | None = None) -> np.ndarray:
+        dt = self.dt if dt is None else dt
+        # Amplitude (second-order, critically damped toward R), semi-implicit Euler.
+        self.r_dot += dt * self.a * (self.a / 4.0 * (self.R - self.r) - self.r_dot)
+        self.r += dt * self.r_dot
+        # Phase, eq. 1; kept unwrapped.
+        self.phi += dt * (self.omega + self.A @ self.phi + self.B @ self.theta)
+        return self.output()
+
+    def output(self) -> np.ndarray:
+        return self.r * np.sin(self.phi) + self.delta

@@ -1,0 +1,113 @@
+"""``CobraCPG-v0``: CobraTerrain-v0 driven through the CPG, with the paper's CPG inputs as action.
+
+Action (43,) = [R (11), omega (11), theta (10), delta (11)], boxed in the ranges below. The
+ranges follow the public re-implementation of the sister paper (BRIEF §2), whose omega in
+[-0.1, 0.1] was in radians per 20 ms CPG step: here omega is in rad/s, so +/- 5 rad/s.
+    R     in [0, 1.5] rad       amplitude
+    omega in [-5, 5] rad/s      frequency
+    theta in [-pi, pi] rad      phase lag between neighbouring joints
+    delta in [-0.1, 0.1] rad    offset
+One step is one policy step (0.5 s): the inputs are held while the CPG is integrated at the
+control tick and its output x drives the PID targets.
+Observation: {"state": (21,), "tactile": (history, 207)} with the last ``history_time``
+seconds (1 s, 50 frames at 50 Hz) of taxels, oldest first; ``tactile=False`` gives the
+21-D state alone (phase 1 of the paper, no touch).
+Reward: r1 + r2 of the paper between consecutive policy steps.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import gymnasium as gym
+from gymnasium import spaces
+
+from cobra_local_nav.cpg import CPG
+from cobra_local_nav.gaits import cpg_config
+from cobra_sim import mdp
+from cobra_sim.env import CobraTerrainEnv
+
+
+def action_bounds(n: int = 11) -> tuple[np.ndarray, np.ndarray]:
+    low = np.concatenate([np.zeros(n), np.full(n, -5.0), np.full(n - 1, -np.pi), np.full(n, -0.1)])
+    high = np.concatenate([np.full(n, 1.5), np.full(n, 5.0), np.full(n - 1, np.pi), np.full(n, 0.1)])
+    return low, high
+
+
+def split_action(action: np.ndarray, n: int = 11):
+    """[R, omega, theta, delta] from one action vector."""
+    action = np.asarray(action, dtype=float)
+    if action.shape != (4 * n - 1,):
+        raise ValueError(f"action: expected {4 * n - 1} values, got shape {action.shape}")
+    return action[:n], action[n:2 * n], action[2 * n:3 * n - 1], action[3 * n - 1:]
+
+
+class CobraCPGEnv(gym.Wrapper):
+    def __init__(self, env: CobraTerrainEnv, policy_dt: float = 0.5, history_time: float = 1.0,
+                 tactile: bool = True):
+        super().__init__(env)
+        base: CobraTerrainEnv = env.unwrapped
+        self.base = base
+        self.n = base.sim.n_joints
+        self.ticks_per_step = max(1, int(round(policy_dt / base.dt)))
+        self.policy_dt = self.ticks_per_step * base.dt
+        cfg = cpg_config()
+        self.cpg = CPG(self.n, a=cfg["a"], mu=cfg["mu"], dt=base.dt)
+        low, high = action_bounds(self.n)
+        self.action_space = spaces.Box(low.astype(np.float32), high.astype(np.float32))
+        self.with_tactile = tactile
+        tactile_dt = base.dt * base.tactile_every
+        self.history = max(1, int(round(history_time / tactile_dt)))
+        state = spaces.Box(-np.inf, np.inf, shape=(mdp.STATE_DIM,), dtype=np.float32)
+        n_tax = base.sim.layout.n_taxels
+        self.observation_space = spaces.Dict({
+            "state": state,
+            "tactile": spaces.Box(0.0, np.inf, shape=(self.history, n_tax), dtype=np.float32),
+        }) if tactile else state
+        self._frames = np.zeros((self.history, n_tax), dtype=np.float32)
+        self._started = False
+
+    def _obs(self, inner: dict):
+        if not self.with_tactile:
+            return inner["state"]
+        return {"state": inner["state"], "tactile": self._frames.copy()}
+
+    def _push_frame(self):
+        self._frames = np.roll(self._frames, -1, axis=0)
+        self._frames[-1] = self.base._tactile
+
+    def reset(self, *, seed=None, options=None):
+        inner, info = self.env.reset(seed=seed, options=options)
+        self._frames[:] = inner["tactile"]
+        self._started = False
+        self.cpg.reset()
+        self._d_prev = info["distance"]
+        return self._obs(inner), info
+
+    def step(self, action):
+        R, omega, theta, delta = split_action(np.clip(action, self.action_space.low,
+                                                      self.action_space.high), self.n)
+        self.cpg.set_inputs(R, omega, theta, delta)
+        if not self._started:          # first inputs of the episode: start at their equilibrium
+            self.cpg.reset()
+            self._started = True
+        base, ok = self.base, True
+        for tick in range(self.ticks_per_step):
+            ok = base.advance(self.cpg.step())
+            if (tick + 1) % base.tactile_every == 0:
+                self._push_frame()
+            if not ok:
+                break
+            _, terminated, truncated, _ = base.episode_status(False)
+            if terminated or truncated:
+                break
+        d, terminated, truncated, info = base.episode_status(diverged=not ok)
+        r1, r2 = mdp.reward(self._d_prev, d)
+        self._d_prev = d
+        info.update(r1=r1, r2=r2)
+        return self._obs(base.observe()), r1 + r2, terminated, truncated, info
+
+
+def make_cpg_env(policy_dt: float = 0.5, history_time: float = 1.0, tactile: bool = True,
+                 **terrain_kwargs) -> CobraCPGEnv:
+    """Entry point of CobraCPG-v0: CobraTerrainEnv(**terrain_kwargs) wrapped."""
+    return CobraCPGEnv(CobraTerrainEnv(**terrain_kwargs), policy_dt, history_time, tactile)

@@ -1,0 +1,65 @@
+"""Scripted gait presets (paper Fig. 2) expressed as CPG inputs, loaded from config/gaits.yaml."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+import yaml
+
+from cobra_local_nav.resources import config_path
+
+FIELDS = {"R_yaw": (0.0, 1.5), "R_pitch": (0.0, 1.5), "kappa": (-math.pi, math.pi),
+          "psi": (-math.pi, math.pi), "omega": (-5.0, 5.0), "delta": (-0.1, 0.1)}
+
+
+@dataclass(frozen=True)
+class Gait:
+    name: str
+    description: str
+    R_yaw: float
+    R_pitch: float
+    kappa: float
+    psi: float
+    omega: float
+    delta: float
+
+    def cpg_inputs(self, n: int = 11, first_is_yaw: bool = True):
+        """(R, omega, theta, delta) for an n-channel CPG (see config/gaits.yaml)."""
+        yaw = (np.arange(n) % 2 == 0) == first_is_yaw
+        R = np.where(yaw, self.R_yaw, self.R_pitch)
+        theta = np.where(yaw[:-1], self.kappa - self.psi, self.kappa + self.psi)
+        return R, np.full(n, self.omega), theta, np.full(n, self.delta)
+
+    def action(self, n: int = 11) -> np.ndarray:
+        """The same inputs as one CobraCPG-v0 action vector [R, omega, theta, delta]."""
+        return np.concatenate(self.cpg_inputs(n))
+
+
+@lru_cache(maxsize=1)
+def _load() -> dict:
+    return yaml.safe_load(config_path("gaits.yaml").read_text())
+
+
+def cpg_config() -> dict:
+    return dict(_load()["cpg"])
+
+
+def gait_names() -> list[str]:
+    return list(_load()["gaits"])
+
+
+def get_gait(name: str) -> Gait:
+    gaits = _load()["gaits"]
+    if name not in gaits:
+        raise ValueError(f"gait: unknown preset {name!r}; choose one of {list(gaits)}")
+    spec = gaits[name]
+    values = {}
+    for field, (low, high) in FIELDS.items():
+        value = spec.get(field)
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not low <= value <= high:
+            raise ValueError(f"gaits.{name}.{field}: expected a number in [{low}, {high}], got {value!r}")
+        values[field] = float(value)
+    return Gait(name=name, description=str(spec.get("description", "")), **values)

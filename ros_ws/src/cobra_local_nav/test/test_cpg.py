@@ -1,0 +1,67 @@
+import numpy as np
+import pytest
+
+from cobra_local_nav.cpg import CPG, coupling_matrices
+
+
+def run(cpg, seconds):
+    out = []
+    for _ in range(int(round(seconds / cpg.dt))):
+        out.append(cpg.step())
+    return np.array(out)
+
+
+def test_matrices_of_eq2():
+    A, B = coupling_matrices(4, [1.0, 2.0, 3.0, 4.0])
+    assert A.tolist() == [[-1, 1, 0, 0], [2, -4, 2, 0], [0, 3, -6, 3], [0, 0, 4, -4]]
+    assert B.tolist() == [[1, 0, 0], [-1, 1, 0], [0, -1, 1], [0, 0, -1]]
+
+
+def test_amplitude_converges_to_R():
+    cpg = CPG(11, a=20.0, dt=0.01)
+    R = np.linspace(0.2, 1.2, 11)
+    cpg.set_inputs(R, np.full(11, 3.0), np.zeros(10), np.zeros(11))
+    run(cpg, 1.5)                                   # 15 time constants of 2/a
+    assert cpg.r == pytest.approx(R, rel=1e-4)
+    out = run(cpg, 2 * np.pi / 3.0)                 # one period: peaks are R
+    assert out.max(axis=0) == pytest.approx(R, rel=0.01)
+
+
+def test_phase_lags_converge_to_theta():
+    cpg = CPG(11, mu=1.0, dt=0.01)
+    theta = np.linspace(-1.0, 1.5, 10)
+    cpg.reset(at_equilibrium=False)                 # start far from it: all phases 0
+    cpg.set_inputs(np.ones(11), np.full(11, 2.0), theta, np.zeros(11))
+    run(cpg, 80.0)
+    lags = cpg.phi[:-1] - cpg.phi[1:]
+    assert lags == pytest.approx(theta, abs=1e-3)
+
+
+def test_frequency_follows_omega_and_phase_is_unwrapped():
+    cpg = CPG(11, dt=0.01)
+    cpg.set_inputs(np.ones(11), np.full(11, 3.0), np.full(10, 0.5), np.zeros(11))
+    cpg.reset()
+    run(cpg, 1.0)
+    cpg.set_inputs(np.ones(11), np.full(11, 5.0), np.full(10, 0.5), np.zeros(11))
+    start = cpg.phi.copy()
+    run(cpg, 4.0)
+    assert (cpg.phi - start) / 4.0 == pytest.approx(np.full(11, 5.0), rel=1e-6)
+    assert cpg.phi.max() > 2 * np.pi                 # never wrapped
+
+
+def test_output_and_offset():
+    cpg = CPG(3, dt=0.01)
+    cpg.set_inputs(np.zeros(3), np.zeros(3), np.zeros(2), np.array([0.1, -0.1, 0.05]))
+    assert cpg.step() == pytest.approx([0.1, -0.1, 0.05])
+
+
+def test_bad_inputs():
+    cpg = CPG(11)
+    with pytest.raises(ValueError, match="theta: expected 10"):
+        cpg.set_inputs(np.zeros(11), np.zeros(11), np.zeros(11), np.zeros(11))
+    with pytest.raises(ValueError, match="omega: values must be finite"):
+        cpg.set_inputs(np.zeros(11), np.full(11, np.nan), np.zeros(10), np.zeros(11))
+    with pytest.raises(ValueError, match="dt"):
+        CPG(11, a=20.0, dt=0.1)
+    with pytest.raises(ValueError, match="mu"):
+        CPG(11, mu=-1.0)

@@ -1,0 +1,210 @@
+"""ROS-free simulation core: one COBRA robot on one world, advanced a control tick at a time.
+
+The /cobra_sim node, the Gymnasium env and the benchmark all drive this class.
+
+Robot frame (``base_link``), defined here and used everywhere:
+- origin: the whole robot's centre of mass;
+- heading: the horizontal direction of the body's principal axis (least-squares line through
+  the 12 link centres), signed to point from the tail half toward the head half. It is stable
+  while the robot rolls about its own axis, which a head-fixed frame is not;
+- z: world up; the frame only yaws (roll and pitch of the body are in the IMU reading).
+Its velocity is that of the centre of mass; its yaw rate is the derivative of the heading,
+taken between two reads.
+
+Actuators: the commanded effort is clamped to the servo's torque-speed line,
+|tau| <= tau_stall * (1 - |qd| / qd_no_load) in the driving direction (braking is allowed up
+to tau_stall), then held for the control tick.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import mujoco
+import numpy as np
+
+from cobra_sim.model import ModelInfo, build_model
+from cobra_sim.params import RobotParams, load_robot_params
+from cobra_sim.tactile import TactileSkin, TaxelLayout
+from cobra_sim.worlds import World
+
+log = logging.getLogger(__name__)
+
+
+class SimulationDiverged(RuntimeError):
+    """The physics produced NaN or huge accelerations; the sim has been reset."""
+
+
+class CobraSim:
+    def __init__(self, world: World, params: RobotParams | None = None,
+                 touch_reference: bool = False):
+        self.params = params or load_robot_params()
+        self.world = world
+        self.model, self.info, self.spec = build_model(self.params, world, touch_reference)
+        self.data = mujoco.MjData(self.model)
+        self.layout = TaxelLayout.from_params(self.params)
+        self.skin = TactileSkin(self.model, self.info.link_geom_ids, self.info.link_body_ids,
+                                self.layout, self.params.tactile["spread_sigma"])
+        self.n_joints = self.params.n_joints
+        self.substeps = self.params.substeps
+        self.control_dt = self.params.control_dt
+        r = self.params.robot
+        self.torque_limit = r["torque_limit"]
+        self.no_load_speed = r["no_load_speed"]
+        self.link_masses = self.model.body_mass[self.info.link_body_ids].copy()
+        sensor = {self.model.sensor(i).name: i for i in range(self.model.nsensor)}
+        adr = self.model.sensor_adr
+        self._imu_slices = {k: slice(adr[sensor[k]], adr[sensor[k]] + self.model.sensor_dim[sensor[k]])
+                            for k in ("imu_orientation", "imu_gyro", "imu_accel")}
+        self._qadr = self.info.joint_qpos_adr
+        self._dadr = self.info.joint_dof_adr
+        half = self.params.robot["n_links"] // 2
+        self._head_minus_tail = np.concatenate([np.ones(half), np.zeros(self.params.robot["n_links"] - 2 * half),
+                                                -np.ones(half)])
+        self.divergences = 0
+        self._reset_state: tuple | None = None
+        self._prev_heading: float | None = None
+        self._prev_heading_time = 0.0
+        self.reset()
+
+    # ------------------------------------------------------------------ reset
+    def reset(self, x: float | None = None, y: float | None = None, yaw: float = 0.0,
+              joint_positions: np.ndarray | None = None) -> None:
+        """Put the robot straight (or in ``joint_positions``), CoM at (x, y), heading ``yaw``, at rest.
+
+        The robot is lowered so that its lowest link clears the ground by 2 cm.
+        """
+        start = self.world.default_start()
+        x = start[0] if x is None else float(x)
+        y = start[1] if y is None else float(y)
+        q = np.zeros(self.n_joints) if joint_positions is None else np.asarray(joint_positions, float)
+        if q.shape != (self.n_joints,) or not np.all(np.isfinite(q)):
+            raise ValueError(f"joint_positions: expected {self.n_joints} finite values")
+        self._reset_state = (x, y, float(yaw), q.copy())
+        d, m = self.data, self.model
+        mujoco.mj_resetData(m, d)
+        # Straight chain: the head centre sits ahead of the CoM by sum(m_i s_i) / M, with
+        # s_i = i * L the distance of link i's centre behind the head's.
+        s_i = np.arange(len(self.link_masses)) * self.params.link_length
+        offset = float(self.link_masses @ s_i / self.link_masses.sum())
+        d.qpos[0:3] = [x + offset * np.cos(yaw), y + offset * np.sin(yaw), 0.0]
+        d.qpos[3:7] = [np.cos(yaw / 2), 0, 0, np.sin(yaw / 2)]
+        d.qpos[self._qadr] = q
+        mujoco.mj_kinematics(m, d)
+        pts = d.xpos[self.info.link_body_ids]
+        ground = self.world.height_at(pts[:, 0], pts[:, 1])
+        rad = self.params.robot["link_radius"]
+        d.qpos[2] = float(np.max(ground - pts[:, 2])) + rad + 0.02
+        mujoco.mj_forward(m, d)
+        self._prev_heading = None
+
+    # ------------------------------------------------------------------ stepping
+    def clamp_effort(self, effort: np.ndarray) -> np.ndarray:
+        """Clamp efforts to the servo's torque-speed envelope (see the module docstring)."""
+        qd = self.data.qvel[self._dadr]
+        # Driving (effort and velocity of one sign): stall torque falls linearly to 0 at the
+        # no-load speed. Braking: the full stall torque.
+        headroom = np.clip(1.0 - np.abs(qd) * (1.0 / self.no_load_speed), 0.0, 1.0)
+        available = np.where(effort * qd > 0, self.torque_limit * headroom, self.torque_limit)
+        return np.clip(effort, -available, available)
+
+    def step(self, effort: np.ndarray) -> None:
+        """Advance one control tick (``substeps`` physics steps) with ``effort`` held (N·m).
+
+        A non-finite effort is applied as 0. Raises SimulationDiverged after resetting the
+        robot to its last reset pose.
+        """
+        effort = np.asarray(effort, float)
+        if effort.shape != (self.n_joints,):
+            raise ValueError(f"effort: expected {self.n_joints} values, got shape {effort.shape}")
+        if not np.isfinite(effort).all():
+            effort = np.where(np.isfinite(effort), effort, 0.0)
+        self.data.ctrl[:self.n_joints] = self.clamp_effort(effort)
+        before = self._warnings()
+        mujoco.mj_step(self.model, self.data, nstep=self.substeps)
+        peak = float(np.abs(self.data.qacc).max())
+        bad = self._warnings() - before
+        if bad or not peak <= self.params.simulation["max_qacc"]:    # also catches NaN
+            self._diverged(peak, bad)
+
+    _BAD = (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
+            mujoco.mjtWarning.mjWARN_BADQACC)
+
+    def _warnings(self) -> int:
+        """MuJoCo's count of bad qpos/qvel/qacc events (MuJoCo resets the data on each)."""
+        w = self.data.warning
+        return sum(int(w[k].number) for k in self._BAD)
+
+    def _diverged(self, peak: float, bad: int) -> None:
+        self.divergences += 1
+        reason = (f"simulation diverged at t={self.data.time:.3f} s (max |qacc| = {peak:.3g}, "
+                  f"MuJoCo bad-state warnings: {bad}); robot reset to its start pose")
+        log.error(reason)
+        x, y, yaw, q = self._reset_state
+        self.reset(x, y, yaw, q)
+        raise SimulationDiverged(reason)
+
+    # ------------------------------------------------------------------ readings
+    @property
+    def time(self) -> float:
+        return float(self.data.time)
+
+    def joint_positions(self) -> np.ndarray:
+        return self.data.qpos[self._qadr].copy()
+
+    def joint_velocities(self) -> np.ndarray:
+        return self.data.qvel[self._dadr].copy()
+
+    def joint_efforts(self) -> np.ndarray:
+        return self.data.actuator_force[:self.n_joints].copy()
+
+    def imu(self) -> dict[str, np.ndarray]:
+        """Head IMU: orientation (w, x, y, z), angular velocity (rad/s), linear accel (m/s²), head frame."""
+        s = self.data.sensordata
+        return {k.removeprefix("imu_"): s[v].copy() for k, v in self._imu_slices.items()}
+
+    def link_positions(self) -> np.ndarray:
+        return self.data.xipos[self.info.link_body_ids].copy()
+
+    def com(self) -> np.ndarray:
+        pts = self.data.xipos[self.info.link_body_ids]
+        return self.link_masses @ pts / self.link_masses.sum()
+
+    def heading(self) -> float:
+        """Yaw of the robot frame: the body's principal axis, pointing toward the head."""
+        pts = self.data.xipos[self.info.link_body_ids, :2]
+        c = pts - pts.mean(axis=0)
+        (sxx, sxy), (_, syy) = (c.T @ c).tolist()
+        angle = 0.5 * math.atan2(2.0 * sxy, sxx - syy)     # major axis of the 2x2 scatter
+        hx, hy = (self._head_minus_tail @ c).tolist()      # head half minus tail half
+        if math.cos(angle) * hx + math.sin(angle) * hy < 0:
+            angle += math.pi if angle <= 0 else -math.pi
+        return angle
+
+    def robot_pose(self) -> tuple[np.ndarray, float]:
+        """(position of the robot frame origin (3,), yaw) in the world/odom frame."""
+        return self.com(), self.heading()
+
+    def robot_velocity(self) -> tuple[np.ndarray, float]:
+        """(CoM linear velocity (3,), yaw rate) in the world frame."""
+        mujoco.mj_subtreeVel(self.model, self.data)
+        lin = self.data.subtree_linvel[self.info.link_body_ids[0]].copy()
+        yaw, t = self.heading(), self.time
+        rate = 0.0
+        if self._prev_heading is not None and t > self._prev_heading_time:
+            rate = float(np.angle(np.exp(1j * (yaw - self._prev_heading)))) / (t - self._prev_heading_time)
+        self._prev_heading, self._prev_heading_time = yaw, t
+        return lin, rate
+
+    def tactile(self) -> np.ndarray:
+        """Taxel normal forces (N), computed now from the current contacts."""
+        return self.skin.read(self.data)
+
+    def taxel_positions(self) -> np.ndarray:
+        return self.skin.positions(self.data)
+
+    def touch_readings(self) -> np.ndarray:
+        """The <touch> reference sensors (only when built with touch_reference=True)."""
+        start = self._imu_slices["imu_accel"].stop
+        return self.data.sensordata[start:start + self.info.n_touch].copy()

@@ -1,0 +1,200 @@
+"""Gymnasium environment ``CobraTerrain-v0``: COBRA on a curriculum terrain, joint targets in.
+
+One env step is one control tick (10 ms at the default 100 Hz): the action (11 joint
+position targets, rad) goes through the PID of cobra_joint_ctrl, whose efforts are held for
+the tick's physics steps. This is the same core (CobraSim + JointPID) that /cobra_sim and
+/joint_ctrl run.
+
+Observation: a Dict
+    "state":   (21,) float32, the paper's robot state (cobra_sim.mdp, in that order)
+    "tactile": (207,) float32, taxel normal forces (N) in taxel-id order (README table).
+               It is computed at the tactile rate (50 Hz, every second tick) and held
+               in between, as the /tactile topic is.
+Reward: r1 + r2 of the paper (cobra_sim.mdp.reward), d = horizontal CoM-goal distance.
+Episode: the robot starts straight, at rest, at a random position within ``start_box`` m of
+the terrain centre with a random heading; the goal is a random pose ``goal_distance`` m away
+(uniform in the range, random bearing and yaw, inside the terrain).
+- terminated: goal reached (d < ``goal_tolerance``), the robot's CoM left the terrain, or
+  the simulation diverged (it is reset, and info["diverged"] is True);
+- truncated: ``episode_time`` seconds of simulated time have passed.
+``reset(seed=s)`` is deterministic: the same seed gives the same start, goal and rollout.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from cobra_joint_ctrl.pid import JointPID, load_gains
+from cobra_sim import mdp
+from cobra_sim.core import CobraSim, SimulationDiverged
+from cobra_sim.params import ParamError, load_robot_params
+from cobra_sim.worlds import make_terrain
+
+log = logging.getLogger(__name__)
+
+
+def _check_range(name, value, low, high):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not (low <= value <= high):
+        raise ParamError(f"{name}: expected a number in [{low}, {high}], got {value!r}")
+    return float(value)
+
+
+class CobraTerrainEnv(gym.Env):
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
+
+    def __init__(self, terrain: str = "T1", terrain_seed: int = 0, episode_time: float = 60.0,
+                 goal_distance: tuple[float, float] = (2.0, 4.0), goal_tolerance: float = 0.3,
+                 start_box: float = 4.0, settle_time: float = 0.3, robot_yaml: str | None = None,
+                 pid_yaml: str | None = None, render_mode: str | None = None):
+        self.world = make_terrain(terrain, terrain_seed)
+        self.params = load_robot_params(robot_yaml)
+        self.episode_time = _check_range("episode_time", episode_time, 0.01, 1e5)
+        if not (isinstance(goal_distance, (tuple, list)) and len(goal_distance) == 2):
+            raise ParamError(f"goal_distance: expected (min, max) in metres, got {goal_distance!r}")
+        lo = _check_range("goal_distance[0]", goal_distance[0], 0.0, 10.0)
+        hi = _check_range("goal_distance[1]", goal_distance[1], lo, 10.0)
+        self.goal_distance = (lo, hi)
+        self.goal_tolerance = _check_range("goal_tolerance", goal_tolerance, 0.01, 5.0)
+        self.start_box = _check_range("start_box", start_box, 0.0, self.world.size[0] - 4.0)
+        self.settle_time = _check_range("settle_time", settle_time, 0.0, 10.0)
+        if render_mode not in (None, "rgb_array"):
+            raise ParamError(f"render_mode: expected None or 'rgb_array', got {render_mode!r}")
+        self.render_mode = render_mode
+
+        self.sim = CobraSim(self.world, self.params)
+        n = self.sim.n_joints
+        self.pid = JointPID(n, load_gains(n, pid_yaml))
+        limit = self.params.robot["joint_range"]
+        self.joint_limit = limit
+        self.action_space = spaces.Box(-limit, limit, shape=(n,), dtype=np.float32)
+        n_tax = self.sim.layout.n_taxels
+        self.observation_space = spaces.Dict({
+            "state": spaces.Box(-np.inf, np.inf, shape=(mdp.STATE_DIM,), dtype=np.float32),
+            "tactile": spaces.Box(0.0, np.inf, shape=(n_tax,), dtype=np.float32),
+        })
+        sim_cfg = self.params.simulation
+        self.tactile_every = max(1, int(round(sim_cfg["control_rate"] / sim_cfg["tactile_rate"])))
+        self.dt = self.sim.control_dt
+        self._renderer = None
+        self.goal_pos = np.zeros(3)
+        self.goal_quat = np.array([1.0, 0, 0, 0])
+        self._tactile = np.zeros(n_tax)
+        self._ticks = 0
+        self._d_prev = 0.0
+        self._episode_start = 0.0
+
+    # ---------------------------------------------------------------- core loop pieces
+    def advance(self, targets: np.ndarray) -> bool:
+        """One control tick with joint ``targets`` through the PID; False if it diverged."""
+        sim = self.sim
+        lim = self.joint_limit
+        effort = self.pid.update(np.minimum(np.maximum(targets, -lim), lim),
+                                 sim.data.qpos[sim._qadr], sim.data.qvel[sim._dadr], self.dt)
+        try:
+            sim.step(effort)
+        except SimulationDiverged:
+            self.pid.reset(sim.joint_positions())
+            return False
+        self._ticks += 1
+        if self._ticks % self.tactile_every == 0:
+            self._tactile = sim.tactile()
+        return True
+
+    def distance(self) -> float:
+        return mdp.goal_distance(self.sim.com(), self.goal_pos)
+
+    def observe(self, com: np.ndarray | None = None) -> dict:
+        sim = self.sim
+        com = sim.com() if com is None else com
+        imu_quat = sim.data.sensordata[sim._imu_slices["imu_orientation"]]
+        state = mdp.robot_state(sim.data.qpos[sim._qadr], imu_quat, com,
+                                mdp.yaw_quat(sim.heading()), self.goal_pos, self.goal_quat)
+        return {"state": state.astype(np.float32), "tactile": self._tactile.astype(np.float32)}
+
+    def episode_status(self, diverged: bool, com: np.ndarray | None = None):
+        """(distance, terminated, truncated, info) for the current state."""
+        com = self.sim.com() if com is None else com
+        d = mdp.goal_distance(com, self.goal_pos)
+        success = d < self.goal_tolerance
+        left = not self.world.contains(com[0], com[1], margin=0.3)
+        elapsed = self.sim.time - self._episode_start
+        truncated = elapsed >= self.episode_time - 1e-9
+        info = {"distance": d, "success": bool(success), "diverged": bool(diverged),
+                "left_terrain": bool(left), "time": elapsed}
+        return d, bool(success or left or diverged), bool(truncated), info
+
+    # ---------------------------------------------------------------- gymnasium API
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        rng = self.np_random
+        cx, cy = self.world.center
+        half = self.start_box / 2
+        for _ in range(1000):
+            x, y = cx + rng.uniform(-half, half), cy + rng.uniform(-half, half)
+            bearing = rng.uniform(-math.pi, math.pi)
+            dist = rng.uniform(*self.goal_distance)
+            gx, gy = x + dist * math.cos(bearing), y + dist * math.sin(bearing)
+            if self.world.contains(gx, gy, margin=1.5):
+                break
+        yaw = rng.uniform(-math.pi, math.pi)
+        self.goal_pos = np.array([gx, gy, float(self.world.height_at(gx, gy))])
+        self.goal_quat = mdp.yaw_quat(rng.uniform(-math.pi, math.pi))
+        self.sim.reset(x, y, yaw)
+        self.pid.reset(self.sim.joint_positions())
+        self._ticks = 0
+        straight = np.zeros(self.sim.n_joints)
+        for _ in range(int(round(self.settle_time / self.dt))):
+            self.advance(straight)
+        self._tactile = self.sim.tactile()
+        self._episode_start = self.sim.time
+        self._d_prev = self.distance()
+        return self.observe(), {"distance": self._d_prev, "goal": self.goal_pos.copy()}
+
+    def step(self, action):
+        ok = self.advance(np.asarray(action, dtype=float))
+        com = self.sim.com()
+        d, terminated, truncated, info = self.episode_status(not ok, com)
+        r1, r2 = mdp.reward(self._d_prev, d)
+        self._d_prev = d
+        info.update(r1=r1, r2=r2)
+        return self.observe(com), r1 + r2, terminated, truncated, info
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        if self._renderer is None:
+            self._renderer = make_renderer(self.sim.model)
+        cam = tracking_camera(self.sim)
+        self._renderer.update_scene(self.sim.data, camera=cam)
+        return self._renderer.render()
+
+    def close(self):
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+
+
+def make_renderer(model, width: int = 640, height: int = 480):
+    """An offscreen mujoco.Renderer, or RuntimeError saying how to get one."""
+    import mujoco
+    try:
+        return mujoco.Renderer(model, height=height, width=width)
+    except Exception as exc:  # no OpenGL context on this machine
+        raise RuntimeError(
+            f"offscreen rendering is not available ({exc}). Install an OpenGL backend, e.g. "
+            "'apt-get install libosmesa6' and set MUJOCO_GL=osmesa, or use MUJOCO_GL=egl "
+            "with a GPU driver") from None
+
+
+def tracking_camera(sim: CobraSim):
+    import mujoco
+    cam = mujoco.MjvCamera()
+    cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+    cam.lookat[:] = sim.com()
+    cam.distance, cam.elevation, cam.azimuth = 3.0, -35.0, 135.0
+    return cam

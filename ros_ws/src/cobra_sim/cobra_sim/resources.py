@@ -1,0 +1,8 @@
+"""Where this package's installed files live (its share/ directory, via the ament index)."""
+
+from cobra_joint_ctrl.share import share_file
+
+
+def config_path(name: str):
+    """Path of config/<name> installed with cobra_sim."""
+    return share_file("cobra_sim", "config", name)

@@ -1,0 +1,211 @@
+"""The robot's worlds: curriculum terrains T1-T8 and 155 m x 102 m caves, as heightfields.
+
+Both come from config/worlds.yaml and a seed. A :class:`World` holds the heights on a
+regular grid (rows along y, columns along x) and, for caves, the occupancy of the 4 m blocks
+the planner works on. ``World.origin`` is the world position of height sample (0, 0); the
+world frame is the odom frame (REP-105): x east, y north, z up.
+
+Caves (paper section 4): a cellular automaton on the block grid makes the layout, a flood
+fill keeps its largest 4-connected free region, the floor is fBm noise and the wall blocks
+are raised ``wall_height`` above it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+import yaml
+
+from cobra_sim.noise import fbm
+from cobra_sim.params import ParamError
+from cobra_sim.resources import config_path
+
+FREE, WALL = 0, 100  # OccupancyGrid values of the block grid
+
+
+@dataclass
+class World:
+    name: str
+    description: str
+    heights: np.ndarray            # (ny, nx) float64, metres
+    cell: float                    # m between samples
+    origin: tuple[float, float]    # world (x, y) of sample [0, 0]
+    friction: float
+    seed: int
+    blocks: np.ndarray | None = None   # (by, bx) int8 of FREE/WALL, caves only
+    block: float = 4.0
+    meta: dict = field(default_factory=dict)
+
+    @property
+    def size(self) -> tuple[float, float]:
+        ny, nx = self.heights.shape
+        return ((nx - 1) * self.cell, (ny - 1) * self.cell)
+
+    @property
+    def center(self) -> tuple[float, float]:
+        sx, sy = self.size
+        return (self.origin[0] + sx / 2, self.origin[1] + sy / 2)
+
+    def default_start(self) -> tuple[float, float]:
+        """The centre for a terrain; for a cave, the free block centre nearest to its centre."""
+        if self.blocks is None:
+            return self.center
+        rows, cols = np.nonzero(self.blocks == FREE)
+        centres = np.array([self.block_center(r, c) for r, c in zip(rows, cols)])
+        best = np.argmin(np.hypot(centres[:, 0] - self.center[0], centres[:, 1] - self.center[1]))
+        return (float(centres[best, 0]), float(centres[best, 1]))
+
+    def contains(self, x: float, y: float, margin: float = 0.0) -> bool:
+        sx, sy = self.size
+        return (self.origin[0] + margin <= x <= self.origin[0] + sx - margin
+                and self.origin[1] + margin <= y <= self.origin[1] + sy - margin)
+
+    def height_at(self, x, y):
+        """Bilinear height at world (x, y); points outside are clamped to the edge."""
+        ny, nx = self.heights.shape
+        gx = np.clip((np.asarray(x, float) - self.origin[0]) / self.cell, 0, nx - 1 - 1e-9)
+        gy = np.clip((np.asarray(y, float) - self.origin[1]) / self.cell, 0, ny - 1 - 1e-9)
+        ix, iy = gx.astype(int), gy.astype(int)
+        fx, fy = gx - ix, gy - iy
+        h = self.heights
+        return ((1 - fx) * (1 - fy) * h[iy, ix] + fx * (1 - fy) * h[iy, ix + 1]
+                + (1 - fx) * fy * h[iy + 1, ix] + fx * fy * h[iy + 1, ix + 1])
+
+    def block_of(self, x: float, y: float) -> tuple[int, int]:
+        """(row, col) of the block holding world point (x, y)."""
+        return (int((y - self.origin[1]) // self.block), int((x - self.origin[0]) // self.block))
+
+    def block_center(self, row: int, col: int) -> tuple[float, float]:
+        sx, sy = self.size
+        x0, y0 = col * self.block, row * self.block
+        x1, y1 = min(x0 + self.block, sx), min(y0 + self.block, sy)
+        return (self.origin[0] + (x0 + x1) / 2, self.origin[1] + (y0 + y1) / 2)
+
+
+@lru_cache(maxsize=1)
+def _config_text() -> str:
+    return config_path("worlds.yaml").read_text()
+
+
+def world_config() -> dict:
+    return yaml.safe_load(_config_text())
+
+
+def terrain_names() -> list[str]:
+    return list(world_config()["terrains"])
+
+
+def check_seed(seed, name: str = "seed") -> int:
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
+        raise ParamError(f"{name}: expected a non-negative integer, got {type(seed).__name__} {seed!r}")
+    if seed < 0:
+        raise ParamError(f"{name}: expected a non-negative integer, got {seed}")
+    return int(seed)
+
+
+def _layers(shape, cell, layers, rng) -> np.ndarray:
+    heights = np.zeros(shape)
+    for layer in layers:
+        pattern = fbm(shape, cell, layer["wavelength"], rng, octaves=layer["octaves"],
+                      ridged=layer["ridged"])
+        if layer["ridged"]:       # crests up, ditches between them, zero mean
+            pattern = 2.0 * pattern - 1.0
+        heights += layer["amplitude"] * pattern
+    return heights
+
+
+def make_terrain(name: str, seed: int = 0) -> World:
+    """Curriculum terrain ``name`` (T1..T8), centred on the world origin."""
+    cfg = world_config()
+    presets = cfg["terrains"]
+    if name not in presets:
+        raise ParamError(f"terrain: unknown preset {name!r}; choose one of {list(presets)}")
+    seed = check_seed(seed, "terrain_seed")
+    preset, cell, size = presets[name], cfg["cell"], cfg["terrain_size"]
+    n = int(round(size / cell)) + 1
+    # The preset's index is mixed into the seed, so T1 and T2 with one seed still differ.
+    rng = np.random.default_rng([seed, list(presets).index(name)])
+    heights = _layers((n, n), cell, preset["layers"], rng)
+    if preset["tilt_deg"]:
+        direction = rng.uniform(0.0, 2.0 * math.pi)
+        coords = (np.arange(n) - (n - 1) / 2) * cell
+        ys, xs = np.meshgrid(coords, coords, indexing="ij")
+        heights += math.tan(math.radians(preset["tilt_deg"])) * (
+            xs * math.cos(direction) + ys * math.sin(direction))
+    return World(name=name, description=preset["description"], heights=heights, cell=cell,
+                 origin=(-size / 2, -size / 2), friction=float(preset["friction"]), seed=seed,
+                 meta={"tilt_deg": preset["tilt_deg"]})
+
+
+def _largest_region(free: np.ndarray) -> np.ndarray:
+    """Mask of the largest 4-connected region of ``free`` (iterative flood fill)."""
+    labels = np.zeros(free.shape, int)
+    best, best_size, current = 0, 0, 0
+    for start in zip(*np.nonzero(free)):
+        if labels[start]:
+            continue
+        current += 1
+        stack, size = [start], 0
+        labels[start] = current
+        while stack:
+            r, c = stack.pop()
+            size += 1
+            for nr, nc in ((r + 1, c), (r - 1, c), (r, c + 1), (r, c - 1)):
+                if 0 <= nr < free.shape[0] and 0 <= nc < free.shape[1] and free[nr, nc] \
+                        and not labels[nr, nc]:
+                    labels[nr, nc] = current
+                    stack.append((nr, nc))
+        if size > best_size:
+            best, best_size = current, size
+    return labels == best if best else np.zeros_like(free)
+
+
+def cave_layout(seed: int, cfg: dict | None = None) -> np.ndarray:
+    """The block grid of cave ``seed``: (rows, cols) of FREE/WALL, one connected free region."""
+    cfg = cfg or world_config()["cave"]
+    rows = math.ceil(cfg["height"] / cfg["block"])
+    cols = math.ceil(cfg["width"] / cfg["block"])
+    for attempt in range(100):
+        rng = np.random.default_rng([check_seed(seed, "cave_seed"), attempt])
+        wall = rng.random((rows, cols)) < cfg["wall_fill"]
+        for _ in range(cfg["ca_iterations"]):
+            padded = np.pad(wall, 1, constant_values=True)
+            neighbours = sum(padded[1 + dr:1 + dr + rows, 1 + dc:1 + dc + cols]
+                             for dr in (-1, 0, 1) for dc in (-1, 0, 1))
+            wall = neighbours >= 5
+        wall[0, :] = wall[-1, :] = wall[:, 0] = wall[:, -1] = True
+        free = _largest_region(~wall)
+        if free.mean() >= cfg["min_free_fraction"]:
+            return np.where(free, FREE, WALL).astype(np.int8)
+    raise RuntimeError(f"cave {seed}: no layout with {cfg['min_free_fraction']:.0%} free area")
+
+
+def make_cave(seed: int = 0) -> World:
+    """A 155 m x 102 m cave: uneven floor, walls on the WALL blocks, origin at (0, 0)."""
+    seed = check_seed(seed, "cave_seed")
+    full = world_config()
+    cfg, cell = full["cave"], full["cell"]
+    blocks = cave_layout(seed, cfg)
+    nx = int(round(cfg["width"] / cell)) + 1
+    ny = int(round(cfg["height"] / cell)) + 1
+    rng = np.random.default_rng([seed, 1000])
+    heights = _layers((ny, nx), cell, cfg["floor"], rng)
+    # Sample (i, j) at world (j*cell, i*cell) lies in block (i*cell // block, j*cell // block).
+    brow = np.minimum((np.arange(ny) * cell // cfg["block"]).astype(int), blocks.shape[0] - 1)
+    bcol = np.minimum((np.arange(nx) * cell // cfg["block"]).astype(int), blocks.shape[1] - 1)
+    heights += cfg["wall_height"] * (blocks[np.ix_(brow, bcol)] == WALL)
+    return World(name=f"cave_{seed}", description=f"cave layout {seed}", heights=heights,
+                 cell=cell, origin=(0.0, 0.0), friction=float(cfg["friction"]), seed=seed,
+                 blocks=blocks, block=cfg["block"], meta={"wall_height": cfg["wall_height"]})
+
+
+def make_world(kind: str, name: str = "T1", seed: int = 0) -> World:
+    """``kind`` 'terrain' (preset ``name``) or 'cave'."""
+    if kind == "terrain":
+        return make_terrain(name, seed)
+    if kind == "cave":
+        return make_cave(seed)
+    raise ParamError(f"world: unknown kind {kind!r}; choose 'terrain' or 'cave'")

@@ -1,0 +1,73 @@
+# Worlds for cobra_sim.worlds: curriculum terrains T1-T8 and the cave generator.
+#
+# A terrain is a seeded 16 m x 16 m heightfield: the sum of its layers plus an optional
+# tilt. Each layer is fBm Perlin noise (cobra_sim.noise.fbm): amplitude (m, half the
+# peak-to-peak), wavelength (m) of its first octave, octaves, and ridged (crests from
+# 1 - |noise|). friction is the ground's sliding friction (it wins over the shell's).
+# T1-T6 train the gait library (one gait each); T7 and T8 are held out for evaluation and
+# mix features that no single T1-T6 has.
+cell: 0.10          # m; twice the link radius, see README "Assumptions" (finer cells destabilise capsules)
+terrain_size: 16.0  # m
+terrains:
+  T1:
+    description: smooth flat ground, high friction
+    friction: 1.0
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.01, wavelength: 4.0, octaves: 2, ridged: false}
+  T2:
+    description: rolling hills, long gentle waves
+    friction: 0.9
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.60, wavelength: 8.0, octaves: 2, ridged: false}
+  T3:
+    description: steep slope, a 12 degree incline with bumps
+    friction: 0.9
+    tilt_deg: 12.0
+    layers:
+      - {amplitude: 0.15, wavelength: 3.0, octaves: 3, ridged: false}
+  T4:
+    description: fine roughness, dense small bumps
+    friction: 0.9
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.06, wavelength: 0.6, octaves: 2, ridged: false}
+  T5:
+    description: ridges and ditches, sharp crests 0.6 m above the troughs
+    friction: 0.9
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.30, wavelength: 2.5, octaves: 1, ridged: true}
+  T6:
+    description: low friction, nearly flat
+    friction: 0.25
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.03, wavelength: 3.0, octaves: 2, ridged: false}
+  T7:
+    description: "held out: rolling hills covered in fine roughness, medium friction"
+    friction: 0.6
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.40, wavelength: 6.0, octaves: 2, ridged: false}
+      - {amplitude: 0.05, wavelength: 0.6, octaves: 2, ridged: false}
+  T8:
+    description: "held out: ridges on a 6 degree incline, low friction"
+    friction: 0.4
+    tilt_deg: 6.0
+    layers:
+      - {amplitude: 0.15, wavelength: 2.5, octaves: 2, ridged: true}
+
+cave:
+  width: 155.0          # m (x), paper section 4
+  height: 102.0         # m (y)
+  block: 4.0            # m, the planner's grid (paper section 4)
+  wall_fill: 0.45       # initial wall probability of the cellular automaton
+  ca_iterations: 4      # smoothing passes: a block becomes wall with >= 5 walls in its 3x3
+  min_free_fraction: 0.35  # a layout with less free area after the flood fill is redrawn
+  wall_height: 1.5      # m above the local floor: far higher than the 0.1 m body can climb
+  friction: 0.8
+  floor:
+    - {amplitude: 0.30, wavelength: 8.0, octaves: 3, ridged: false}
+    - {amplitude: 0.04, wavelength: 0.8, octaves: 2, ridged: false}

@@ -1,0 +1,61 @@
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import cobra_sim  # noqa: F401  registers CobraTerrain-v0
+from cobra_sim.params import ParamError
+
+
+def test_registered_and_checked():
+    env = gym.make("CobraTerrain-v0", terrain="T3", terrain_seed=2)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        # Rendering needs an OpenGL context, which a headless CI machine lacks.
+        check_env(env.unwrapped, skip_render_check=True)
+    assert env.observation_space["state"].shape == (21,)
+    assert env.observation_space["tactile"].shape == (207,)
+    assert env.action_space.shape == (11,)
+
+
+def test_reset_is_deterministic():
+    env = gym.make("CobraTerrain-v0", terrain="T2")
+    runs = []
+    for _ in range(2):
+        obs, info = env.reset(seed=11)
+        traj = [obs["state"]]
+        for k in range(30):
+            obs, *_ = env.step(np.full(11, 0.3 * np.sin(k / 5)))
+            traj.append(obs["state"])
+        runs.append(np.array(traj))
+    assert np.array_equal(runs[0], runs[1])
+    other, _ = env.reset(seed=12)
+    assert not np.allclose(other["state"][14:17], runs[0][0][14:17])
+
+
+def test_reward_is_r1_plus_r2_and_goal_in_range():
+    env = gym.make("CobraTerrain-v0", terrain="T1", goal_distance=(2.0, 3.0))
+    obs, info = env.reset(seed=0)
+    assert 1.8 < info["distance"] < 3.2
+    _, reward, terminated, truncated, info = env.step(np.zeros(11))
+    assert reward == pytest.approx(info["r1"] + info["r2"])
+    assert info["r1"] == pytest.approx(1 / (0.1 + info["distance"]))
+    assert not terminated and not truncated
+
+
+def test_truncation_after_episode_time():
+    env = gym.make("CobraTerrain-v0", terrain="T1", episode_time=0.05)
+    env.reset(seed=0)
+    flags = [env.step(np.zeros(11))[3] for _ in range(5)]
+    assert flags == [False] * 4 + [True]
+
+
+def test_bad_kwargs():
+    with pytest.raises(ParamError, match="unknown preset"):
+        gym.make("CobraTerrain-v0", terrain="moon")
+    with pytest.raises(ParamError, match="terrain_seed"):
+        gym.make("CobraTerrain-v0", terrain_seed=1.5)
+    with pytest.raises(ParamError, match="goal_distance"):
+        gym.make("CobraTerrain-v0", goal_distance=(3.0, 1.0))

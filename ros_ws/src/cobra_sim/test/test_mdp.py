@@ -1,0 +1,30 @@
+import math
+
+import numpy as np
+import pytest
+
+from cobra_sim import mdp
+
+
+def test_state_layout():
+    q = np.arange(11) * 0.1
+    s = mdp.robot_state(q, [1, 0, 0, 0], [1, 2, 0], mdp.yaw_quat(math.pi / 2), [1, 5, 0],
+                        mdp.yaw_quat(math.pi))
+    assert s.shape == (mdp.STATE_DIM,)
+    assert s[:11] == pytest.approx(q)
+    assert s[11:14] == pytest.approx([0, 0, -1])                 # gravity in an upright head
+    assert s[14:17] == pytest.approx([3, 0, 0])                  # goal 3 m straight ahead
+    assert s[17:21] == pytest.approx([0, 0, 1, math.pi / 2])     # goal turned 90 deg left
+
+
+def test_reward_terms():
+    r1, r2 = mdp.reward(2.0, 1.5)
+    assert r1 == pytest.approx(1 / 1.6) and r2 == pytest.approx(0.5)
+
+
+def test_quaternion_helpers():
+    q = mdp.yaw_quat(0.8)
+    assert mdp.quat_yaw(q) == pytest.approx(0.8)
+    assert mdp.quat_rotate(q, [1, 0, 0]) == pytest.approx([math.cos(0.8), math.sin(0.8), 0])
+    assert mdp.quat_mul(q, mdp.quat_conj(q)) == pytest.approx([1, 0, 0, 0])
+    assert mdp.axis_angle([1, 0, 0, 0]) == pytest.approx([0, 0, 1, 0])

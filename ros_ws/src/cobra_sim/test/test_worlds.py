@@ -1,0 +1,78 @@
+import numpy as np
+import pytest
+
+from cobra_sim.params import ParamError
+from cobra_sim.worlds import FREE, WALL, cave_layout, make_cave, make_terrain, terrain_names
+
+
+def test_presets_T1_to_T8():
+    assert terrain_names() == [f"T{i}" for i in range(1, 9)]
+
+
+def test_terrain_is_16m_and_seeded():
+    a, b, c = make_terrain("T2", 0), make_terrain("T2", 0), make_terrain("T2", 1)
+    assert a.size == pytest.approx((16.0, 16.0))
+    assert np.array_equal(a.heights, b.heights)
+    assert not np.allclose(a.heights, c.heights)
+    assert a.cell >= 2 * 0.05 - 1e-9     # cells no finer than the capsule diameter
+
+
+def test_presets_have_their_character():
+    t = {n: make_terrain(n, 0) for n in terrain_names()}
+    rough = {n: float(np.std(np.diff(w.heights, n=2, axis=1))) for n, w in t.items()}  # curvature
+    relief = {n: float(np.ptp(w.heights)) for n, w in t.items()}
+    assert relief["T1"] < 0.05                          # smooth flat
+    assert relief["T2"] > 0.6                           # rolling hills
+    assert t["T3"].meta["tilt_deg"] >= 10               # steep slope
+    assert rough["T4"] > 3 * rough["T2"]                # fine roughness
+    assert t["T6"].friction < 0.5                       # low friction
+    assert len({w.friction for w in t.values()}) >= 3
+
+
+def test_bad_terrain_input():
+    with pytest.raises(ParamError, match="unknown preset 'T9'"):
+        make_terrain("T9")
+    with pytest.raises(ParamError, match="terrain_seed"):
+        make_terrain("T1", "3")
+    with pytest.raises(ParamError, match="terrain_seed"):
+        make_terrain("T1", -1)
+
+
+def _connected(free):
+    seen = np.zeros_like(free)
+    start = tuple(np.argwhere(free)[0])
+    stack = [start]
+    seen[start] = True
+    while stack:
+        r, c = stack.pop()
+        for nr, nc in ((r + 1, c), (r - 1, c), (r, c + 1), (r, c - 1)):
+            if 0 <= nr < free.shape[0] and 0 <= nc < free.shape[1] and free[nr, nc] and not seen[nr, nc]:
+                seen[nr, nc] = True
+                stack.append((nr, nc))
+    return seen.sum() == free.sum()
+
+
+def test_cave_layouts():
+    layouts = [cave_layout(s) for s in range(5)]
+    for grid in layouts:
+        assert grid.shape == (26, 39)                    # ceil(102/4) x ceil(155/4)
+        free = grid == FREE
+        assert set(np.unique(grid)) <= {FREE, WALL}
+        assert free.mean() >= 0.35 and _connected(free)
+        assert not free[0].any() and not free[-1].any() and not free[:, 0].any() and not free[:, -1].any()
+    assert len({g.tobytes() for g in layouts}) == 5      # five different layouts
+
+
+def test_cave_heightfield_and_blocks():
+    cave = make_cave(1)
+    assert cave.size == pytest.approx((155.0, 102.0))
+    assert cave.origin == (0.0, 0.0) and cave.blocks.shape == (26, 39)
+    r, c = np.argwhere(cave.blocks == FREE)[0]
+    x, y = cave.block_center(r, c)
+    rw, cw = np.argwhere(cave.blocks == WALL)[0]
+    xw, yw = cave.block_center(rw, cw)
+    assert cave.height_at(xw, yw) > cave.height_at(x, y) + 0.8   # walls stand above the floor
+    # the last column of blocks is 3 m wide and the last row 2 m
+    assert cave.block_center(25, 38) == pytest.approx((153.5, 101.0))
+    sx, sy = cave.default_start()
+    assert cave.blocks[cave.block_of(sx, sy)] == FREE

@@ -1,0 +1,175 @@
+#!/usr/bin/env python3
+"""Benchmarks, measured side by side in one run and printed as ratios.
+
+    python3 scripts/bench.py sim            # simulator speed table (README "Simulator speed")
+    python3 scripts/bench.py sim --json     # the same figures as JSON
+
+``sim`` measures the real-time factor (simulated s per wall s, one core) of physics + PID +
+tactile skin with 0, 50, 100, 150, 200 and 207 taxels on a curriculum terrain and on a full
+cave, next to the same robot carrying 207 MuJoCo <touch> site sensors, and the Gymnasium
+env's wall time per simulated second over that of bare mj_step on the same states.
+Every configuration drives the same scripted sidewinding gait; the CPG targets are computed
+before timing, so only physics + PID + tactile are timed. Configurations are interleaved
+round-robin ``--repeats`` times and the median is reported.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _bootstrap import bootstrap  # noqa: E402
+
+TAXEL_COUNTS = (0, 50, 100, 150, 200, 207)
+PAPER_MUJOCO_RTF = {0: 110.3, 50: 31.79, 100: 24.37, 150: 19.92, 200: 12.37}  # paper Table 3
+
+
+def gait_targets(n_ticks: int, dt: float):
+    import numpy as np
+    from cobra_local_nav.cpg import CPG
+    from cobra_local_nav.gaits import cpg_config, get_gait
+    cfg = cpg_config()
+    cpg = CPG(11, a=cfg["a"], mu=cfg["mu"], dt=dt)
+    cpg.set_inputs(*get_gait("sidewinding").cpg_inputs())
+    cpg.reset()
+    return np.array([cpg.step() for _ in range(n_ticks)])
+
+
+class SimCase:
+    """One timed configuration: a CobraSim with n taxels (or <touch> sensors) on a world."""
+
+    def __init__(self, world, n_taxels: int, touch: bool, targets):
+        from cobra_joint_ctrl.pid import JointPID, load_gains
+        from cobra_sim.core import CobraSim
+        from cobra_sim.params import load_robot_params
+        params = load_robot_params()
+        params = params.with_overrides(tactile={"n_taxels": 207 if touch else n_taxels})
+        self.sim = CobraSim(world, params, touch_reference=touch)
+        self.pid = JointPID(self.sim.n_joints, load_gains(self.sim.n_joints))
+        self.read_tactile = n_taxels > 0 and not touch
+        rates = params.simulation
+        self.every = int(round(rates["control_rate"] / rates["tactile_rate"]))
+        self.targets = targets
+
+    def run(self) -> float:
+        """Wall seconds for the whole target sequence, from the same start every time."""
+        sim, pid = self.sim, self.pid
+        sim.reset()
+        pid.reset(sim.joint_positions())
+        dt, every, read = sim.control_dt, self.every, self.read_tactile
+        start = time.perf_counter()
+        for k, target in enumerate(self.targets):
+            sim.step(pid.update(target, sim.joint_positions(), sim.joint_velocities(), dt))
+            if read and k % every == 0:
+                sim.tactile()
+        return time.perf_counter() - start
+
+
+def env_overhead(terrain: str, targets) -> dict:
+    """Env wall time per simulated second / bare mj_step time on the very same states."""
+    import mujoco
+    import numpy as np
+    from cobra_sim.env import CobraTerrainEnv
+    env = CobraTerrainEnv(terrain=terrain, episode_time=1e4)
+    env.reset(seed=0)
+    model, data = env.sim.model, env.sim.data
+    spec = mujoco.mjtState.mjSTATE_INTEGRATION
+    size = mujoco.mj_stateSize(model, spec)
+    states = np.zeros((len(targets), size))
+    start = time.perf_counter()
+    for k, target in enumerate(targets):
+        mujoco.mj_getState(model, data, states[k], spec)   # ~1 us; kept inside for the replay
+        env.step(target)
+    env_wall = time.perf_counter() - start
+    bare = 0.0
+    for k in range(len(targets)):
+        mujoco.mj_setState(model, data, states[k], spec)
+        t0 = time.perf_counter()
+        mujoco.mj_step(model, data, nstep=env.sim.substeps)
+        bare += time.perf_counter() - t0
+    return {"env_wall": env_wall, "bare_wall": bare}
+
+
+def bench_sim(args) -> dict:
+    from cobra_sim.worlds import make_cave, make_terrain
+    worlds = {"terrain": make_terrain(args.terrain, 0), "cave": make_cave(0)}
+    dt = 0.01
+    n_ticks = int(round(args.seconds / dt))
+    targets = gait_targets(n_ticks, dt)
+    cases = {}
+    for name, world in worlds.items():
+        counts = TAXEL_COUNTS if name == "terrain" else (0, 207)
+        for n in counts:
+            cases[(name, str(n))] = SimCase(world, n, False, targets)
+        cases[(name, "touch")] = SimCase(world, 0, True, targets)
+    walls = {key: [] for key in cases}
+    overhead = []
+    for rep in range(args.repeats):
+        for key, case in cases.items():
+            walls[key].append(case.run())
+        overhead.append(env_overhead(args.terrain, targets))
+        if not args.json:
+            print(f"  repeat {rep + 1}/{args.repeats} done", file=sys.stderr, flush=True)
+    rtf = {k: args.seconds / statistics.median(v) for k, v in walls.items()}
+    env_ratio = statistics.median(o["env_wall"] / o["bare_wall"] for o in overhead)
+    out = {
+        "rtf": {w: {n: round(rtf[(w, n)], 2) for (ww, n) in cases if ww == w and n != "touch"}
+                for w in worlds},
+        "touch_reference_rtf": {w: round(rtf[(w, "touch")], 2) for w in worlds},
+        "env_overhead": round(env_ratio, 3),
+        "ratio_207_to_0": {w: round(rtf[(w, "207")] / rtf[(w, "0")], 3) for w in worlds},
+        "touch_ratio_to_0": {w: round(rtf[(w, "touch")] / rtf[(w, "0")], 3) for w in worlds},
+        "paper_mujoco_rtf": PAPER_MUJOCO_RTF,
+        "setup": {"terrain": args.terrain, "cave_seed": 0, "simulated_s": args.seconds,
+                  "repeats": args.repeats, "gait": "sidewinding", "tactile_rate_hz": 50},
+    }
+    return out
+
+
+def print_sim(out: dict) -> None:
+    print("Real-time factor (simulated s / wall s, one core): physics + PID + tactile")
+    header = "world     " + "".join(f"{n:>9}" for n in TAXEL_COUNTS) + "   <touch>x207"
+    print(header)
+    for w, row in out["rtf"].items():
+        cells = "".join(f"{row.get(str(n), float('nan')):9.2f}" if str(n) in row else f"{'-':>9}"
+                        for n in TAXEL_COUNTS)
+        print(f"{w:<10}{cells}{out['touch_reference_rtf'][w]:14.2f}")
+    paper = "".join(f"{PAPER_MUJOCO_RTF[n]:9.2f}" if n in PAPER_MUJOCO_RTF else f"{'-':>9}" for n in TAXEL_COUNTS)
+    print(f"{'paper':<10}{paper}   (paper Table 3, MuJoCo)")
+    for w in out["rtf"]:
+        print(f"{w}: RTF(207 taxels) / RTF(0) = {out['ratio_207_to_0'][w]:.3f} (target >= 0.95); "
+              f"<touch> reference / RTF(0) = {out['touch_ratio_to_0'][w]:.3f}")
+    print(f"env wall time per simulated s / bare mj_step time = {out['env_overhead']:.3f} (target <= 1.25)")
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="what", required=True)
+    sim = sub.add_parser("sim", help="simulator speed with and without the tactile skin")
+    sim.add_argument("--json", action="store_true", help="print the figures as JSON")
+    sim.add_argument("--seconds", type=float, default=10.0, help="simulated seconds per measurement")
+    sim.add_argument("--repeats", type=int, default=3, help="interleaved repeats (median reported)")
+    sim.add_argument("--terrain", default="T2", help="curriculum terrain preset")
+    args = parser.parse_args()
+    if args.seconds <= 0 or args.repeats < 1:
+        parser.error("--seconds must be > 0 and --repeats >= 1")
+    bootstrap()
+    from cobra_sim.params import ParamError
+    try:
+        out = bench_sim(args)
+    except ParamError as exc:
+        parser.error(str(exc))
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        print_sim(out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
