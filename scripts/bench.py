@@ -3,6 +3,7 @@
 
     python3 scripts/bench.py sim            # simulator speed table (README "Simulator speed")
     python3 scripts/bench.py sim --json     # the same figures as JSON
+    python3 scripts/bench.py gaits          # speed of each scripted gait (README "Gaits")
 
 ``sim`` measures the real-time factor (simulated s per wall s, one core) of physics + PID +
 tactile skin with 0, 50, 100, 150, 200 and 207 taxels on a curriculum terrain and on a full
@@ -131,6 +132,38 @@ def bench_sim(args) -> dict:
     return out
 
 
+def bench_gaits(args) -> dict:
+    """Speed of every scripted gait on flat ground and on each terrain (seeded, open loop)."""
+    import numpy as np
+    from cobra_local_nav.gaits import gait_names
+    from cobra_local_nav.scripted import GaitRunner, speed
+    from cobra_sim.core import CobraSim
+    from cobra_sim.worlds import World, make_terrain, terrain_names
+    flat = World(name="flat", description="flat plane", heights=np.zeros((161, 161)), cell=0.1,
+                 origin=(-8.0, -8.0), friction=1.0, seed=0)
+    worlds = {"flat": flat, **{t: make_terrain(t, args.seed) for t in terrain_names()}}
+    table = {}
+    for name, world in worlds.items():
+        table[name] = {}
+        for gait in gait_names():
+            log = GaitRunner(CobraSim(world), gait).run(args.seconds, tactile=False)
+            table[name][gait] = round(speed(log), 3)
+        if not args.json:
+            print(f"  {name} done", file=sys.stderr, flush=True)
+    best = {w: max(row, key=row.get) for w, row in table.items()}
+    return {"speed_m_s": table, "best": best, "body_length_m": 1.7,
+            "setup": {"seconds": args.seconds, "terrain_seed": args.seed, "speed_after_s": 2.0}}
+
+
+def print_gaits(out: dict) -> None:
+    gaits = list(next(iter(out["speed_m_s"].values())))
+    print("Scripted gait speed, m/s (body lengths/s), open loop from rest, after the first 2 s")
+    print(f"{'world':<7}" + "".join(f"{g:>24}" for g in gaits) + "   best")
+    for world, row in out["speed_m_s"].items():
+        cells = "".join(f"{row[g]:>14.3f} ({row[g] / 1.7:.3f})" for g in gaits)
+        print(f"{world:<7}{cells}   {out['best'][world]}")
+
+
 def print_sim(out: dict) -> None:
     print("Real-time factor (simulated s / wall s, one core): physics + PID + tactile")
     header = "world     " + "".join(f"{n:>9}" for n in TAXEL_COUNTS) + "   <touch>x207"
@@ -155,19 +188,26 @@ def main() -> int:
     sim.add_argument("--seconds", type=float, default=10.0, help="simulated seconds per measurement")
     sim.add_argument("--repeats", type=int, default=3, help="interleaved repeats (median reported)")
     sim.add_argument("--terrain", default="T2", help="curriculum terrain preset")
+    gaits = sub.add_parser("gaits", help="speed of each scripted gait on flat ground and T1-T8")
+    gaits.add_argument("--json", action="store_true", help="print the figures as JSON")
+    gaits.add_argument("--seconds", type=float, default=10.0, help="simulated seconds per run")
+    gaits.add_argument("--seed", type=int, default=0, help="terrain seed")
     args = parser.parse_args()
-    if args.seconds <= 0 or args.repeats < 1:
+    if args.seconds <= 2.5 and args.what == "gaits":
+        parser.error("--seconds must exceed 2.5 (speeds are taken after the first 2 s)")
+    if args.seconds <= 0 or getattr(args, "repeats", 1) < 1:
         parser.error("--seconds must be > 0 and --repeats >= 1")
     bootstrap()
     from cobra_sim.params import ParamError
+    run, show = {"sim": (bench_sim, print_sim), "gaits": (bench_gaits, print_gaits)}[args.what]
     try:
-        out = bench_sim(args)
+        out = run(args)
     except ParamError as exc:
         parser.error(str(exc))
     if args.json:
         print(json.dumps(out, indent=2))
     else:
-        print_sim(out)
+        show(out)
     return 0
 
 

@@ -24,7 +24,8 @@ import math
 import mujoco
 import numpy as np
 
-from cobra_sim.model import ModelInfo, build_model
+from cobra_sim.kernels import body_frame
+from cobra_sim.model import build_model
 from cobra_sim.params import RobotParams, load_robot_params
 from cobra_sim.tactile import TactileSkin, TaxelLayout
 from cobra_sim.worlds import World
@@ -168,23 +169,21 @@ class CobraSim:
         return self.data.xipos[self.info.link_body_ids].copy()
 
     def com(self) -> np.ndarray:
-        pts = self.data.xipos[self.info.link_body_ids]
-        return self.link_masses @ pts / self.link_masses.sum()
+        return np.array(self.robot_frame()[:3])
 
     def heading(self) -> float:
         """Yaw of the robot frame: the body's principal axis, pointing toward the head."""
-        pts = self.data.xipos[self.info.link_body_ids, :2]
-        c = pts - pts.mean(axis=0)
-        (sxx, sxy), (_, syy) = (c.T @ c).tolist()
-        angle = 0.5 * math.atan2(2.0 * sxy, sxx - syy)     # major axis of the 2x2 scatter
-        hx, hy = (self._head_minus_tail @ c).tolist()      # head half minus tail half
-        if math.cos(angle) * hx + math.sin(angle) * hy < 0:
-            angle += math.pi if angle <= 0 else -math.pi
-        return angle
+        return self.robot_frame()[3]
+
+    def robot_frame(self) -> tuple[float, float, float, float]:
+        """(CoM x, y, z, heading) in one pass over the links (see the module docstring)."""
+        return body_frame(self.data.xipos, self.info.link_body_ids, self.link_masses,
+                          self._head_minus_tail)
 
     def robot_pose(self) -> tuple[np.ndarray, float]:
         """(position of the robot frame origin (3,), yaw) in the world/odom frame."""
-        return self.com(), self.heading()
+        x, y, z, yaw = self.robot_frame()
+        return np.array([x, y, z]), yaw
 
     def robot_velocity(self) -> tuple[np.ndarray, float]:
         """(CoM linear velocity (3,), yaw rate) in the world frame."""

@@ -108,20 +108,21 @@ class CobraTerrainEnv(gym.Env):
     def distance(self) -> float:
         return mdp.goal_distance(self.sim.com(), self.goal_pos)
 
-    def observe(self, com: np.ndarray | None = None) -> dict:
+    def observe(self, frame: tuple | None = None) -> dict:
+        """The observation; ``frame`` is sim.robot_frame() when the caller has it already."""
         sim = self.sim
-        com = sim.com() if com is None else com
+        x, y, z, yaw = sim.robot_frame() if frame is None else frame
         imu_quat = sim.data.sensordata[sim._imu_slices["imu_orientation"]]
-        state = mdp.robot_state(sim.data.qpos[sim._qadr], imu_quat, com,
-                                mdp.yaw_quat(sim.heading()), self.goal_pos, self.goal_quat)
+        state = mdp.robot_state(sim.data.qpos[sim._qadr], imu_quat, (x, y, z), mdp.yaw_quat(yaw),
+                                self.goal_pos, self.goal_quat)
         return {"state": state.astype(np.float32), "tactile": self._tactile.astype(np.float32)}
 
-    def episode_status(self, diverged: bool, com: np.ndarray | None = None):
+    def episode_status(self, diverged: bool, frame: tuple | None = None):
         """(distance, terminated, truncated, info) for the current state."""
-        com = self.sim.com() if com is None else com
-        d = mdp.goal_distance(com, self.goal_pos)
+        x, y = (self.sim.robot_frame() if frame is None else frame)[:2]
+        d = mdp.goal_distance((x, y), self.goal_pos)
         success = d < self.goal_tolerance
-        left = not self.world.contains(com[0], com[1], margin=0.3)
+        left = not self.world.contains(x, y, margin=0.3)
         elapsed = self.sim.time - self._episode_start
         truncated = elapsed >= self.episode_time - 1e-9
         info = {"distance": d, "success": bool(success), "diverged": bool(diverged),
@@ -157,12 +158,12 @@ class CobraTerrainEnv(gym.Env):
 
     def step(self, action):
         ok = self.advance(np.asarray(action, dtype=float))
-        com = self.sim.com()
-        d, terminated, truncated, info = self.episode_status(not ok, com)
+        frame = self.sim.robot_frame()
+        d, terminated, truncated, info = self.episode_status(not ok, frame)
         r1, r2 = mdp.reward(self._d_prev, d)
         self._d_prev = d
         info.update(r1=r1, r2=r2)
-        return self.observe(com), r1 + r2, terminated, truncated, info
+        return self.observe(frame), r1 + r2, terminated, truncated, info
 
     def render(self):
         if self.render_mode != "rgb_array":

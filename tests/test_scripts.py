@@ -1,0 +1,48 @@
+"""The user-facing scripts, run as a user runs them."""
+
+import json
+
+import mujoco
+import numpy as np
+
+from conftest import run_script
+
+
+def test_export_model_loads_in_stock_mujoco(tmp_path):
+    out = tmp_path / "cobra.xml"
+    result = run_script("export_model.py", "--out", out, "--terrain", "T3", "--terrain-seed", 2)
+    assert result.returncode == 0, result.stderr
+    model = mujoco.MjModel.from_xml_path(str(out))
+    assert model.njnt == 12 and model.nu == 11 and model.nbody == 13
+    data = mujoco.MjData(model)
+    mujoco.mj_step(model, data, nstep=50)
+    assert np.all(np.isfinite(data.qpos))
+
+
+def test_export_touch_reference_and_bad_args(tmp_path):
+    result = run_script("export_model.py", "--out", tmp_path / "t.xml", "--touch-reference")
+    assert result.returncode == 0, result.stderr
+    assert mujoco.MjModel.from_xml_path(str(tmp_path / "t.xml")).nsensor == 3 + 207
+    bad = run_script("export_model.py", "--out", tmp_path / "x.xml", "--terrain", "T42")
+    assert bad.returncode != 0 and "unknown preset 'T42'" in bad.stderr
+
+
+def test_bench_sim_json_shape():
+    result = run_script("bench.py", "sim", "--json", "--seconds", "0.5", "--repeats", "1")
+    assert result.returncode == 0, result.stderr
+    out = json.loads(result.stdout)
+    assert set(out["rtf"]["terrain"]) == {"0", "50", "100", "150", "200", "207"}
+    assert set(out["rtf"]["cave"]) == {"0", "207"}
+    assert set(out["touch_reference_rtf"]) == {"terrain", "cave"}
+    assert out["env_overhead"] > 1.0
+    assert all(v > 0 for row in out["rtf"].values() for v in row.values())
+
+
+def test_sim_demo_writes_png(tmp_path):
+    result = run_script("sim_demo.py", "--seconds", "2", "--gait", "lateral_rolling", "--terrain", "T2",
+                        "--out", tmp_path, "--no-video")
+    assert result.returncode == 0, result.stderr
+    png = tmp_path / "T2_seed0_lateral_rolling.png"
+    assert png.exists() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    bad = run_script("sim_demo.py", "--gait", "moonwalk", "--out", tmp_path)
+    assert bad.returncode != 0 and "unknown preset 'moonwalk'" in bad.stderr
