@@ -33,13 +33,15 @@ NETWORK_ENV = {
 
 
 def say(msg: str) -> None:
-    print(f"[bootstrap] {msg}", flush=True)
+    # Progress goes to stderr, so that a script's own stdout (e.g. --json) stays clean.
+    print(f"[bootstrap] {msg}", file=sys.stderr, flush=True)
 
 
 def _run(cmd: list[str], what: str, **kwargs) -> None:
     say(f"{what}: {' '.join(str(c) for c in cmd)}")
     start = time.monotonic()
-    result = subprocess.run(cmd, **kwargs)
+    sys.stderr.flush()
+    result = subprocess.run(cmd, stdout=sys.stderr, **kwargs)
     if result.returncode != 0:
         say(f"{what} failed (exit {result.returncode}); see the output above")
         sys.exit(result.returncode)

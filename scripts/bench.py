@@ -9,8 +9,10 @@
 tactile skin with 0, 50, 100, 150, 200 and 207 taxels on a curriculum terrain and on a full
 cave, next to the same robot carrying 207 MuJoCo <touch> site sensors, and the Gymnasium
 env's wall time per simulated second over that of bare mj_step on the same states.
-Every configuration drives the same scripted sidewinding gait; the CPG targets are computed
-before timing, so only physics + PID + tactile are timed. Configurations are interleaved
+The RTF configurations all drive the same scripted sidewinding gait; the CPG targets are
+computed before timing, so only physics + PID + tactile are timed. The env overhead is taken
+over the four scripted gaits, which load the contact solver differently (sidewinding lifts the
+body, rolling keeps it down), and is also reported per gait. Configurations are interleaved
 round-robin ``--repeats`` times and the median is reported.
 """
 
@@ -30,13 +32,13 @@ TAXEL_COUNTS = (0, 50, 100, 150, 200, 207)
 PAPER_MUJOCO_RTF = {0: 110.3, 50: 31.79, 100: 24.37, 150: 19.92, 200: 12.37}  # paper Table 3
 
 
-def gait_targets(n_ticks: int, dt: float):
+def gait_targets(n_ticks: int, dt: float, gait: str = "sidewinding"):
     import numpy as np
     from cobra_local_nav.cpg import CPG
     from cobra_local_nav.gaits import cpg_config, get_gait
     cfg = cpg_config()
     cpg = CPG(11, a=cfg["a"], mu=cfg["mu"], dt=dt)
-    cpg.set_inputs(*get_gait("sidewinding").cpg_inputs())
+    cpg.set_inputs(*get_gait(gait).cpg_inputs())
     cpg.reset()
     return np.array([cpg.step() for _ in range(n_ticks)])
 
@@ -96,6 +98,11 @@ def env_overhead(terrain: str, targets) -> dict:
     return {"env_wall": env_wall, "bare_wall": bare}
 
 
+def paired_ratio(base_walls: list, other_walls: list) -> float:
+    """RTF(other) / RTF(base), the median over repeats of runs made back to back."""
+    return statistics.median(b / o for b, o in zip(base_walls, other_walls))
+
+
 def bench_sim(args) -> dict:
     from cobra_sim.worlds import make_cave, make_terrain
     worlds = {"terrain": make_terrain(args.terrain, 0), "cave": make_cave(0)}
@@ -108,26 +115,39 @@ def bench_sim(args) -> dict:
         for n in counts:
             cases[(name, str(n))] = SimCase(world, n, False, targets)
         cases[(name, "touch")] = SimCase(world, 0, True, targets)
+    from cobra_local_nav.gaits import gait_names
+    gait_runs = {g: gait_targets(n_ticks, dt, g) for g in gait_names()}
     walls = {key: [] for key in cases}
-    overhead = []
+    overhead = {g: [] for g in gait_runs}
+    for case in cases.values():          # warm-up: loads the compiled kernels, fills caches
+        case.run()
     for rep in range(args.repeats):
         for key, case in cases.items():
             walls[key].append(case.run())
-        overhead.append(env_overhead(args.terrain, targets))
+        for gait, gait_run in gait_runs.items():
+            overhead[gait].append(env_overhead(args.terrain, gait_run))
         if not args.json:
             print(f"  repeat {rep + 1}/{args.repeats} done", file=sys.stderr, flush=True)
     rtf = {k: args.seconds / statistics.median(v) for k, v in walls.items()}
-    env_ratio = statistics.median(o["env_wall"] / o["bare_wall"] for o in overhead)
+    # Env overhead over the gait library: total env wall time over total bare mj_step time,
+    # each gait driving the env for the same simulated time (per gait too, in the JSON).
+    per_gait = {g: statistics.median(o["env_wall"] / o["bare_wall"] for o in runs)
+                for g, runs in overhead.items()}
+    env_ratio = statistics.median(
+        sum(overhead[g][r]["env_wall"] for g in overhead) / sum(overhead[g][r]["bare_wall"] for g in overhead)
+        for r in range(args.repeats))
     out = {
         "rtf": {w: {n: round(rtf[(w, n)], 2) for (ww, n) in cases if ww == w and n != "touch"}
                 for w in worlds},
         "touch_reference_rtf": {w: round(rtf[(w, "touch")], 2) for w in worlds},
         "env_overhead": round(env_ratio, 3),
-        "ratio_207_to_0": {w: round(rtf[(w, "207")] / rtf[(w, "0")], 3) for w in worlds},
-        "touch_ratio_to_0": {w: round(rtf[(w, "touch")] / rtf[(w, "0")], 3) for w in worlds},
+        "env_overhead_per_gait": {g: round(v, 3) for g, v in per_gait.items()},
+        "ratio_207_to_0": {w: round(paired_ratio(walls[(w, "0")], walls[(w, "207")]), 3) for w in worlds},
+        "touch_ratio_to_0": {w: round(paired_ratio(walls[(w, "0")], walls[(w, "touch")]), 3) for w in worlds},
         "paper_mujoco_rtf": PAPER_MUJOCO_RTF,
         "setup": {"terrain": args.terrain, "cave_seed": 0, "simulated_s": args.seconds,
-                  "repeats": args.repeats, "gait": "sidewinding", "tactile_rate_hz": 50},
+                  "repeats": args.repeats, "gait": "sidewinding", "tactile_rate_hz": 50,
+                  "env_gaits": list(gait_runs)},
     }
     return out
 
@@ -177,7 +197,9 @@ def print_sim(out: dict) -> None:
     for w in out["rtf"]:
         print(f"{w}: RTF(207 taxels) / RTF(0) = {out['ratio_207_to_0'][w]:.3f} (target >= 0.95); "
               f"<touch> reference / RTF(0) = {out['touch_ratio_to_0'][w]:.3f}")
-    print(f"env wall time per simulated s / bare mj_step time = {out['env_overhead']:.3f} (target <= 1.25)")
+    per_gait = ", ".join(f"{g} {v:.3f}" for g, v in out["env_overhead_per_gait"].items())
+    print(f"env wall time per simulated s / bare mj_step time = {out['env_overhead']:.3f} over the "
+          f"four scripted gaits (target <= 1.25); per gait: {per_gait}")
 
 
 def main() -> int:
@@ -186,7 +208,7 @@ def main() -> int:
     sim = sub.add_parser("sim", help="simulator speed with and without the tactile skin")
     sim.add_argument("--json", action="store_true", help="print the figures as JSON")
     sim.add_argument("--seconds", type=float, default=10.0, help="simulated seconds per measurement")
-    sim.add_argument("--repeats", type=int, default=3, help="interleaved repeats (median reported)")
+    sim.add_argument("--repeats", type=int, default=5, help="interleaved repeats (median reported)")
     sim.add_argument("--terrain", default="T2", help="curriculum terrain preset")
     gaits = sub.add_parser("gaits", help="speed of each scripted gait on flat ground and T1-T8")
     gaits.add_argument("--json", action="store_true", help="print the figures as JSON")

@@ -20,6 +20,7 @@ import math
 from dataclasses import dataclass, fields
 from pathlib import Path
 
+import numba
 import numpy as np
 import yaml
 
@@ -75,6 +76,7 @@ class JointPID:
     def __init__(self, n: int, gains: PIDGains):
         self.n = n
         self.gains = gains
+        self._no_velocity = np.zeros(n)
         self.reset()
 
     def reset(self, positions: np.ndarray | None = None) -> None:
@@ -106,28 +108,35 @@ class JointPID:
         velocity = self._check("velocity", velocity)
         if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
             return self.command.copy()
-        if np.isfinite(target).all():
-            self.target = target.copy()
-        else:                                   # hold the last valid target of those joints
-            self.target = np.where(np.isfinite(target), target, self.target)
+        qd_ref = self._no_velocity if target_velocity is None else \
+            self._check("target_velocity", target_velocity)
         g = self.gains
-        if target_velocity is None:
-            damping = -velocity
-        else:
-            qd_ref = self._check("target_velocity", target_velocity)
-            damping = np.where(np.isfinite(qd_ref), qd_ref, 0.0) - velocity
-        if not np.isfinite(damping).all():      # no velocity data: no derivative term
-            damping = np.where(np.isfinite(damping), damping, 0.0)
-        error = self.target - position
-        raw = g.kp * error + self.integral + g.kd * damping          # u_raw
-        command = np.minimum(np.maximum(raw, -g.effort_limit), g.effort_limit)   # u
-        self.integral += (g.ki * error + g.kb * (command - raw)) * dt
-        np.minimum(np.maximum(self.integral, -g.i_clamp), g.i_clamp, out=self.integral)
-        if not np.isfinite(command).all():      # a non-finite measurement: command nothing
-            command = np.where(np.isfinite(command), command, 0.0)
-            self.integral = np.where(np.isfinite(self.integral), self.integral, 0.0)
-        self.command = command
-        return command.copy()
+        _pid_step(target, position, velocity, qd_ref, float(dt), g.kp, g.ki, g.kd, g.i_clamp,
+                  g.effort_limit, g.kb, self.target, self.integral, self.command)
+        return self.command.copy()
+
+
+@numba.njit(cache=True, nogil=True)
+def _pid_step(target, position, velocity, qd_ref, dt, kp, ki, kd, i_clamp, u_max, kb,
+              held, integral, command):
+    """The update of the module docstring for every joint, in place (compiled: it runs every
+    control tick, and numpy's per-call cost on 11-element arrays was 3x the arithmetic)."""
+    for j in range(target.shape[0]):
+        if math.isfinite(target[j]):                 # NaN = no data: hold the last target
+            held[j] = target[j]
+        ref = qd_ref[j] if math.isfinite(qd_ref[j]) else 0.0
+        damping = ref - velocity[j]
+        if not math.isfinite(damping):               # no velocity data: no derivative term
+            damping = 0.0
+        error = held[j] - position[j]
+        raw = kp[j] * error + integral[j] + kd[j] * damping
+        u = min(max(raw, -u_max[j]), u_max[j])
+        integral[j] = min(max(integral[j] + (ki[j] * error + kb[j] * (u - raw)) * dt,
+                              -i_clamp[j]), i_clamp[j])
+        if not math.isfinite(u):                     # a non-finite measurement: no command
+            u = 0.0
+            integral[j] = 0.0
+        command[j] = u
 
 
 def load_gains(n: int, path: str | Path | None = None, node: str = "joint_ctrl") -> PIDGains:

@@ -19,12 +19,11 @@ to tau_stall), then held for the control tick.
 from __future__ import annotations
 
 import logging
-import math
 
 import mujoco
 import numpy as np
 
-from cobra_sim.kernels import body_frame
+from cobra_sim.kernels import body_frame, clamp_to_servo, max_abs
 from cobra_sim.model import build_model
 from cobra_sim.params import RobotParams, load_robot_params
 from cobra_sim.tactile import TactileSkin, TaxelLayout
@@ -60,9 +59,16 @@ class CobraSim:
                             for k in ("imu_orientation", "imu_gyro", "imu_accel")}
         self._qadr = self.info.joint_qpos_adr
         self._dadr = self.info.joint_dof_adr
+        # The hinges follow the free joint, so their qpos/qvel entries are contiguous: slices
+        # give views, cheaper than fancy indexing on the per-tick path.
+        assert np.all(np.diff(self._qadr) == 1) and np.all(np.diff(self._dadr) == 1)
+        self._qslice = slice(int(self._qadr[0]), int(self._qadr[-1]) + 1)
+        self._dslice = slice(int(self._dadr[0]), int(self._dadr[-1]) + 1)
         half = self.params.robot["n_links"] // 2
         self._head_minus_tail = np.concatenate([np.ones(half), np.zeros(self.params.robot["n_links"] - 2 * half),
                                                 -np.ones(half)])
+        self._ctrl = self.data.ctrl[:self.n_joints]      # a view: the kernel writes into MjData
+        self._warning_counts = self.data.warning.number  # a view as well
         self.divergences = 0
         self._reset_state: tuple | None = None
         self._prev_heading: float | None = None
@@ -102,13 +108,10 @@ class CobraSim:
 
     # ------------------------------------------------------------------ stepping
     def clamp_effort(self, effort: np.ndarray) -> np.ndarray:
-        """Clamp efforts to the servo's torque-speed envelope (see the module docstring)."""
-        qd = self.data.qvel[self._dadr]
-        # Driving (effort and velocity of one sign): stall torque falls linearly to 0 at the
-        # no-load speed. Braking: the full stall torque.
-        headroom = np.clip(1.0 - np.abs(qd) * (1.0 / self.no_load_speed), 0.0, 1.0)
-        available = np.where(effort * qd > 0, self.torque_limit * headroom, self.torque_limit)
-        return np.clip(effort, -available, available)
+        """Efforts clamped to the servo's torque-speed envelope (see the module docstring)."""
+        out = np.empty(self.n_joints)
+        return clamp_to_servo(np.asarray(effort, float), self.data.qvel, self._dadr,
+                              self.torque_limit, self.no_load_speed, out)
 
     def step(self, effort: np.ndarray) -> None:
         """Advance one control tick (``substeps`` physics steps) with ``effort`` held (N·m).
@@ -119,28 +122,30 @@ class CobraSim:
         effort = np.asarray(effort, float)
         if effort.shape != (self.n_joints,):
             raise ValueError(f"effort: expected {self.n_joints} values, got shape {effort.shape}")
-        if not np.isfinite(effort).all():
-            effort = np.where(np.isfinite(effort), effort, 0.0)
-        self.data.ctrl[:self.n_joints] = self.clamp_effort(effort)
-        before = self._warnings()
-        mujoco.mj_step(self.model, self.data, nstep=self.substeps)
-        peak = float(np.abs(self.data.qacc).max())
-        bad = self._warnings() - before
-        if bad or not peak <= self.params.simulation["max_qacc"]:    # also catches NaN
-            self._diverged(peak, bad)
+        d = self.data
+        clamp_to_servo(effort, d.qvel, self._dadr, self.torque_limit, self.no_load_speed, self._ctrl)
+        self._last_time = d.time
+        before = self._bad_state_count()
+        mujoco.mj_step(self.model, d, nstep=self.substeps)
+        peak = max_abs(d.qacc)
+        # MuJoCo resets the data itself on NaN or huge qpos/qvel/qacc, and counts a warning.
+        if self._bad_state_count() != before or not peak <= self.params.simulation["max_qacc"]:
+            self._diverged(peak)                                     # (the <= also catches NaN)
+
+    def _bad_state_count(self) -> int:
+        w = self._warning_counts      # a view of MjData's warning counters
+        return int(w[self._BAD[0]]) + int(w[self._BAD[1]]) + int(w[self._BAD[2]])
 
     _BAD = (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
             mujoco.mjtWarning.mjWARN_BADQACC)
 
-    def _warnings(self) -> int:
-        """MuJoCo's count of bad qpos/qvel/qacc events (MuJoCo resets the data on each)."""
-        w = self.data.warning
-        return sum(int(w[k].number) for k in self._BAD)
-
-    def _diverged(self, peak: float, bad: int) -> None:
+    def _diverged(self, peak: float) -> None:
         self.divergences += 1
-        reason = (f"simulation diverged at t={self.data.time:.3f} s (max |qacc| = {peak:.3g}, "
-                  f"MuJoCo bad-state warnings: {bad}); robot reset to its start pose")
+        counts = self.data.warning.number
+        bad = {k.name.removeprefix("mjWARN_"): int(counts[k]) for k in self._BAD if counts[k]}
+        reason = (f"simulation diverged near t={self._last_time:.3f} s (max |qacc| = {peak:.3g}, "
+                  f"MuJoCo bad-state warnings so far: {bad or 'none'}); robot reset to its "
+                  "start pose")
         log.error(reason)
         x, y, yaw, q = self._reset_state
         self.reset(x, y, yaw, q)
@@ -152,10 +157,10 @@ class CobraSim:
         return float(self.data.time)
 
     def joint_positions(self) -> np.ndarray:
-        return self.data.qpos[self._qadr].copy()
+        return self.data.qpos[self._qslice].copy()
 
     def joint_velocities(self) -> np.ndarray:
-        return self.data.qvel[self._dadr].copy()
+        return self.data.qvel[self._dslice].copy()
 
     def joint_efforts(self) -> np.ndarray:
         return self.data.actuator_force[:self.n_joints].copy()

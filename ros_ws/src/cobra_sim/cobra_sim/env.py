@@ -94,7 +94,7 @@ class CobraTerrainEnv(gym.Env):
         sim = self.sim
         lim = self.joint_limit
         effort = self.pid.update(np.minimum(np.maximum(targets, -lim), lim),
-                                 sim.data.qpos[sim._qadr], sim.data.qvel[sim._dadr], self.dt)
+                                 sim.data.qpos[sim._qslice], sim.data.qvel[sim._dslice], self.dt)
         try:
             sim.step(effort)
         except SimulationDiverged:
@@ -113,8 +113,8 @@ class CobraTerrainEnv(gym.Env):
         sim = self.sim
         x, y, z, yaw = sim.robot_frame() if frame is None else frame
         imu_quat = sim.data.sensordata[sim._imu_slices["imu_orientation"]]
-        state = mdp.robot_state(sim.data.qpos[sim._qadr], imu_quat, (x, y, z), mdp.yaw_quat(yaw),
-                                self.goal_pos, self.goal_quat)
+        state = mdp.robot_state(sim.data.qpos[sim._qslice], imu_quat, np.array([x, y, z]),
+                                mdp.yaw_quat(yaw), self.goal_pos, self.goal_quat)
         return {"state": state.astype(np.float32), "tactile": self._tactile.astype(np.float32)}
 
     def episode_status(self, diverged: bool, frame: tuple | None = None):

@@ -93,3 +93,31 @@ def body_frame(xipos, link_body, mass, head_minus_tail):
     if math.cos(angle) * hx + math.sin(angle) * hy < 0.0:
         angle = angle + math.pi if angle <= 0.0 else angle - math.pi
     return cx / m_tot, cy / m_tot, cz / m_tot, angle
+
+
+@numba.njit(cache=True, nogil=True)
+def clamp_to_servo(effort, qvel, dof_adr, tau_stall, qd_no_load, ctrl):
+    """ctrl = effort clamped to the servo's torque-speed line (core.py); non-finite -> 0.
+
+    Driving (effort and joint velocity of one sign): |tau| <= tau_stall (1 - |qd| / qd_0),
+    floored at 0. Braking: |tau| <= tau_stall.
+    """
+    for j in range(effort.shape[0]):
+        e = effort[j] if math.isfinite(effort[j]) else 0.0
+        qd = qvel[dof_adr[j]]
+        available = tau_stall
+        if e * qd > 0.0:
+            available = tau_stall * min(max(1.0 - abs(qd) / qd_no_load, 0.0), 1.0)
+        ctrl[j] = min(max(e, -available), available)
+    return ctrl
+
+
+@numba.njit(cache=True, nogil=True)
+def max_abs(values):
+    """max |v| (NaN if any v is NaN): the divergence check after every control tick."""
+    peak = 0.0
+    for v in values:
+        if v != v:
+            return v
+        peak = max(peak, abs(v))
+    return peak

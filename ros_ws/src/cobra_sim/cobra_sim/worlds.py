@@ -59,9 +59,10 @@ class World:
         return (float(centres[best, 0]), float(centres[best, 1]))
 
     def contains(self, x: float, y: float, margin: float = 0.0) -> bool:
-        sx, sy = self.size
-        return (self.origin[0] + margin <= x <= self.origin[0] + sx - margin
-                and self.origin[1] + margin <= y <= self.origin[1] + sy - margin)
+        ny, nx = self.heights.shape
+        x0, y0 = self.origin
+        return (x0 + margin <= x <= x0 + (nx - 1) * self.cell - margin
+                and y0 + margin <= y <= y0 + (ny - 1) * self.cell - margin)
 
     def height_at(self, x, y):
         """Bilinear height at world (x, y); points outside are clamped to the edge."""

@@ -21,7 +21,7 @@ def test_robot_frame_and_imu_at_rest(flat_world):
     imu = sim.imu()
     assert np.linalg.norm(imu["accel"]) == pytest.approx(9.81, rel=0.02)
     assert np.linalg.norm(imu["gyro"]) < 0.2    # a straight chain is a cylinder: it may roll slowly
-    up_in_head = mdp.quat_rotate(mdp.quat_conj(imu["orientation"]), [0, 0, 1])
+    up_in_head = mdp.quat_rotate(mdp.quat_conj(imu["orientation"]), np.array([0.0, 0, 1]))
     assert imu["accel"] / 9.81 == pytest.approx(up_in_head, abs=0.03)  # accelerometer reads -g
     lin, rate = sim.robot_velocity()
     assert np.linalg.norm(lin) < 0.02

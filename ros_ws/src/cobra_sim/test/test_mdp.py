@@ -8,8 +8,8 @@ from cobra_sim import mdp
 
 def test_state_layout():
     q = np.arange(11) * 0.1
-    s = mdp.robot_state(q, [1, 0, 0, 0], [1, 2, 0], mdp.yaw_quat(math.pi / 2), [1, 5, 0],
-                        mdp.yaw_quat(math.pi))
+    s = mdp.robot_state(q, np.array([1.0, 0, 0, 0]), np.array([1.0, 2, 0]), mdp.yaw_quat(math.pi / 2),
+                        np.array([1.0, 5, 0]), mdp.yaw_quat(math.pi))
     assert s.shape == (mdp.STATE_DIM,)
     assert s[:11] == pytest.approx(q)
     assert s[11:14] == pytest.approx([0, 0, -1])                 # gravity in an upright head
@@ -25,6 +25,7 @@ def test_reward_terms():
 def test_quaternion_helpers():
     q = mdp.yaw_quat(0.8)
     assert mdp.quat_yaw(q) == pytest.approx(0.8)
-    assert mdp.quat_rotate(q, [1, 0, 0]) == pytest.approx([math.cos(0.8), math.sin(0.8), 0])
+    assert mdp.quat_rotate(q, np.array([1.0, 0, 0])) == pytest.approx([math.cos(0.8), math.sin(0.8), 0])
     assert mdp.quat_mul(q, mdp.quat_conj(q)) == pytest.approx([1, 0, 0, 0])
-    assert mdp.axis_angle([1, 0, 0, 0]) == pytest.approx([0, 0, 1, 0])
+    assert mdp.axis_angle(np.array([1.0, 0, 0, 0])) == pytest.approx([0, 0, 1, 0])
+    assert mdp.axis_angle(-mdp.yaw_quat(0.5)) == pytest.approx([0, 0, 1, 0.5])
