@@ -5,10 +5,13 @@
     python3 scripts/export_model.py --out t5.xml --terrain T5 --terrain-seed 3
     python3 scripts/export_model.py --out cave.xml --world cave --cave-seed 2
     python3 scripts/export_model.py --out touch.xml --touch-reference      # + 207 <touch> sites
+    python3 scripts/export_model.py --out cave.xml --world cave --map cave0.yaml  # + block map
 
 Stock MuJoCo loads the file: mujoco.MjModel.from_xml_path(PATH), or
 ``python -m mujoco.viewer --mjcf PATH`` on a machine with a display.
 The heightfield is written inline, so the file stands alone (a cave is ~15 MB).
+``--map`` also writes a cave's 4 m block grid in the ROS map_server format (YAML + PGM; black
+cells are walls), as the planner sees it.
 """
 
 import argparse
@@ -28,7 +31,10 @@ def main() -> int:
     parser.add_argument("--cave-seed", type=int, default=0)
     parser.add_argument("--robot", type=Path, default=None, help="robot YAML (default: cobra_sim's config/robot.yaml)")
     parser.add_argument("--touch-reference", action="store_true", help="add one <touch> site sensor per taxel")
+    parser.add_argument("--map", type=Path, default=None, help="(caves) also write the block grid as map_server YAML + PGM")
     args = parser.parse_args()
+    if args.map is not None and args.world != "cave":
+        parser.error("--map: only a cave has a block grid (add --world cave)")
     bootstrap()
 
     import mujoco
@@ -48,7 +54,24 @@ def main() -> int:
     print(f"wrote {args.out} ({args.out.stat().st_size / 1e6:.1f} MB): {check.nbody - 1} bodies, "
           f"{check.njnt} joints, {check.nu} actuators, {check.nsensor} sensors; "
           f"world {world.name}, {world.heights.shape[1]}x{world.heights.shape[0]} heightfield")
+    if args.map is not None:
+        write_map(args.map, world.occupancy_grid())
+        print(f"wrote {args.map} and {args.map.with_suffix('.pgm')}: {world.blocks.shape[1]}x"
+              f"{world.blocks.shape[0]} blocks of {world.block} m")
     return 0
+
+
+def write_map(path: Path, grid: dict) -> None:
+    """map_server format: a binary PGM (top row = highest y) and its YAML description."""
+    import numpy as np
+    cells = np.asarray(grid["data"]).reshape(grid["height"], grid["width"])
+    image = np.where(cells >= 50, 0, 254).astype(np.uint8)[::-1]          # walls black
+    pgm = path.with_suffix(".pgm")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    pgm.write_bytes(f"P5\n{grid['width']} {grid['height']}\n255\n".encode() + image.tobytes())
+    path.write_text(f"image: {pgm.name}\nmode: trinary\nresolution: {grid['resolution']}\n"
+                    f"origin: [{grid['origin'][0]}, {grid['origin'][1]}, 0.0]\nnegate: 0\n"
+                    "occupied_thresh: 0.65\nfree_thresh: 0.25\n")
 
 
 if __name__ == "__main__":

@@ -1,6 +1,5 @@
 """Each scripted gait of Fig. 2 moves the robot; terrains T1-T6 do not share one best gait."""
 
-import numpy as np
 import pytest
 
 from cobra_local_nav.gaits import gait_names

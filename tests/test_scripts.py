@@ -46,3 +46,16 @@ def test_sim_demo_writes_png(tmp_path):
     assert png.exists() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     bad = run_script("sim_demo.py", "--gait", "moonwalk", "--out", tmp_path)
     assert bad.returncode != 0 and "unknown preset 'moonwalk'" in bad.stderr
+
+
+def test_export_cave_with_block_map(tmp_path):
+    import yaml
+    result = run_script("export_model.py", "--out", tmp_path / "cave.xml", "--world", "cave",
+                        "--cave-seed", 3, "--map", tmp_path / "cave3.yaml")
+    assert result.returncode == 0, result.stderr
+    meta = yaml.safe_load((tmp_path / "cave3.yaml").read_text())
+    assert meta["resolution"] == 4.0 and meta["image"] == "cave3.pgm"
+    header, _, pixels = (tmp_path / "cave3.pgm").read_bytes().partition(b"255\n")
+    assert header.split()[1:3] == [b"39", b"26"] and len(pixels) == 39 * 26
+    model = mujoco.MjModel.from_xml_path(str(tmp_path / "cave.xml"))
+    assert model.hfield_nrow[0] == 1021 and model.hfield_ncol[0] == 1551

@@ -75,6 +75,18 @@ class World:
         return ((1 - fx) * (1 - fy) * h[iy, ix] + fx * (1 - fy) * h[iy, ix + 1]
                 + (1 - fx) * fy * h[iy + 1, ix] + fx * fy * h[iy + 1, ix + 1])
 
+    def occupancy_grid(self) -> dict:
+        """The block grid in nav_msgs/OccupancyGrid terms (REP-103 units, row-major from y = 0).
+
+        Keys: resolution (m/cell), width, height (cells), origin (x, y) of cell (0, 0)'s corner,
+        data (list of int, 0 free / 100 wall). Only caves have one.
+        """
+        if self.blocks is None:
+            raise ValueError(f"{self.name}: only caves have a block occupancy grid")
+        rows, cols = self.blocks.shape
+        return {"resolution": self.block, "width": cols, "height": rows,
+                "origin": self.origin, "data": self.blocks.astype(int).ravel().tolist()}
+
     def block_of(self, x: float, y: float) -> tuple[int, int]:
         """(row, col) of the block holding world point (x, y)."""
         return (int((y - self.origin[1]) // self.block), int((x - self.origin[0]) // self.block))

@@ -1,6 +1,5 @@
 import math
 
-import mujoco
 import numpy as np
 import pytest
 

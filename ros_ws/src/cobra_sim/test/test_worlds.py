@@ -76,3 +76,15 @@ def test_cave_heightfield_and_blocks():
     assert cave.block_center(25, 38) == pytest.approx((153.5, 101.0))
     sx, sy = cave.default_start()
     assert cave.blocks[cave.block_of(sx, sy)] == FREE
+
+
+def test_occupancy_grid_matches_blocks():
+    cave = make_cave(2)
+    grid = cave.occupancy_grid()
+    assert (grid["width"], grid["height"], grid["resolution"]) == (39, 26, 4.0)
+    data = np.array(grid["data"]).reshape(26, 39)
+    assert np.array_equal(data, cave.blocks)
+    r, c = cave.block_of(10.0, 6.0)            # row from y, column from x
+    assert (r, c) == (1, 2) and data[r, c] == cave.blocks[1, 2]
+    with pytest.raises(ValueError, match="only caves"):
+        make_terrain("T1").occupancy_grid()
