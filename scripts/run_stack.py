@@ -1,19 +1,84 @@
 #!/usr/bin/env python3
-"""The main job. On a fresh clone it bootstraps .venv, the pinned requirements and the colcon
-workspace (with progress shown), then runs COBRA on the default world.
+"""The main job: bootstrap, start the four nodes, send a goal on the cave and follow the run.
 
-Until the ROS 2 stack lands (issue 3), "the stack" is the simulation demo: a scripted gait
-on the default terrain, written to out/sim_demo/ as a PNG (path + tactile image) and an MP4.
-Arguments are passed to scripts/sim_demo.py (see --help).
+    python3 scripts/run_stack.py                          # cave 0, the default goal, lockstep
+    python3 scripts/run_stack.py --goal far               # a goal across the cave
+    python3 scripts/run_stack.py --goal 40 30 --policy scripted_lateral_rolling
+    python3 scripts/run_stack.py --mode realtime --rtf 1
+
+On a fresh clone it first bootstraps .venv, the pinned requirements and the colcon build.
+Then /cobra_sim, /joint_ctrl, /local_nav and /planner run as separate processes (launch is not
+available here), each with its package's config/*.yaml and the overrides given here, with
+ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and a ROS_DOMAIN_ID of the run's own. A progress line
+shows the waypoint, the distance to the goal, the sim time and the achieved real-time factor.
+The run stops at the goal, at --timeout (wall s) or --sim-time (sim s), or on Ctrl-C, and
+writes to --out (default out/runs/<time>): summary.json, trajectory.csv, run.png (the cave,
+the plan and the CoM path) and the nodes' logs. Exit status 0 means the goal was reached.
 """
 
+from __future__ import annotations
+
+import argparse
+import os
+import signal
 import sys
+import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _bootstrap import bootstrap  # noqa: E402
+from _bootstrap import ROOT, bootstrap  # noqa: E402
+
+
+def parse_args(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--cave-seed", type=int, default=0)
+    p.add_argument("--goal", nargs="+", default=["near"], metavar="X Y | near | far",
+                   help="goal position (m) in the cave, or 'near' (a few blocks away) or 'far' (across the cave)")
+    p.add_argument("--policy", default=None, help="local policy (default: local_nav.yaml's)")
+    p.add_argument("--mode", choices=["lockstep", "realtime"], default="lockstep")
+    p.add_argument("--rtf", type=float, default=1.0, help="realtime mode: real-time factor")
+    p.add_argument("--timeout", type=float, default=600.0, help="wall seconds before giving up")
+    p.add_argument("--sim-time", type=float, default=None, help="stop after this much sim time (s)")
+    p.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID (default: one of the run's own)")
+    p.add_argument("--out", type=Path, default=None, help="run folder (default out/runs/<date-time>)")
+    p.add_argument("--quiet", action="store_true", help="no live progress line")
+    args = p.parse_args(argv)
+    if len(args.goal) == 1 and args.goal[0] in ("near", "far"):
+        args.goal = args.goal[0]
+    elif len(args.goal) == 2:
+        try:
+            args.goal = (float(args.goal[0]), float(args.goal[1]))
+        except ValueError:
+            p.error(f"--goal: expected X Y in metres, 'near' or 'far', got {' '.join(args.goal)}")
+    else:
+        p.error(f"--goal: expected X Y in metres, 'near' or 'far', got {' '.join(args.goal)}")
+    if args.domain_id is not None and not 0 <= args.domain_id <= 101:
+        p.error("--domain-id: expected 0..101")
+    if args.rtf <= 0 or args.timeout <= 0:
+        p.error("--rtf and --timeout must be positive")
+    return p, args
+
+
+def main(argv=None) -> int:
+    parser, args = parse_args(argv)
+    bootstrap()
+    from stack_runner import StackRun       # imported after the bootstrap: it needs rclpy
+    os.environ.setdefault("ROS_DOMAIN_ID", str(args.domain_id if args.domain_id is not None
+                                                 else 1 + os.getpid() % 100))
+    if args.domain_id is not None:
+        os.environ["ROS_DOMAIN_ID"] = str(args.domain_id)
+    out = args.out or ROOT / "out" / "runs" / time.strftime("%Y%m%d-%H%M%S")
+    try:
+        run = StackRun(args, out)
+    except ValueError as exc:
+        parser.error(str(exc))
+    signal.signal(signal.SIGTERM, lambda *_: run.request_stop("SIGTERM"))
+    try:
+        return run.run()
+    except KeyboardInterrupt:
+        run.request_stop("Ctrl-C")
+        return run.finish()
+
 
 if __name__ == "__main__":
-    bootstrap()
-    import sim_demo
-    sys.exit(sim_demo.main(sys.argv[1:]))
+    sys.exit(main())

@@ -20,5 +20,5 @@ setup(
     maintainer_email="cobra-nav@example.org",
     description="Vectorized PID joint control for COBRA (ROS-free core and node).",
     license="Apache-2.0",
-    entry_points={"console_scripts": []},
+    entry_points={"console_scripts": ["joint_ctrl_node = cobra_joint_ctrl.joint_ctrl_node:main"]},
 )

@@ -20,5 +20,5 @@ setup(
     maintainer_email="cobra-nav@example.org",
     description="CPG gait generation, gait library and tactile Adaptors for COBRA local navigation.",
     license="Apache-2.0",
-    entry_points={"console_scripts": []},
+    entry_points={"console_scripts": ["local_nav_node = cobra_local_nav.local_nav_node:main"]},
 )

@@ -17,5 +17,5 @@ setup(
     maintainer_email="cobra-nav@example.org",
     description="A* global planner on the cave block grid (ROS-free core and node).",
     license="Apache-2.0",
-    entry_points={"console_scripts": []},
+    entry_points={"console_scripts": ["planner_node = cobra_planner.planner_node:main"]},
 )

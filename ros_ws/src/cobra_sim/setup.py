@@ -20,5 +20,5 @@ setup(
     maintainer_email="cobra-nav@example.org",
     description="MuJoCo simulation of the COBRA snake robot: model, terrains, caves, tactile skin, Gymnasium env.",
     license="Apache-2.0",
-    entry_points={"console_scripts": []},
+    entry_points={"console_scripts": ["cobra_sim_node = cobra_sim.sim_node:main"]},
 )

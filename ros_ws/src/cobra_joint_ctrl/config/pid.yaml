@@ -10,3 +10,4 @@ joint_ctrl:
     i_clamp: 3.0        # N·m
     effort_limit: 10.0  # N·m, the XH540-W270 class stall torque
     kb: 5.0             # 1/s, anti-windup back-calculation
+    command_timeout: 0.2 # s of sim time: older targets are stale and the posture is held

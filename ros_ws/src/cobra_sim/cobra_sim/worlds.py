@@ -79,13 +79,14 @@ class World:
         """The block grid in nav_msgs/OccupancyGrid terms (REP-103 units, row-major from y = 0).
 
         Keys: resolution (m/cell), width, height (cells), origin (x, y) of cell (0, 0)'s corner,
-        data (list of int, 0 free / 100 wall). Only caves have one.
+        data (list of int, 0 free / 100 wall). A terrain has no walls: all its blocks are free.
         """
-        if self.blocks is None:
-            raise ValueError(f"{self.name}: only caves have a block occupancy grid")
-        rows, cols = self.blocks.shape
+        sx, sy = self.size
+        blocks = self.blocks if self.blocks is not None else np.full(
+            (math.ceil(sy / self.block - 1e-9), math.ceil(sx / self.block - 1e-9)), FREE, np.int8)
+        rows, cols = blocks.shape
         return {"resolution": self.block, "width": cols, "height": rows,
-                "origin": self.origin, "data": self.blocks.astype(int).ravel().tolist()}
+                "origin": self.origin, "data": blocks.astype(int).ravel().tolist()}
 
     def block_of(self, x: float, y: float) -> tuple[int, int]:
         """(row, col) of the block holding world point (x, y)."""

@@ -86,5 +86,5 @@ def test_occupancy_grid_matches_blocks():
     assert np.array_equal(data, cave.blocks)
     r, c = cave.block_of(10.0, 6.0)            # row from y, column from x
     assert (r, c) == (1, 2) and data[r, c] == cave.blocks[1, 2]
-    with pytest.raises(ValueError, match="only caves"):
-        make_terrain("T1").occupancy_grid()
+    terrain = make_terrain("T1").occupancy_grid()
+    assert (terrain["width"], terrain["height"]) == (4, 4) and set(terrain["data"]) == {FREE}

@@ -1,0 +1,177 @@
+"""/local_nav: integrates the CPG every control tick and asks the policy every policy step.
+
+Every /joint_states tick t it answers with /joint_targets stamped t (the CPG output x of
+eq. 1, clipped to the joint range). Every ``policy_period`` of sim time it first asks the
+policy (cobra_local_nav.policies) for new CPG inputs, from /odom and /waypoint, and publishes
+/local_nav/gait_selection. In lockstep it waits at a policy tick until /odom and /waypoint
+stamped t are in, so the run is deterministic (the stack therefore rests at t = 0 until a
+goal gives the planner a waypoint to publish).
+
+``ros2 param set /local_nav policy <name>`` swaps the policy at the next policy step; an
+unknown name, or a trained policy whose weights are missing, is rejected with the reason,
+and the running policy stays.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import rclpy
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
+from rclpy.node import Node
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
+from std_msgs.msg import UInt8MultiArray
+
+from cobra_joint_ctrl.tick_sync import StampBuffer, split_ns, stamp_ns
+from cobra_local_nav.cpg import CPG
+from cobra_local_nav.gaits import cpg_config
+from cobra_local_nav.policies import PolicyError, make_policy, policy_names
+
+N = 11
+JOINT_NAMES = [f"joint_{i}" for i in range(1, N + 1)]
+TICK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE)
+
+
+def yaw_of(q) -> float:
+    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+
+
+class LocalNavNode(Node):
+    def __init__(self):
+        super().__init__("local_nav")
+        self.declare_parameter("policy", "scripted_sidewinding", ParameterDescriptor(
+            description=f"local policy: one of {policy_names()}"))
+        self.declare_parameter("policy_period", 0.5, ParameterDescriptor(
+            description="sim seconds between policy steps", read_only=True,
+            floating_point_range=[FloatingPointRange(from_value=0.02, to_value=10.0, step=0.0)]))
+        self.declare_parameter("joint_range", 1.5708, ParameterDescriptor(
+            description="targets are clipped to +/- this (rad)", read_only=True,
+            floating_point_range=[FloatingPointRange(from_value=0.1, to_value=math.pi, step=0.0)]))
+        self.declare_parameter("lockstep", True, ParameterDescriptor(
+            description="wait for /odom and /waypoint stamped t at policy ticks", read_only=True))
+        self.lockstep = self.get_parameter("lockstep").value
+        self.period_ns = int(round(self.get_parameter("policy_period").value * 1e9))
+        self.limit = self.get_parameter("joint_range").value
+        self.policy_name = self.get_parameter("policy").value
+        self.policy = make_policy(self.policy_name)
+        self.pending = None
+        self.add_on_set_parameters_callback(self.on_set_parameters)
+        cfg = cpg_config()
+        self.cpg = None
+        self.cpg_cfg = cfg
+        self.buffer = StampBuffer(["states", "odom", "waypoint"])
+        self.last_tick = -1
+        self.pub_targets = self.create_publisher(JointState, "/joint_targets", TICK_QOS)
+        self.pub_gaits = self.create_publisher(UInt8MultiArray, "/local_nav/gait_selection", TICK_QOS)
+        self.create_subscription(JointState, "/joint_states", self.on_states, TICK_QOS)
+        self.create_subscription(Odometry, "/odom", self.on_odom, TICK_QOS)
+        self.create_subscription(PoseStamped, "/waypoint", self.on_waypoint, TICK_QOS)
+        self.get_logger().info(f"policy {self.policy_name}, policy step {self.period_ns / 1e9} s, "
+                               f"{'lockstep' if self.lockstep else 'free running'}")
+
+    # ---------------------------------------------------------------- parameters
+    def on_set_parameters(self, params) -> SetParametersResult:
+        for p in params:
+            if p.name == "policy":
+                try:
+                    policy = make_policy(p.value)
+                except PolicyError as exc:
+                    self.get_logger().warn(f"policy swap to {p.value!r} rejected: {exc}")
+                    return SetParametersResult(successful=False, reason=str(exc))
+                self.pending = (p.value, policy)
+        return SetParametersResult(successful=True)
+
+    # ---------------------------------------------------------------- messages
+    def on_odom(self, msg: Odometry) -> None:
+        self.buffer.put("odom", stamp_ns(msg.header.stamp), msg)
+        self.try_tick()
+
+    def on_waypoint(self, msg: PoseStamped) -> None:
+        p = msg.pose.position
+        if not all(math.isfinite(v) for v in (p.x, p.y)):
+            self.get_logger().warn("/waypoint: non-finite position; dropped", throttle_duration_sec=5.0)
+            return
+        self.buffer.put("waypoint", stamp_ns(msg.header.stamp), msg)
+        self.try_tick()
+
+    def on_states(self, msg: JointState) -> None:
+        if len(msg.position) != N:
+            self.get_logger().warn("/joint_states: expected 11 positions; dropped", throttle_duration_sec=5.0)
+            return
+        ns = stamp_ns(msg.header.stamp)
+        if ns > self.last_tick:
+            self.buffer.put("states", ns, msg)
+        self.try_tick()
+
+    def try_tick(self) -> None:
+        """Answer every buffered tick that is complete, oldest first."""
+        while True:
+            pending = sorted(k for k in self.buffer.store["states"] if k > self.last_tick)
+            if not pending or not self.tick(pending[0]):
+                return
+
+    def tick(self, ns: int) -> bool:
+        policy_tick = self.cpg is None or ns % self.period_ns == 0
+        if policy_tick:
+            odom, waypoint = self.inputs_for(ns)
+            if odom is None or waypoint is None:
+                return False                     # wait for them
+            self.policy_step(ns, odom, waypoint)
+        # Integrate with the step the CPG is really advanced by: the stamps' difference.
+        dt = (ns - self.last_tick) / 1e9 if self.last_tick >= 0 else self.cpg.dt
+        x = np.clip(self.cpg.step(dt), -self.limit, self.limit)
+        out = JointState()
+        out.header.stamp.sec, out.header.stamp.nanosec = split_ns(ns)
+        out.name = JOINT_NAMES
+        out.position = [float(v) for v in x]
+        self.pub_targets.publish(out)
+        self.last_tick = ns
+        self.buffer.drop_before(ns - self.period_ns)
+        return True
+
+    def inputs_for(self, ns: int):
+        if self.lockstep:
+            return self.buffer.get("odom", ns), self.buffer.get("waypoint", ns)
+        return self.buffer.latest("odom")[1], self.buffer.latest("waypoint")[1]
+
+    def policy_step(self, ns: int, odom: Odometry, waypoint: PoseStamped) -> None:
+        if self.pending is not None:
+            name, self.policy = self.pending
+            self.pending = None
+            self.get_logger().info(f"policy {self.policy_name} -> {name} at t={ns / 1e9:.2f} s")
+            self.policy_name = name
+        p = odom.pose.pose
+        w = waypoint.pose.position
+        decision = self.policy.act(p.position.x, p.position.y, yaw_of(p.orientation), w.x, w.y)
+        if self.cpg is None:
+            self.cpg = CPG(N, a=self.cpg_cfg["a"], mu=self.cpg_cfg["mu"], dt=0.01)
+            self.cpg.set_inputs(decision.R, decision.omega, decision.theta, decision.delta)
+            self.cpg.reset()
+        else:
+            self.cpg.set_inputs(decision.R, decision.omega, decision.theta, decision.delta)
+        self.pub_gaits.publish(UInt8MultiArray(data=[int(v) for v in decision.gait_selection]))
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    try:
+        node = LocalNavNode()
+    except PolicyError as exc:
+        print(f"local_nav: {exc}", flush=True)
+        rclpy.try_shutdown()
+        raise SystemExit(2)
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()

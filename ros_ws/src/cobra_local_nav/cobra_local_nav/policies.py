@@ -1,0 +1,85 @@
+"""Local-navigation policies behind /local_nav's ``policy`` parameter (ROS-free).
+
+A policy is asked once per policy step (0.5 s) for the CPG inputs and the gait each joint
+follows, given the robot's pose and the waypoint. Names (BRIEF §3):
+- ``scripted_<gait>`` for the four gaits of config/gaits.yaml: the preset, steered toward the
+  waypoint (``ScriptedSteering``);
+- ``adaptive`` (gait library + tactile Adaptors), ``sac``, ``cpg``, ``dr``, ``rj``, ``tac``: the
+  trained policies of the learning issue. Until their weight files ship, asking for one is
+  refused with that reason and the running policy stays.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from cobra_local_nav.gaits import gait_names, get_gait
+
+TRAINED = ("adaptive", "sac", "cpg", "dr", "rj", "tac")
+
+
+class PolicyError(ValueError):
+    """A policy name or file that cannot be used; the message says why."""
+
+
+def policy_names() -> list[str]:
+    return [f"scripted_{g}" for g in gait_names()] + list(TRAINED)
+
+
+@dataclass
+class Decision:
+    R: np.ndarray
+    omega: np.ndarray
+    theta: np.ndarray
+    delta: np.ndarray
+    gait_selection: np.ndarray     # (n,) uint8: index into gait_names() of the gait each joint follows
+
+
+class ScriptedSteering:
+    """A scripted gait that steers toward the waypoint by choosing which side to travel.
+
+    The four gaits move the robot mostly sideways, to the left or the right of the body axis
+    depending on the sign of omega. Each step the policy sends the robot toward the side the
+    waypoint is on (bearing beta in the robot frame: left when sin(beta) > 0). Which sign of
+    omega goes left is learnt from the robot's own motion: after every step the lateral part
+    of the displacement, in the robot frame of the step's start, tells which way that omega
+    went. Within ``stop_radius`` of the waypoint the amplitudes drop to zero.
+    """
+
+    def __init__(self, gait: str, n: int = 11, first_is_yaw: bool = True, stop_radius: float = 0.3):
+        self.gait = get_gait(gait)
+        self.R, omega, self.theta, self.delta = self.gait.cpg_inputs(n, first_is_yaw)
+        self.speed = abs(float(omega[0]))
+        self.n = n
+        self.stop_radius = stop_radius
+        self.selection = np.full(n, gait_names().index(gait), dtype=np.uint8)
+        self.left_sign = 1.0 if omega[0] >= 0 else -1.0     # a first guess, corrected online
+        self._last = None                                    # (x, y, yaw, omega sign) of the last step
+
+    def act(self, x: float, y: float, yaw: float, goal_x: float, goal_y: float) -> Decision:
+        if self._last is not None:
+            lx, ly, lyaw, sign = self._last
+            lateral = -math.sin(lyaw) * (x - lx) + math.cos(lyaw) * (y - ly)
+            if abs(lateral) > 0.02:                          # it moved enough to tell
+                self.left_sign = sign if lateral > 0 else -sign
+        dx, dy = goal_x - x, goal_y - y
+        beta = math.atan2(dy, dx) - yaw
+        if math.hypot(dx, dy) < self.stop_radius:
+            self._last = None
+            return Decision(np.zeros(self.n), np.zeros(self.n), self.theta, self.delta, self.selection)
+        sign = self.left_sign if math.sin(beta) > 0 else -self.left_sign
+        self._last = (x, y, yaw, sign)
+        return Decision(self.R, np.full(self.n, sign * self.speed), self.theta, self.delta, self.selection)
+
+
+def make_policy(name: str, n: int = 11, first_is_yaw: bool = True):
+    """The policy called ``name``, or PolicyError saying why it cannot be used."""
+    if not isinstance(name, str) or name not in policy_names():
+        raise PolicyError(f"unknown policy {name!r}; choose one of {policy_names()}")
+    if name in TRAINED:
+        raise PolicyError(f"policy {name!r} needs trained weights, which are not in this release yet "
+                          "(they come with the learning issue); use a scripted_<gait> policy")
+    return ScriptedSteering(name.removeprefix("scripted_"), n, first_is_yaw)

@@ -1,0 +1,221 @@
+"""/cobra_sim: steps MuJoCo (cobra_sim.core) and publishes the robot's sensors.
+
+Publishes /clock, /joint_states, /imu/data and /odom every control tick, /tactile at the
+tactile rate, and /map once (transient local). Applies the efforts of /joint_commands.
+
+Modes (parameter ``mode``):
+- ``lockstep``: tick t is published, then the sim waits until /joint_commands stamped t arrive,
+  applies them and steps. With /clock, the whole chain is deterministic.
+- ``realtime``: a wall timer steps at ``real_time_factor`` x real time with the latest command
+  held (zero-order hold). A command older than 50 ms of sim time is stale: the joints hold
+  their position (a PID of cobra_joint_ctrl on the posture they had), and the node says so.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import rclpy
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from nav_msgs.msg import OccupancyGrid, Odometry
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import Imu, JointState, PointCloud2
+
+from cobra_joint_ctrl.pid import JointPID, load_gains
+from cobra_joint_ctrl.tick_sync import stamp_ns
+from cobra_sim import ros_io
+from cobra_sim.core import CobraSim, SimulationDiverged
+from cobra_sim.params import ParamError, load_robot_params
+from cobra_sim.worlds import make_world
+
+STALE_NS = 50_000_000     # a command older than 50 ms of sim time is stale (realtime mode)
+
+# Tick-critical topics: reliable, keep the last 10, volatile.
+TICK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE)
+LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+def _float(desc, lo, hi):
+    return ParameterDescriptor(description=desc, floating_point_range=[FloatingPointRange(
+        from_value=float(lo), to_value=float(hi), step=0.0)])
+
+
+def _int(desc, lo, hi):
+    return ParameterDescriptor(description=desc, integer_range=[IntegerRange(from_value=lo, to_value=hi, step=1)])
+
+
+class SimNode(Node):
+    def __init__(self):
+        super().__init__("cobra_sim")
+        dp = self.declare_parameter
+        dp("world", "cave", ParameterDescriptor(description="'cave' or 'terrain'", read_only=True))
+        dp("cave_seed", 0, _int("cave layout seed", 0, 2**31 - 1))
+        dp("terrain", "T1", ParameterDescriptor(description="terrain preset T1..T8", read_only=True))
+        dp("terrain_seed", 0, _int("terrain seed", 0, 2**31 - 1))
+        dp("start_x", math.nan, ParameterDescriptor(description="start CoM x (m); NaN: world default"))
+        dp("start_y", math.nan, ParameterDescriptor(description="start CoM y (m); NaN: world default"))
+        dp("start_yaw", 0.0, _float("start heading (rad)", -math.pi, math.pi))
+        dp("mode", "lockstep", ParameterDescriptor(description="'lockstep' or 'realtime'", read_only=True))
+        dp("real_time_factor", 1.0, _float("realtime mode: sim seconds per wall second", 0.01, 100.0))
+        dp("physics_dt", 0.002, _float("physics step (s)", 1e-4, 0.02))
+        dp("control_rate", 100.0, _float("control tick (Hz)", 1.0, 1000.0))
+        dp("tactile_rate", 50.0, _float("/tactile rate (Hz)", 0.1, 1000.0))
+        dp("lockstep_warn_after", 2.0, _float("lockstep: warn after waiting this long (wall s)", 0.1, 600.0))
+        g = lambda name: self.get_parameter(name).value  # noqa: E731
+
+        self.mode = g("mode")
+        if self.mode not in ("lockstep", "realtime"):
+            raise ParamError(f"mode: expected 'lockstep' or 'realtime', got {self.mode!r}")
+        params = load_robot_params().with_overrides(simulation={
+            "physics_dt": g("physics_dt"), "control_rate": g("control_rate"), "tactile_rate": g("tactile_rate")})
+        seed = g("cave_seed") if g("world") == "cave" else g("terrain_seed")
+        self.world = make_world(g("world"), g("terrain"), seed)
+        self.sim = CobraSim(self.world, params)
+        sx, sy = g("start_x"), g("start_y")
+        default = self.world.default_start()
+        self.start = (default[0] if math.isnan(sx) else sx, default[1] if math.isnan(sy) else sy, g("start_yaw"))
+        self.sim.reset(*self.start)
+        self.tick_ns = int(round(self.sim.control_dt * 1e9))
+        self.tactile_every = max(1, int(round(params.simulation["control_rate"] / params.simulation["tactile_rate"])))
+        self.n = self.sim.n_joints
+        self.links = self.sim.layout.link.astype(np.uint16)
+
+        self.pub_clock = self.create_publisher(Clock, "/clock", TICK_QOS)
+        self.pub_joints = self.create_publisher(JointState, "/joint_states", TICK_QOS)
+        self.pub_imu = self.create_publisher(Imu, "/imu/data", TICK_QOS)
+        self.pub_odom = self.create_publisher(Odometry, "/odom", TICK_QOS)
+        self.pub_tactile = self.create_publisher(PointCloud2, "/tactile", TICK_QOS)
+        self.pub_map = self.create_publisher(OccupancyGrid, "/map", LATCHED_QOS)
+        self.create_subscription(JointState, "/joint_commands", self.on_command, TICK_QOS)
+
+        self.ticks = 0
+        self.effort = np.zeros(self.n)
+        self.command_ns = None          # stamp of the command being held (realtime)
+        self.stale_reported = False
+        self.bad_commands = 0
+        self.waiting_since = time.monotonic()
+        self.hold = JointPID(self.n, load_gains(self.n))
+        self.pub_map.publish(ros_io.occupancy_msg(0, self.world.occupancy_grid()))
+        self.get_logger().info(
+            f"{self.world.name} ({self.world.description}), start {self.start}, mode {self.mode}, "
+            f"tick {self.sim.control_dt * 1e3:.1f} ms, /tactile every {self.tactile_every} ticks")
+        if self.mode == "lockstep":
+            self.warned_at = 0.0
+            self.publish_state()
+            self.create_timer(0.2, self.watchdog)
+        else:
+            self.rtf = g("real_time_factor")
+            self.create_timer(self.sim.control_dt / self.rtf, self.realtime_tick)
+
+    # ----------------------------------------------------------------- sim -> ROS
+    @property
+    def now_ns(self) -> int:
+        return self.ticks * self.tick_ns
+
+    def publish_state(self, republish: bool = False) -> None:
+        ns, sim = self.now_ns, self.sim
+        self.pub_clock.publish(ros_io.clock_msg(ns))
+        if self.ticks % self.tactile_every == 0:
+            self.pub_tactile.publish(ros_io.tactile_msg(ns, sim.taxel_positions(), sim.tactile(), self.links))
+        self.pub_imu.publish(ros_io.imu_msg(ns, sim.imu()))
+        pos, yaw = sim.robot_pose()
+        lin, rate = sim.robot_velocity()
+        self.pub_odom.publish(ros_io.odom_msg(ns, pos, yaw, lin, rate))
+        # Last: /joint_states is what the controllers answer.
+        self.pub_joints.publish(ros_io.joint_state_msg(ns, sim.joint_positions(), sim.joint_velocities(),
+                                                       sim.joint_efforts()))
+        if not republish:
+            self.waiting_since = time.monotonic()
+
+    def advance(self, effort: np.ndarray) -> None:
+        try:
+            self.sim.step(effort)
+        except SimulationDiverged as exc:
+            self.get_logger().error(str(exc))
+            self.hold.reset(self.sim.joint_positions())
+        self.ticks += 1
+
+    # ----------------------------------------------------------------- ROS -> sim
+    def parse_command(self, msg: JointState) -> np.ndarray | None:
+        effort = np.asarray(msg.effort, dtype=float)
+        if effort.shape != (self.n,):
+            self.bad_commands += 1
+            self.get_logger().warn(f"/joint_commands: expected {self.n} efforts, got {effort.size}; "
+                                   "treating it as no command", throttle_duration_sec=5.0)
+            return None
+        if msg.name and list(msg.name) != ros_io.JOINT_NAMES:
+            self.bad_commands += 1
+            self.get_logger().warn(f"/joint_commands: joint names {list(msg.name)} are not joint_1..11 "
+                                   "in order; treating it as no command", throttle_duration_sec=5.0)
+            return None
+        return np.where(np.isfinite(effort), effort, 0.0)   # NaN means no data: no torque
+
+    def on_command(self, msg: JointState) -> None:
+        ns = stamp_ns(msg.header.stamp)
+        if self.mode == "lockstep":
+            if ns != self.now_ns:
+                return            # an answer to an earlier tick (or a stray publisher)
+            effort = self.parse_command(msg)
+            self.advance(np.zeros(self.n) if effort is None else effort)
+            self.publish_state()
+        else:
+            effort = self.parse_command(msg)
+            if effort is not None and ns <= self.now_ns:
+                self.effort, self.command_ns = effort, ns
+
+    def watchdog(self) -> None:
+        """Lockstep: re-publish tick t while nobody answers it (a subscriber that joined late
+        missed it; every node handles a stamp once), and say so now and then."""
+        waited = time.monotonic() - self.waiting_since
+        if waited < 0.2:
+            return
+        self.publish_state(republish=True)
+        if waited > self.get_parameter("lockstep_warn_after").value and time.monotonic() - self.warned_at > 10:
+            self.warned_at = time.monotonic()
+            self.get_logger().warn(f"lockstep: waiting {waited:.0f} s for /joint_commands stamped "
+                                   f"t={self.now_ns / 1e9:.2f} s (are /joint_ctrl and /local_nav up, "
+                                   "and has a goal been sent?)")
+
+    def realtime_tick(self) -> None:
+        sim = self.sim
+        fresh = self.command_ns is not None and self.now_ns - self.command_ns <= STALE_NS
+        if fresh:
+            effort = self.effort
+            if self.stale_reported:
+                self.get_logger().info("commands fresh again")
+                self.stale_reported = False
+        else:
+            if not self.stale_reported:
+                self.get_logger().warn("no /joint_commands in the last 50 ms of sim time: holding position")
+                self.stale_reported = True
+                self.hold.reset(sim.joint_positions())
+            effort = self.hold.update(self.hold.target, sim.joint_positions(), sim.joint_velocities(),
+                                      sim.control_dt)
+        self.advance(effort)
+        self.publish_state()
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    try:
+        node = SimNode()
+    except (ParamError, ValueError) as exc:
+        print(f"cobra_sim: {exc}", flush=True)
+        rclpy.try_shutdown()
+        raise SystemExit(2)
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,279 @@
+"""The process supervisor and observer behind scripts/run_stack.py (runs inside the venv)."""
+
+from __future__ import annotations
+
+import collections
+import csv
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import rclpy
+import yaml
+from diagnostic_msgs.msg import DiagnosticStatus
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Odometry, Path as PathMsg
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from std_msgs.msg import UInt8MultiArray
+
+from _bootstrap import WS
+
+TICK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE)
+LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+# node name -> (package, executable)
+NODES = {"cobra_sim": ("cobra_sim", "cobra_sim_node"),
+         "joint_ctrl": ("cobra_joint_ctrl", "joint_ctrl_node"),
+         "local_nav": ("cobra_local_nav", "local_nav_node"),
+         "planner": ("cobra_planner", "planner_node")}
+
+
+def node_parameter_files(package: str) -> list[Path]:
+    """The package's config/*.yaml that hold ros__parameters (others are data files)."""
+    files = []
+    for path in sorted((WS / "install" / package / "share" / package / "config").glob("*.yaml")):
+        data = yaml.safe_load(path.read_text()) or {}
+        if isinstance(data, dict) and any(isinstance(v, dict) and "ros__parameters" in v for v in data.values()):
+            files.append(path)
+    return files
+
+
+def choose_goal(world, which) -> tuple[float, float]:
+    """'near': the closest free block at least 4 blocks of path away; 'far': the farthest one."""
+    from cobra_planner.grid_astar import astar
+    if not isinstance(which, str):
+        return which
+    start = world.block_of(*world.default_start())
+    free = world.blocks == 0
+    # Breadth-first distances over the 4-connected free blocks (what the cave's flood fill keeps).
+    dist = {start: 0}
+    queue = collections.deque([start])
+    while queue:
+        r, c = queue.popleft()
+        for nr, nc in ((r + 1, c), (r - 1, c), (r, c + 1), (r, c - 1)):
+            if 0 <= nr < free.shape[0] and 0 <= nc < free.shape[1] and free[nr, nc] and (nr, nc) not in dist:
+                dist[(nr, nc)] = dist[(r, c)] + 1
+                queue.append((nr, nc))
+    cells = sorted(dist, key=lambda cell: (dist[cell], cell))
+    cell = next(c for c in cells if dist[c] >= 4) if which == "near" else cells[-1]
+    astar(free, start, cell)          # reachable by the planner's moves too
+    return world.block_center(*cell)
+
+
+class Observer(Node):
+    def __init__(self):
+        super().__init__("run_stack", parameter_overrides=[])
+        self.rows, self.status, self.plan = [], None, []
+        self.waypoint, self.gaits, self.sim_time, self.k_of_n = None, "", 0.0, ""
+        self.first_tick_wall = None
+        self.create_subscription(Odometry, "/odom", self.on_odom, TICK_QOS)
+        self.create_subscription(DiagnosticStatus, "/navigation/status", self.on_status, TICK_QOS)
+        self.create_subscription(PathMsg, "/plan", self.on_plan, LATCHED_QOS)
+        self.create_subscription(PoseStamped, "/waypoint", self.on_waypoint, TICK_QOS)
+        self.create_subscription(UInt8MultiArray, "/local_nav/gait_selection", self.on_gaits, TICK_QOS)
+        self.goal_pub = self.create_publisher(PoseStamped, "/goal_pose", TICK_QOS)
+        self.ticks = 0
+
+    def on_odom(self, msg):
+        t = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        if t > 0 and self.first_tick_wall is None:
+            self.first_tick_wall = time.monotonic()
+        self.sim_time = t
+        p, q = msg.pose.pose.position, msg.pose.pose.orientation
+        yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+        if self.ticks % 10 == 0:       # 10 Hz of sim time
+            w = self.waypoint or (math.nan, math.nan)
+            self.rows.append([f"{t:.2f}", p.x, p.y, p.z, yaw, w[0], w[1], self.k_of_n, self.gaits])
+        self.ticks += 1
+        self.pose = (p.x, p.y)
+
+    def on_status(self, msg):
+        self.status = msg
+        values = {kv.key: kv.value for kv in msg.values}
+        self.k_of_n = values.get("progress", self.k_of_n)
+
+    def on_plan(self, msg):
+        self.plan = [(p.pose.position.x, p.pose.position.y) for p in msg.poses]
+
+    def on_waypoint(self, msg):
+        self.waypoint = (msg.pose.position.x, msg.pose.position.y)
+
+    def on_gaits(self, msg):
+        self.gaits = " ".join(str(v) for v in msg.data)
+
+    def send_goal(self, x, y):
+        goal = PoseStamped()
+        goal.header.frame_id = "map"
+        goal.pose.position.x, goal.pose.position.y = float(x), float(y)
+        goal.pose.orientation.w = 1.0
+        self.goal_pub.publish(goal)
+
+
+class StackRun:
+    def __init__(self, args, out: Path):
+        from cobra_sim.worlds import make_cave
+        self.args, self.out = args, Path(out)
+        self.world = make_cave(args.cave_seed)
+        self.goal = choose_goal(self.world, args.goal)
+        if self.world.blocks[self.world.block_of(*self.goal)] != 0:
+            raise ValueError(f"--goal: {self.goal} lies in a wall block of cave {args.cave_seed}")
+        self.out.mkdir(parents=True, exist_ok=True)
+        (self.out / "logs").mkdir(exist_ok=True)
+        self.children: dict[str, subprocess.Popen] = {}
+        self.stop_reason = None
+        self.wall_start = time.monotonic()
+
+    # ---------------------------------------------------------------- processes
+    def start_nodes(self) -> None:
+        a = self.args
+        overrides = {"cobra_sim": {"cave_seed": a.cave_seed, "mode": a.mode, "real_time_factor": a.rtf,
+                                   "world": "cave"},
+                     "joint_ctrl": {"lockstep": a.mode == "lockstep", "use_sim_time": True},
+                     "local_nav": {"lockstep": a.mode == "lockstep", "use_sim_time": True},
+                     "planner": {"use_sim_time": True}}
+        if a.policy:
+            overrides["local_nav"]["policy"] = a.policy
+        for name, (package, exe) in NODES.items():
+            cmd = [str(WS / "install" / package / "lib" / package / exe), "--ros-args"]
+            for f in node_parameter_files(package):
+                cmd += ["--params-file", str(f)]
+            for k, v in overrides[name].items():
+                cmd += ["-p", f"{k}:={str(v).lower() if isinstance(v, bool) else v}"]
+            log = open(self.out / "logs" / f"{name}.log", "w")
+            self.children[name] = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT,
+                                                   start_new_session=True, env=os.environ.copy())
+            print(f"started /{name} (pid {self.children[name].pid})", flush=True)
+
+    def dead_child(self):
+        for name, proc in self.children.items():
+            if proc.poll() is not None:
+                return name, proc.returncode
+        return None
+
+    def last_log_lines(self, name: str, n: int = 15) -> str:
+        lines = (self.out / "logs" / f"{name}.log").read_text(errors="replace").splitlines()
+        return "\n".join("    " + line for line in lines[-n:])
+
+    def stop_children(self) -> None:
+        for sig, wait in ((signal.SIGINT, 5.0), (signal.SIGTERM, 3.0), (signal.SIGKILL, 2.0)):
+            alive = [p for p in self.children.values() if p.poll() is None]
+            if not alive:
+                return
+            for p in alive:
+                try:
+                    os.killpg(p.pid, sig)
+                except ProcessLookupError:
+                    pass
+            deadline = time.monotonic() + wait
+            while time.monotonic() < deadline and any(p.poll() is None for p in alive):
+                time.sleep(0.05)
+
+    def request_stop(self, why: str) -> None:
+        self.stop_reason = self.stop_reason or why
+
+    # ---------------------------------------------------------------- the run
+    def run(self) -> int:
+        rclpy.init()
+        self.obs = Observer()
+        print(f"run folder {self.out}; ROS_DOMAIN_ID={os.environ['ROS_DOMAIN_ID']}; cave {self.args.cave_seed}, "
+              f"goal ({self.goal[0]:.1f}, {self.goal[1]:.1f})", flush=True)
+        self.start_nodes()
+        self.wall_start = time.monotonic()
+        last_goal, last_print = 0.0, 0.0
+        while self.stop_reason is None:
+            rclpy.spin_once(self.obs, timeout_sec=0.05)
+            now = time.monotonic()
+            status = self.obs.status
+            if (status is None or status.message.startswith("planning: waiting")) and now - last_goal > 1.0:
+                self.obs.send_goal(*self.goal)
+                last_goal = now
+            dead = self.dead_child()
+            if dead:
+                self.request_stop(f"/{dead[0]} died (exit {dead[1]})")
+            elif status is not None and status.message == "goal reached":
+                self.request_stop("goal reached")
+            elif status is not None and status.level == DiagnosticStatus.ERROR:
+                self.request_stop(f"planner: {status.message}")
+            elif now - self.wall_start > self.args.timeout:
+                self.request_stop(f"timeout after {self.args.timeout:.0f} s")
+            elif self.args.sim_time is not None and self.obs.sim_time >= self.args.sim_time:
+                self.request_stop(f"sim time limit {self.args.sim_time:.0f} s")
+            if not self.args.quiet and now - last_print > 0.5:
+                last_print = now
+                print("\r" + self.progress_line(), end="", flush=True)
+        return self.finish()
+
+    def mean_rtf(self) -> float:
+        if self.obs.first_tick_wall is None:
+            return 0.0
+        return self.obs.sim_time / max(time.monotonic() - self.obs.first_tick_wall, 1e-9)
+
+    def progress_line(self) -> str:
+        o = self.obs
+        pose = getattr(o, "pose", None)
+        d = math.hypot(self.goal[0] - pose[0], self.goal[1] - pose[1]) if pose else math.nan
+        return (f"waypoint {o.k_of_n or '-':>7}  goal in {d:6.1f} m  sim {o.sim_time:7.1f} s  "
+                f"RTF {self.mean_rtf():5.2f}  [{o.status.message if o.status else 'starting'}]   ")
+
+    def finish(self) -> int:
+        reason = self.stop_reason or "stopped"
+        rtf = self.mean_rtf() if hasattr(self, "obs") else 0.0
+        dead = self.dead_child() if self.children else None
+        self.stop_children()
+        print(f"\n{reason}", flush=True)
+        if dead and reason.startswith(f"/{dead[0]}"):
+            print(f"last lines of /{dead[0]}:\n{self.last_log_lines(dead[0])}", file=sys.stderr, flush=True)
+        success = reason == "goal reached"
+        if hasattr(self, "obs"):
+            self.write_outputs(success, reason, rtf)
+            self.obs.destroy_node()
+        rclpy.try_shutdown()
+        return 0 if success else 1
+
+    def write_outputs(self, success: bool, reason: str, rtf: float) -> None:
+        rows = self.obs.rows
+        xy = np.array([[r[1], r[2]] for r in rows]) if rows else np.zeros((0, 2))
+        path_m = float(np.linalg.norm(np.diff(xy, axis=0), axis=1).sum()) if len(xy) > 1 else 0.0
+        a = self.args
+        summary = {"cave_seed": a.cave_seed, "goal": list(self.goal), "policy": a.policy or "default (local_nav.yaml)",
+                   "mode": a.mode, "success": success, "reason": reason, "sim_time_s": round(self.obs.sim_time, 3),
+                   "wall_time_s": round(time.monotonic() - self.wall_start, 1), "path_m": round(path_m, 2),
+                   "mean_rtf": round(rtf, 3), "ros_domain_id": int(os.environ["ROS_DOMAIN_ID"])}
+        (self.out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+        with open(self.out / "trajectory.csv", "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["time", "com_x", "com_y", "com_z", "yaw", "waypoint_x", "waypoint_y", "waypoint", "gait_selection"])
+            w.writerows(rows)
+        self.draw(xy)
+        print(f"wrote {self.out}/summary.json, trajectory.csv, run.png", flush=True)
+
+    def draw(self, xy: np.ndarray) -> None:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        world = self.world
+        sx, sy = world.size
+        fig, ax = plt.subplots(figsize=(11, 7.5))
+        ax.imshow(world.heights, origin="lower", cmap="gray_r", extent=(0, sx, 0, sy), alpha=0.9)
+        if self.obs.plan:
+            plan = np.array(self.obs.plan)
+            ax.plot(plan[:, 0], plan[:, 1], "o--", color="tab:blue", ms=3, lw=1, label="plan (waypoints)")
+        if len(xy):
+            ax.plot(xy[:, 0], xy[:, 1], "-", color="tab:red", lw=1.5, label="CoM trajectory")
+            ax.plot(*xy[0], "wo", mec="k", label="start")
+        ax.plot(*self.goal, "*", color="gold", ms=16, mec="k", label="goal")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.set_title(f"cave {self.args.cave_seed}: {self.stop_reason}")
+        ax.legend(loc="upper right", fontsize=8)
+        fig.tight_layout()
+        fig.savefig(self.out / "run.png", dpi=100)
+        plt.close(fig)
