@@ -80,7 +80,7 @@ class Observer(Node):
         self.create_subscription(PoseStamped, "/waypoint", self.on_waypoint, TICK_QOS)
         self.create_subscription(UInt8MultiArray, "/local_nav/gait_selection", self.on_gaits, TICK_QOS)
         self.goal_pub = self.create_publisher(PoseStamped, "/goal_pose", TICK_QOS)
-        self.ticks = 0
+        self.last_row_ns = -1
 
     def on_odom(self, msg):
         t = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
@@ -89,10 +89,11 @@ class Observer(Node):
         self.sim_time = t
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
         yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
-        if self.ticks % 10 == 0:       # 10 Hz of sim time
+        ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        if ns % 100_000_000 == 0 and (not self.rows or ns > self.last_row_ns):   # 10 Hz of sim time
+            self.last_row_ns = ns
             w = self.waypoint or (math.nan, math.nan)
             self.rows.append([f"{t:.2f}", p.x, p.y, p.z, yaw, w[0], w[1], self.k_of_n, self.gaits])
-        self.ticks += 1
         self.pose = (p.x, p.y)
 
     def on_status(self, msg):
@@ -251,7 +252,7 @@ class StackRun:
         with open(self.out / "trajectory.csv", "w", newline="") as f:
             w = csv.writer(f)
             w.writerow(["time", "com_x", "com_y", "com_z", "yaw", "waypoint_x", "waypoint_y", "waypoint", "gait_selection"])
-            w.writerows(rows)
+            w.writerows([[r[0]] + [f"{v:.12g}" if isinstance(v, float) else v for v in r[1:]] for r in rows])
         self.draw(xy)
         print(f"wrote {self.out}/summary.json, trajectory.csv, run.png", flush=True)
 

@@ -12,12 +12,12 @@ at run time.
 from __future__ import annotations
 
 import numpy as np
-import rclpy
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
+from cobra_joint_ctrl.spin_ros import run
 from cobra_joint_ctrl.pid import GAIN_RANGES, JointPID, check_gain, load_gains
 from cobra_joint_ctrl.tick_sync import StampBuffer, split_ns, stamp_ns
 
@@ -132,21 +132,8 @@ class JointCtrlNode(Node):
         return self.hold_posture, None
 
 
-def main(args=None):
-    rclpy.init(args=args)
-    try:
-        node = JointCtrlNode()
-    except ValueError as exc:           # a gain outside its range in the parameter file
-        print(f"joint_ctrl: {exc}", flush=True)
-        rclpy.try_shutdown()
-        raise SystemExit(2)
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+def main():
+    run(JointCtrlNode, "joint_ctrl", (ValueError,))
 
 
 if __name__ == "__main__":

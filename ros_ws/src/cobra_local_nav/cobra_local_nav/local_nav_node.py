@@ -17,7 +17,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import rclpy
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
@@ -26,6 +25,7 @@ from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import UInt8MultiArray
 
+from cobra_joint_ctrl.spin_ros import run
 from cobra_joint_ctrl.tick_sync import StampBuffer, split_ns, stamp_ns
 from cobra_local_nav.cpg import CPG
 from cobra_local_nav.gaits import cpg_config
@@ -156,21 +156,8 @@ class LocalNavNode(Node):
         self.pub_gaits.publish(UInt8MultiArray(data=[int(v) for v in decision.gait_selection]))
 
 
-def main(args=None):
-    rclpy.init(args=args)
-    try:
-        node = LocalNavNode()
-    except PolicyError as exc:
-        print(f"local_nav: {exc}", flush=True)
-        rclpy.try_shutdown()
-        raise SystemExit(2)
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+def main():
+    run(LocalNavNode, "local_nav", (PolicyError, ValueError))
 
 
 if __name__ == "__main__":

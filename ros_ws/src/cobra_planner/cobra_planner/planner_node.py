@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import math
 
-import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
@@ -19,6 +18,7 @@ from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
+from cobra_joint_ctrl.spin_ros import run
 from cobra_planner.grid_astar import NoPath
 from cobra_planner.waypoints import Grid, WaypointPlan
 
@@ -142,16 +142,8 @@ class PlannerNode(Node):
             self.get_logger().error(message)
 
 
-def main(args=None):
-    rclpy.init(args=args)
-    node = PlannerNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+def main():
+    run(PlannerNode, "planner", (ValueError,))
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 """/cobra_sim: steps MuJoCo (cobra_sim.core) and publishes the robot's sensors.
 
-Publishes /clock, /joint_states, /imu/data and /odom every control tick, /tactile at the
-tactile rate, and /map once (transient local). Applies the efforts of /joint_commands.
+Publishes /clock, /joint_states and /imu/data every control tick, /tactile at the tactile rate
+(50 Hz), /odom at ``odom_rate`` (20 Hz: the planner and the policy step need no more), and /map
+once (transient local). Applies the efforts of /joint_commands.
 
 Modes (parameter ``mode``):
 - ``lockstep``: tick t is published, then the sim waits until /joint_commands stamped t arrive,
@@ -17,7 +18,6 @@ import math
 import time
 
 import numpy as np
-import rclpy
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -25,6 +25,7 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState, PointCloud2
 
+from cobra_joint_ctrl.spin_ros import run
 from cobra_joint_ctrl.pid import JointPID, load_gains
 from cobra_joint_ctrl.tick_sync import stamp_ns
 from cobra_sim import ros_io
@@ -65,6 +66,7 @@ class SimNode(Node):
         dp("physics_dt", 0.002, _float("physics step (s)", 1e-4, 0.02))
         dp("control_rate", 100.0, _float("control tick (Hz)", 1.0, 1000.0))
         dp("tactile_rate", 50.0, _float("/tactile rate (Hz)", 0.1, 1000.0))
+        dp("odom_rate", 20.0, _float("/odom rate (Hz); must divide the control rate", 0.1, 1000.0))
         dp("lockstep_warn_after", 2.0, _float("lockstep: warn after waiting this long (wall s)", 0.1, 600.0))
         g = lambda name: self.get_parameter(name).value  # noqa: E731
 
@@ -82,6 +84,7 @@ class SimNode(Node):
         self.sim.reset(*self.start)
         self.tick_ns = int(round(self.sim.control_dt * 1e9))
         self.tactile_every = max(1, int(round(params.simulation["control_rate"] / params.simulation["tactile_rate"])))
+        self.odom_every = max(1, int(round(params.simulation["control_rate"] / g("odom_rate"))))
         self.n = self.sim.n_joints
         self.links = self.sim.layout.link.astype(np.uint16)
 
@@ -123,9 +126,10 @@ class SimNode(Node):
         if self.ticks % self.tactile_every == 0:
             self.pub_tactile.publish(ros_io.tactile_msg(ns, sim.taxel_positions(), sim.tactile(), self.links))
         self.pub_imu.publish(ros_io.imu_msg(ns, sim.imu()))
-        pos, yaw = sim.robot_pose()
-        lin, rate = sim.robot_velocity()
-        self.pub_odom.publish(ros_io.odom_msg(ns, pos, yaw, lin, rate))
+        if self.ticks % self.odom_every == 0:
+            pos, yaw = sim.robot_pose()
+            lin, rate = sim.robot_velocity()
+            self.pub_odom.publish(ros_io.odom_msg(ns, pos, yaw, lin, rate))
         # Last: /joint_states is what the controllers answer.
         self.pub_joints.publish(ros_io.joint_state_msg(ns, sim.joint_positions(), sim.joint_velocities(),
                                                        sim.joint_efforts()))
@@ -200,21 +204,8 @@ class SimNode(Node):
         self.publish_state()
 
 
-def main(args=None):
-    rclpy.init(args=args)
-    try:
-        node = SimNode()
-    except (ParamError, ValueError) as exc:
-        print(f"cobra_sim: {exc}", flush=True)
-        rclpy.try_shutdown()
-        raise SystemExit(2)
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+def main():
+    run(SimNode, "cobra_sim", (ParamError, ValueError))
 
 
 if __name__ == "__main__":

@@ -11,5 +11,6 @@ cobra_sim:
     mode: lockstep           # 'lockstep' (deterministic) or 'realtime'
     real_time_factor: 1.0    # realtime mode only
     physics_dt: 0.002        # s
-    control_rate: 100.0      # Hz: /clock, /joint_states, /imu/data, /odom
+    control_rate: 100.0      # Hz: /clock, /joint_states, /imu/data
     tactile_rate: 50.0       # Hz: /tactile
+    odom_rate: 20.0          # Hz: /odom (a divisor of control_rate; policy steps fall on /odom ticks)

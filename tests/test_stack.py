@@ -1,0 +1,108 @@
+"""The ROS 2 stack end to end: run_stack.py starts the four nodes; probes check the contract."""
+
+import csv
+import json
+import math
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from conftest import ROOT
+
+STACK = [sys.executable, str(ROOT / "scripts" / "run_stack.py")]
+
+
+def domain(offset: int) -> int:
+    return 1 + (int(os.environ["ROS_DOMAIN_ID"]) + offset) % 100
+
+
+def short_goal(cave_seed=0):
+    """The centre of a free block next to the start block."""
+    from cobra_sim.worlds import make_cave
+    world = make_cave(cave_seed)
+    r, c = world.block_of(*world.default_start())
+    for dr, dc in ((0, 1), (0, -1), (1, 0), (-1, 0)):
+        if world.blocks[r + dr, c + dc] == 0:
+            return world.block_center(r + dr, c + dc)
+    raise AssertionError("start block has no free neighbour")
+
+
+def start_stack(tmp_path, *args, dom):
+    env = dict(os.environ, ROS_DOMAIN_ID=str(dom))
+    return subprocess.Popen([*STACK, "--out", str(tmp_path), "--quiet", "--domain-id", str(dom), *map(str, args)],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env, cwd=ROOT)
+
+
+def child_pids(text):
+    return [int(p) for p in re.findall(r"started /\w+ \(pid (\d+)\)", text)]
+
+
+def alive(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    with open(f"/proc/{pid}/stat") as f:           # a zombie is gone for our purposes
+        return f.read().split()[2] != "Z"
+
+
+def test_run_stack_reaches_a_short_goal(tmp_path):
+    gx, gy = short_goal()
+    proc = start_stack(tmp_path, "--goal", gx, gy, "--timeout", 240, dom=domain(1))
+    out, _ = proc.communicate(timeout=300)
+    assert proc.returncode == 0, out
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["success"] and summary["reason"] == "goal reached" and summary["path_m"] > 1.0
+    rows = list(csv.DictReader(open(tmp_path / "trajectory.csv")))
+    assert len(rows) > 10 and math.hypot(float(rows[-1]["com_x"]) - gx, float(rows[-1]["com_y"]) - gy) < 1.0
+    assert (tmp_path / "run.png").stat().st_size > 10_000
+
+
+def test_lockstep_is_deterministic(tmp_path):
+    runs = []
+    for k in range(2):
+        proc = start_stack(tmp_path / f"run{k}", "--sim-time", 5, "--timeout", 120, dom=domain(2 + k))
+        out, _ = proc.communicate(timeout=200)
+        assert "sim time limit" in out, out
+        rows = list(csv.reader(open(tmp_path / f"run{k}" / "trajectory.csv")))[1:]
+        runs.append({r[0]: np.array([float(v) for v in r[1:5]]) for r in rows})   # sim time -> CoM, yaw
+    common = sorted(set(runs[0]) & set(runs[1]), key=float)
+    assert len(common) >= 40                          # 10 Hz over 5 s of sim time
+    assert max(np.abs(runs[0][t] - runs[1][t]).max() for t in common) <= 1e-9
+
+
+def test_ctrl_c_leaves_no_process(tmp_path):
+    proc = start_stack(tmp_path, "--timeout", 120, dom=domain(4))
+    text = ""
+    deadline = time.monotonic() + 60
+    while len(child_pids(text)) < 4 and time.monotonic() < deadline:
+        text += proc.stdout.readline()
+    pids = child_pids(text)
+    assert len(pids) == 4, text
+    time.sleep(4)
+    proc.send_signal(signal.SIGINT)
+    rest, _ = proc.communicate(timeout=60)
+    assert proc.returncode != 0                        # stopped before the goal
+    assert not [p for p in pids if alive(p)]
+    assert (tmp_path / "summary.json").exists()
+
+
+def test_a_killed_child_is_reported(tmp_path):
+    proc = start_stack(tmp_path, "--timeout", 120, dom=domain(5))
+    text = ""
+    deadline = time.monotonic() + 60
+    while "started /local_nav" not in text and time.monotonic() < deadline:
+        text += proc.stdout.readline()
+    nav_pid = int(re.search(r"started /local_nav \(pid (\d+)\)", text).group(1))
+    time.sleep(3)
+    os.kill(nav_pid, signal.SIGKILL)
+    rest, _ = proc.communicate(timeout=60)
+    assert proc.returncode != 0
+    assert "/local_nav died" in rest and "last lines of /local_nav" in rest
+    assert not [p for p in child_pids(text) if alive(p)]
