@@ -12,6 +12,7 @@ setup(
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
         ("share/" + package_name + "/config", glob("config/*.yaml")),
+        ("bin", ["scripts/ros2"]),    # the ros2 CLI subset, on PATH once the workspace is sourced
     ],
     install_requires=["setuptools"],
     extras_require={"test": ["pytest"]},
