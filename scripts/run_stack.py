@@ -73,11 +73,8 @@ def main(argv=None) -> int:
     except ValueError as exc:
         parser.error(str(exc))
     signal.signal(signal.SIGTERM, lambda *_: run.request_stop("SIGTERM"))
-    try:
-        return run.run()
-    except KeyboardInterrupt:
-        run.request_stop("Ctrl-C")
-        return run.finish()
+    signal.signal(signal.SIGINT, lambda *_: run.request_stop("Ctrl-C"))
+    return run.run()
 
 
 if __name__ == "__main__":

@@ -182,11 +182,22 @@ class StackRun:
 
     # ---------------------------------------------------------------- the run
     def run(self) -> int:
-        rclpy.init()
+        # Our own signal handling (run_stack.py): rclpy's would shut the context down under us
+        # and leave the children running.
+        rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
         self.obs = Observer()
         print(f"run folder {self.out}; ROS_DOMAIN_ID={os.environ['ROS_DOMAIN_ID']}; cave {self.args.cave_seed}, "
               f"goal ({self.goal[0]:.1f}, {self.goal[1]:.1f})", flush=True)
-        self.start_nodes()
+        try:
+            self.start_nodes()
+            self.follow()
+        except KeyboardInterrupt:
+            self.request_stop("Ctrl-C")
+        except Exception as exc:          # whatever happens, the children are stopped
+            self.request_stop(f"run_stack failed: {exc!r}")
+        return self.finish()
+
+    def follow(self) -> None:
         self.wall_start = time.monotonic()
         last_goal, last_print = 0.0, 0.0
         while self.stop_reason is None:
@@ -210,7 +221,6 @@ class StackRun:
             if not self.args.quiet and now - last_print > 0.5:
                 last_print = now
                 print("\r" + self.progress_line(), end="", flush=True)
-        return self.finish()
 
     def mean_rtf(self) -> float:
         if self.obs.first_tick_wall is None:

@@ -77,8 +77,9 @@ def test_lockstep_is_deterministic(tmp_path):
     assert max(np.abs(runs[0][t] - runs[1][t]).max() for t in common) <= 1e-9
 
 
-def test_ctrl_c_leaves_no_process(tmp_path):
-    proc = start_stack(tmp_path, "--timeout", 120, dom=domain(4))
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_ctrl_c_leaves_no_process(tmp_path, sig):
+    proc = start_stack(tmp_path, "--timeout", 120, dom=domain(4 if sig == signal.SIGINT else 6))
     text = ""
     deadline = time.monotonic() + 60
     while len(child_pids(text)) < 4 and time.monotonic() < deadline:
@@ -86,7 +87,7 @@ def test_ctrl_c_leaves_no_process(tmp_path):
     pids = child_pids(text)
     assert len(pids) == 4, text
     time.sleep(4)
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(sig)
     rest, _ = proc.communicate(timeout=60)
     assert proc.returncode != 0                        # stopped before the goal
     assert not [p for p in pids if alive(p)]

@@ -106,9 +106,16 @@ class Cli(Node):
         super().__init__(f"_ros2cli_{os.getpid()}", start_parameter_services=False)
 
     def settle(self):
-        end = time.monotonic() + DISCOVERY_WAIT
-        while time.monotonic() < end:
+        """Spin until discovery settles: at least 2 s, then the graph unchanged for 1 s (at
+        most 8 s). ros2cli keeps a daemon for this; without one, every call discovers anew."""
+        start = changed = time.monotonic()
+        seen = None
+        while (time.monotonic() - start < 2.0 or time.monotonic() - changed < 1.0) \
+                and time.monotonic() - start < 8.0:
             rclpy.spin_once(self, timeout_sec=0.05)
+            graph = (sorted(self.get_topic_names_and_types()), sorted(self.get_node_names_and_namespaces()))
+            if graph != seen:
+                seen, changed = graph, time.monotonic()
 
     def topic_types(self, topic):
         return dict(self.get_topic_names_and_types()).get(topic)
@@ -123,11 +130,14 @@ class Cli(Node):
 
 
 def wait_for_type(cli: Cli, topic: str):
+    """The topic's type once a publisher of it is known (its QoS decides ours), or None."""
     types = None
-    end = time.monotonic() + DISCOVERY_WAIT * 2
-    while types is None and time.monotonic() < end:
+    end = time.monotonic() + DISCOVERY_WAIT * 4
+    while time.monotonic() < end:
         rclpy.spin_once(cli, timeout_sec=0.05)
         types = cli.topic_types(topic)
+        if types is not None and cli.get_publishers_info_by_topic(topic):
+            return types
     return types
 
 
