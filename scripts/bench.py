@@ -4,6 +4,7 @@
     python3 scripts/bench.py sim            # simulator speed table (README "Simulator speed")
     python3 scripts/bench.py sim --json     # the same figures as JSON
     python3 scripts/bench.py gaits          # speed of each scripted gait (README "Gaits")
+    python3 scripts/bench.py stack          # the ROS 2 stack (README "The ROS 2 stack")
 
 ``sim`` measures the real-time factor (simulated s per wall s, one core) of physics + PID +
 tactile skin with 0, 50, 100, 150, 200 and 207 taxels on a curriculum terrain and on a full
@@ -184,6 +185,47 @@ def print_gaits(out: dict) -> None:
         print(f"{world:<7}{cells}   {out['best'][world]}")
 
 
+def bench_stack(args) -> dict:
+    """The whole stack: lockstep RTF, realtime deadline misses and latency, CPU per node."""
+    import contextlib
+    import os
+    import tempfile
+    from types import SimpleNamespace
+    from stack_runner import StackRun
+    results = {}
+    for mode in ("lockstep", "realtime"):
+        os.environ["ROS_DOMAIN_ID"] = str(1 + (os.getpid() + len(results)) % 100)
+        run_args = SimpleNamespace(cave_seed=0, goal="far", policy=None, mode=mode, rtf=1.0,
+                                   timeout=args.seconds * 3 + 60, sim_time=args.seconds, quiet=True)
+        with tempfile.TemporaryDirectory() as tmp, contextlib.redirect_stdout(sys.stderr):
+            run = StackRun(run_args, Path(tmp))
+            run.run()
+            results[mode] = json.loads((Path(tmp) / "summary.json").read_text())
+    lock, real = results["lockstep"], results["realtime"]
+    stats = real["sim_stats"] or {}
+    return {"lockstep_rtf": lock["mean_rtf"],
+            "lockstep_latency_ms": {k: round(v, 3) for k, v in (lock["sim_stats"] or {}).items() if k.startswith("latency")},
+            "realtime": {"deadline_miss_ratio": round(stats.get("deadline_miss_ratio", float("nan")), 4),
+                         "latency_ms_p50": round(stats.get("latency_ms_p50", float("nan")), 3),
+                         "latency_ms_p99": round(stats.get("latency_ms_p99", float("nan")), 3),
+                         "achieved_rtf": real["mean_rtf"]},
+            "cpu_percent": lock["cpu_percent"], "cpu_percent_realtime": real["cpu_percent"],
+            "setup": {"cave_seed": 0, "goal": "far", "simulated_s": args.seconds,
+                      "executor": os.environ.get("COBRA_EXECUTOR", "single")}}
+
+
+def print_stack(out: dict) -> None:
+    print(f"lockstep: RTF {out['lockstep_rtf']:.2f} (target >= 5); sim-to-effort latency "
+          f"p50 {out['lockstep_latency_ms'].get('latency_ms_p50', float('nan')):.2f} ms, "
+          f"p99 {out['lockstep_latency_ms'].get('latency_ms_p99', float('nan')):.2f} ms")
+    r = out["realtime"]
+    print(f"realtime at RTF 1: {100 * r['deadline_miss_ratio']:.2f} % of ticks missed their deadline "
+          f"(target < 1 %); latency p50 {r['latency_ms_p50']:.2f} ms, p99 {r['latency_ms_p99']:.2f} ms; "
+          f"achieved RTF {r['achieved_rtf']:.2f}")
+    print("CPU per node (% of one core), lockstep: " + ", ".join(f"{k} {v}" for k, v in out["cpu_percent"].items()))
+    print("CPU per node (% of one core), realtime: " + ", ".join(f"{k} {v}" for k, v in out["cpu_percent_realtime"].items()))
+
+
 def print_sim(out: dict) -> None:
     print("Real-time factor (simulated s / wall s, one core): physics + PID + tactile")
     header = "world     " + "".join(f"{n:>9}" for n in TAXEL_COUNTS) + "   <touch>x207"
@@ -214,6 +256,9 @@ def main() -> int:
     gaits.add_argument("--json", action="store_true", help="print the figures as JSON")
     gaits.add_argument("--seconds", type=float, default=10.0, help="simulated seconds per run")
     gaits.add_argument("--seed", type=int, default=0, help="terrain seed")
+    stack = sub.add_parser("stack", help="the ROS 2 stack: lockstep RTF, realtime deadlines, CPU per node")
+    stack.add_argument("--json", action="store_true", help="print the figures as JSON")
+    stack.add_argument("--seconds", type=float, default=20.0, help="simulated seconds per mode")
     args = parser.parse_args()
     if args.seconds <= 2.5 and args.what == "gaits":
         parser.error("--seconds must exceed 2.5 (speeds are taken after the first 2 s)")
@@ -221,7 +266,8 @@ def main() -> int:
         parser.error("--seconds must be > 0 and --repeats >= 1")
     bootstrap()
     from cobra_sim.params import ParamError
-    run, show = {"sim": (bench_sim, print_sim), "gaits": (bench_gaits, print_gaits)}[args.what]
+    run, show = {"sim": (bench_sim, print_sim), "gaits": (bench_gaits, print_gaits),
+                 "stack": (bench_stack, print_stack)}[args.what]
     try:
         out = run(args)
     except ParamError as exc:

@@ -129,6 +129,7 @@ class StackRun:
         self.out.mkdir(parents=True, exist_ok=True)
         (self.out / "logs").mkdir(exist_ok=True)
         self.children: dict[str, subprocess.Popen] = {}
+        self.started_at: dict[str, float] = {}
         self.stop_reason = None
         self.wall_start = time.monotonic()
 
@@ -151,6 +152,7 @@ class StackRun:
             log = open(self.out / "logs" / f"{name}.log", "w")
             self.children[name] = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT,
                                                    start_new_session=True, env=os.environ.copy())
+            self.started_at[name] = time.monotonic()
             print(f"started /{name} (pid {self.children[name].pid})", flush=True)
 
     def dead_child(self):
@@ -162,6 +164,26 @@ class StackRun:
     def last_log_lines(self, name: str, n: int = 15) -> str:
         lines = (self.out / "logs" / f"{name}.log").read_text(errors="replace").splitlines()
         return "\n".join("    " + line for line in lines[-n:])
+
+    def cpu_percent(self) -> dict:
+        """CPU time of each child (user + system) over its wall time, in % of one core."""
+        out = {}
+        tick = os.sysconf("SC_CLK_TCK")
+        for name, proc in self.children.items():
+            try:
+                fields = Path(f"/proc/{proc.pid}/stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            cpu_s = (int(fields[11]) + int(fields[12])) / tick          # utime + stime
+            wall = time.monotonic() - self.started_at[name]
+            out[name] = round(100.0 * cpu_s / max(wall, 1e-9), 1)
+        return out
+
+    def sim_stats(self) -> dict | None:
+        for line in (self.out / "logs" / "cobra_sim.log").read_text(errors="replace").splitlines():
+            if "STACK_STATS " in line:
+                return json.loads(line.split("STACK_STATS ", 1)[1])
+        return None
 
     def stop_children(self) -> None:
         for sig, wait in ((signal.SIGINT, 5.0), (signal.SIGTERM, 3.0), (signal.SIGKILL, 2.0)):
@@ -238,6 +260,7 @@ class StackRun:
         reason = self.stop_reason or "stopped"
         rtf = self.mean_rtf() if hasattr(self, "obs") else 0.0
         dead = self.dead_child() if self.children else None
+        self.cpu = self.cpu_percent()
         self.stop_children()
         print(f"\n{reason}", flush=True)
         if dead and reason.startswith(f"/{dead[0]}"):
@@ -257,7 +280,8 @@ class StackRun:
         summary = {"cave_seed": a.cave_seed, "goal": list(self.goal), "policy": a.policy or "default (local_nav.yaml)",
                    "mode": a.mode, "success": success, "reason": reason, "sim_time_s": round(self.obs.sim_time, 3),
                    "wall_time_s": round(time.monotonic() - self.wall_start, 1), "path_m": round(path_m, 2),
-                   "mean_rtf": round(rtf, 3), "ros_domain_id": int(os.environ["ROS_DOMAIN_ID"])}
+                   "mean_rtf": round(rtf, 3), "ros_domain_id": int(os.environ["ROS_DOMAIN_ID"]),
+                   "cpu_percent": self.cpu, "sim_stats": self.sim_stats()}
         (self.out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
         with open(self.out / "trajectory.csv", "w", newline="") as f:
             w = csv.writer(f)

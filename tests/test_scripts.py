@@ -59,3 +59,12 @@ def test_export_cave_with_block_map(tmp_path):
     assert header.split()[1:3] == [b"39", b"26"] and len(pixels) == 39 * 26
     model = mujoco.MjModel.from_xml_path(str(tmp_path / "cave.xml"))
     assert model.hfield_nrow[0] == 1021 and model.hfield_ncol[0] == 1551
+
+
+def test_bench_stack_json_shape():
+    result = run_script("bench.py", "stack", "--json", "--seconds", "3", timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    out = json.loads(result.stdout)
+    assert out["lockstep_rtf"] > 0.5
+    assert set(out["realtime"]) >= {"deadline_miss_ratio", "latency_ms_p50", "latency_ms_p99"}
+    assert set(out["cpu_percent"]) == {"cobra_sim", "joint_ctrl", "local_nav", "planner"}

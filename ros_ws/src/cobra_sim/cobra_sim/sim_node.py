@@ -51,6 +51,20 @@ def _int(desc, lo, hi):
 
 
 class SimNode(Node):
+    def stats(self) -> dict:
+        """Timing of the run so far (scripts/bench.py stack reads it from the log at exit)."""
+        lat = np.array(self.latencies_ms) if self.latencies_ms else np.full(1, np.nan)
+        return {"mode": self.mode, "ticks": self.ticks, "late_ticks": self.late_ticks,
+                "deadline_miss_ratio": self.late_ticks / max(self.ticks, 1),
+                "latency_ms_p50": float(np.percentile(lat, 50)), "latency_ms_p99": float(np.percentile(lat, 99)),
+                "bad_commands": self.bad_commands}
+
+    def destroy_node(self):
+        import json
+        self.get_logger().info("STACK_STATS " + json.dumps(self.stats()))
+        super().destroy_node()
+
+
     def __init__(self):
         super().__init__("cobra_sim")
         dp = self.declare_parameter
@@ -102,6 +116,10 @@ class SimNode(Node):
         self.stale_reported = False
         self.bad_commands = 0
         self.waiting_since = time.monotonic()
+        self.published_at = {}           # stamp -> wall time /joint_states went out
+        self.latencies_ms = []           # sim-to-effort latency of every answered tick
+        self.late_ticks = 0              # realtime: ticks that ran more than a period late
+        self.last_tick_wall = None
         self.hold = JointPID(self.n, load_gains(self.n))
         self.pub_map.publish(ros_io.occupancy_msg(0, self.world.occupancy_grid()))
         self.get_logger().info(
@@ -135,6 +153,9 @@ class SimNode(Node):
                                                        sim.joint_efforts()))
         if not republish:
             self.waiting_since = time.monotonic()
+            self.published_at[ns] = self.waiting_since
+            if len(self.published_at) > 200:
+                del self.published_at[min(self.published_at)]
 
     def advance(self, effort: np.ndarray) -> None:
         try:
@@ -161,6 +182,9 @@ class SimNode(Node):
 
     def on_command(self, msg: JointState) -> None:
         ns = stamp_ns(msg.header.stamp)
+        sent = self.published_at.pop(ns, None)
+        if sent is not None:
+            self.latencies_ms.append((time.monotonic() - sent) * 1e3)
         if self.mode == "lockstep":
             if ns != self.now_ns:
                 return            # an answer to an earlier tick (or a stray publisher)
@@ -186,7 +210,11 @@ class SimNode(Node):
                                    "and has a goal been sent?)")
 
     def realtime_tick(self) -> None:
-        sim = self.sim
+        sim, now = self.sim, time.monotonic()
+        period = sim.control_dt / self.rtf
+        if self.last_tick_wall is not None and now - self.last_tick_wall > 2 * period:
+            self.late_ticks += 1                 # this tick came a whole period late
+        self.last_tick_wall = now
         fresh = self.command_ns is not None and self.now_ns - self.command_ns <= STALE_NS
         if fresh:
             effort = self.effort
