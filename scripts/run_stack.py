@@ -13,7 +13,7 @@ ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and a ROS_DOMAIN_ID of the run's own. A 
 shows the waypoint, the distance to the goal, the sim time and the achieved real-time factor.
 The run stops at the goal, at --timeout (wall s) or --sim-time (sim s), or on Ctrl-C, and
 writes to --out (default out/runs/<time>): summary.json, trajectory.csv, run.png (the cave,
-the plan and the CoM path) and the nodes' logs. Exit status 0 means the goal was reached.
+the plan and the CoM path), the nodes' logs and, with --record, bag/ (rosbag2, MCAP). Exit status 0 means the goal was reached.
 """
 
 from __future__ import annotations
@@ -41,6 +41,8 @@ def parse_args(argv=None):
     p.add_argument("--sim-time", type=float, default=None, help="stop after this much sim time (s)")
     p.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID (default: one of the run's own)")
     p.add_argument("--out", type=Path, default=None, help="run folder (default out/runs/<date-time>)")
+    p.add_argument("--record", action="store_true",
+                   help="write every contract topic to a rosbag2 bag (MCAP storage) in the run folder")
     p.add_argument("--quiet", action="store_true", help="no live progress line")
     args = p.parse_args(argv)
     if len(args.goal) == 1 and args.goal[0] in ("near", "far"):

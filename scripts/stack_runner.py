@@ -118,6 +118,45 @@ class Observer(Node):
         self.goal_pub.publish(goal)
 
 
+# Every topic of the interface contract (BRIEF §3), for --record.
+CONTRACT_TOPICS = {
+    "/clock": "rosgraph_msgs/msg/Clock", "/joint_states": "sensor_msgs/msg/JointState",
+    "/imu/data": "sensor_msgs/msg/Imu", "/tactile": "sensor_msgs/msg/PointCloud2", "/odom": "nav_msgs/msg/Odometry",
+    "/map": "nav_msgs/msg/OccupancyGrid", "/goal_pose": "geometry_msgs/msg/PoseStamped", "/plan": "nav_msgs/msg/Path",
+    "/waypoint": "geometry_msgs/msg/PoseStamped", "/navigation/status": "diagnostic_msgs/msg/DiagnosticStatus",
+    "/joint_targets": "sensor_msgs/msg/JointState", "/joint_commands": "sensor_msgs/msg/JointState",
+    "/local_nav/gait_selection": "std_msgs/msg/UInt8MultiArray"}
+
+
+class BagRecorder:
+    """Writes the contract topics to a rosbag2 bag with MCAP storage (rosbags), as serialized
+    CDR straight from the wire; ros2 bag, PlotJuggler and Foxglove open it."""
+
+    def __init__(self, node: Node, path: Path):
+        import importlib
+        from rosbags.rosbag2 import StoragePlugin, Writer
+        from rosbags.typesys import Stores, get_typestore
+        self.writer = Writer(path, version=9, storage_plugin=StoragePlugin.MCAP)
+        self.writer.open()
+        store = get_typestore(Stores.ROS2_JAZZY)
+        self.count = collections.Counter()
+        for topic, kind in CONTRACT_TOPICS.items():
+            latched = topic in ("/map", "/plan")
+            conn = self.writer.add_connection(topic, kind, typestore=store)
+            pkg, sub, name = kind.split("/")
+            cls = getattr(importlib.import_module(f"{pkg}.{sub}"), name)
+            node.create_subscription(cls, topic, lambda data, c=conn, t=topic: self.write(c, t, data),
+                                     LATCHED_QOS if latched else QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE),
+                                     raw=True)
+
+    def write(self, conn, topic, data: bytes) -> None:
+        self.writer.write(conn, time.time_ns(), data)
+        self.count[topic] += 1
+
+    def close(self) -> None:
+        self.writer.close()
+
+
 class StackRun:
     def __init__(self, args, out: Path):
         from cobra_sim.worlds import make_cave
@@ -208,6 +247,7 @@ class StackRun:
         # and leave the children running.
         rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
         self.obs = Observer()
+        self.recorder = BagRecorder(self.obs, self.out / "bag") if getattr(self.args, "record", False) else None
         print(f"run folder {self.out}; ROS_DOMAIN_ID={os.environ['ROS_DOMAIN_ID']}; cave {self.args.cave_seed}, "
               f"goal ({self.goal[0]:.1f}, {self.goal[1]:.1f})", flush=True)
         try:
@@ -267,6 +307,10 @@ class StackRun:
             print(f"last lines of /{dead[0]}:\n{self.last_log_lines(dead[0])}", file=sys.stderr, flush=True)
         success = reason == "goal reached"
         if hasattr(self, "obs"):
+            if getattr(self, "recorder", None) is not None:
+                self.recorder.close()
+                print(f"recorded {sum(self.recorder.count.values())} messages on "
+                      f"{len(self.recorder.count)} topics to {self.out / 'bag'}", flush=True)
             self.write_outputs(success, reason, rtf)
             self.obs.destroy_node()
         rclpy.try_shutdown()

@@ -15,6 +15,8 @@ import pytest
 
 from conftest import ROOT
 
+sys.path.insert(0, str(ROOT / "scripts"))
+
 STACK = [sys.executable, str(ROOT / "scripts" / "run_stack.py")]
 
 
@@ -107,3 +109,17 @@ def test_a_killed_child_is_reported(tmp_path):
     assert proc.returncode != 0
     assert "/local_nav died" in rest and "last lines of /local_nav" in rest
     assert not [p for p in child_pids(text) if alive(p)]
+
+
+def test_record_writes_every_contract_topic(tmp_path):
+    from rosbags.rosbag2 import Reader
+    proc = start_stack(tmp_path, "--record", "--sim-time", 3, "--timeout", 120, dom=domain(7))
+    out, _ = proc.communicate(timeout=200)
+    assert "recorded" in out, out
+    with Reader(tmp_path / "bag") as reader:
+        topics = {c.topic: c.msgtype for c in reader.connections}
+        counts = {c.topic: c.msgcount for c in reader.connections}
+    from stack_runner import CONTRACT_TOPICS
+    assert topics == CONTRACT_TOPICS
+    assert all(counts[t] > 0 for t in CONTRACT_TOPICS), counts
+    assert counts["/joint_states"] >= 250            # 100 Hz over 3 s of sim time
