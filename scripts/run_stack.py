@@ -43,6 +43,7 @@ def parse_args(argv=None):
     p.add_argument("--out", type=Path, default=None, help="run folder (default out/runs/<date-time>)")
     p.add_argument("--record", action="store_true",
                    help="write every contract topic to a rosbag2 bag (MCAP storage) in the run folder")
+    p.add_argument("--viewer", action="store_true", help="open MuJoCo's passive viewer (when a display is present)")
     p.add_argument("--quiet", action="store_true", help="no live progress line")
     args = p.parse_args(argv)
     if len(args.goal) == 1 and args.goal[0] in ("near", "far"):

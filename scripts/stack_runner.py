@@ -182,6 +182,8 @@ class StackRun:
                      "planner": {"use_sim_time": True}}
         if a.policy:
             overrides["local_nav"]["policy"] = a.policy
+        if getattr(a, "viewer", False):
+            overrides["cobra_sim"]["viewer"] = True
         for name, (package, exe) in NODES.items():
             cmd = [str(WS / "install" / package / "lib" / package / exe), "--ros-args"]
             for f in node_parameter_files(package):

@@ -81,6 +81,8 @@ class SimNode(Node):
         dp("control_rate", 100.0, _float("control tick (Hz)", 1.0, 1000.0))
         dp("tactile_rate", 50.0, _float("/tactile rate (Hz)", 0.1, 1000.0))
         dp("odom_rate", 20.0, _float("/odom rate (Hz); must divide the control rate", 0.1, 1000.0))
+        dp("viewer", False, ParameterDescriptor(description="open MuJoCo's passive viewer (needs a display)",
+                                                read_only=True))
         dp("lockstep_warn_after", 2.0, _float("lockstep: warn after waiting this long (wall s)", 0.1, 600.0))
         g = lambda name: self.get_parameter(name).value  # noqa: E731
 
@@ -122,6 +124,9 @@ class SimNode(Node):
         self.last_tick_wall = None
         self.hold = JointPID(self.n, load_gains(self.n))
         self.pub_map.publish(ros_io.occupancy_msg(0, self.world.occupancy_grid()))
+        self.viewer, self.viewer_synced = None, 0.0
+        if g("viewer"):
+            self.open_viewer()
         self.get_logger().info(
             f"{self.world.name} ({self.world.description}), start {self.start}, mode {self.mode}, "
             f"tick {self.sim.control_dt * 1e3:.1f} ms, /tactile every {self.tactile_every} ticks")
@@ -157,6 +162,17 @@ class SimNode(Node):
             if len(self.published_at) > 200:
                 del self.published_at[min(self.published_at)]
 
+    def open_viewer(self) -> None:
+        import os
+        if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
+            self.get_logger().warn("viewer: no display (DISPLAY is not set); running without it")
+            return
+        try:
+            import mujoco.viewer
+            self.viewer = mujoco.viewer.launch_passive(self.sim.model, self.sim.data)
+        except Exception as exc:        # no GL, no GLFW: the sim runs on without a window
+            self.get_logger().warn(f"viewer: could not open MuJoCo's viewer ({exc}); running without it")
+
     def advance(self, effort: np.ndarray) -> None:
         try:
             self.sim.step(effort)
@@ -164,6 +180,10 @@ class SimNode(Node):
             self.get_logger().error(str(exc))
             self.hold.reset(self.sim.joint_positions())
         self.ticks += 1
+        if self.viewer is not None and time.monotonic() - self.viewer_synced > 1 / 30:
+            if self.viewer.is_running():
+                self.viewer.sync()
+            self.viewer_synced = time.monotonic()
 
     # ----------------------------------------------------------------- ROS -> sim
     def parse_command(self, msg: JointState) -> np.ndarray | None:
