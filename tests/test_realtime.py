@@ -1,0 +1,61 @@
+"""Realtime mode: the stack runs against the wall clock; stale commands make the joints hold."""
+
+import csv
+import math
+import os
+import signal
+import subprocess
+import time
+
+from conftest import ROOT
+from test_stack import domain, start_stack
+
+WS = ROOT / "ros_ws" / "install"
+
+
+def test_realtime_stack_moves_the_robot(tmp_path):
+    proc = start_stack(tmp_path, "--mode", "realtime", "--rtf", 1.0, "--sim-time", 6, "--timeout", 60, dom=domain(8))
+    out, _ = proc.communicate(timeout=120)
+    assert "sim time limit" in out, out
+    rows = list(csv.DictReader(open(tmp_path / "trajectory.csv")))
+    first, last = rows[0], rows[-1]
+    moved = math.hypot(float(last["com_x"]) - float(first["com_x"]), float(last["com_y"]) - float(first["com_y"]))
+    assert moved > 0.3
+    sim_log = (tmp_path / "logs" / "cobra_sim.log").read_text()
+    assert "mode realtime" in sim_log
+
+
+def test_stale_commands_hold_position(tmp_path):
+    """The sim alone, in realtime mode: nobody commands, so it holds and says so once."""
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain(9)), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    log = open(tmp_path / "sim.log", "w")
+    sim = subprocess.Popen([str(WS / "cobra_sim" / "lib" / "cobra_sim" / "cobra_sim_node"), "--ros-args",
+                            "-p", "mode:=realtime", "-p", "world:=terrain", "-p", "terrain:=T1"],
+                           stdout=log, stderr=subprocess.STDOUT, env=env)
+    time.sleep(12)
+    sim.send_signal(signal.SIGINT)
+    assert sim.wait(timeout=20) == 0
+    text = (tmp_path / "sim.log").read_text()
+    assert text.count("holding position") == 1, text
+
+
+def test_joint_ctrl_holds_posture_when_targets_go_stale(tmp_path):
+    """Sim (realtime) + /joint_ctrl, no /local_nav: the controller holds the measured posture,
+    says so once, and its commands keep the sim fed."""
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain(11)), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    procs = []
+    for name, exe, params in (("sim", "cobra_sim/lib/cobra_sim/cobra_sim_node",
+                               ["mode:=realtime", "world:=terrain", "terrain:=T1"]),
+                              ("ctrl", "cobra_joint_ctrl/lib/cobra_joint_ctrl/joint_ctrl_node",
+                               ["lockstep:=false", "use_sim_time:=true"])):
+        args = [str(WS / exe), "--ros-args"] + [x for p in params for x in ("-p", p)]
+        procs.append(subprocess.Popen(args, stdout=open(tmp_path / f"{name}.log", "w"),
+                                      stderr=subprocess.STDOUT, env=env))
+    time.sleep(14)
+    for p in procs:
+        p.send_signal(signal.SIGINT)
+    assert [p.wait(timeout=20) for p in procs] == [0, 0]
+    ctrl = (tmp_path / "ctrl.log").read_text()
+    sim = (tmp_path / "sim.log").read_text()
+    assert ctrl.count("/joint_targets stale: holding the measured posture") == 1, ctrl
+    assert "commands fresh again" in sim, sim
