@@ -85,7 +85,7 @@ class Observer(Node):
     def on_odom(self, msg):
         t = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
         if t > 0 and self.first_tick_wall is None:
-            self.first_tick_wall = time.monotonic()
+            self.first_tick_wall, self.first_sim_time = time.monotonic(), t
         self.sim_time = t
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
         yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
@@ -263,12 +263,19 @@ class StackRun:
 
     def follow(self) -> None:
         self.wall_start = time.monotonic()
+        self.ready_since = None
         last_goal, last_print = 0.0, 0.0
         while self.stop_reason is None:
             rclpy.spin_once(self.obs, timeout_sec=0.05)
             now = time.monotonic()
             status = self.obs.status
-            if (status is None or status.message.startswith("planning: waiting")) and now - last_goal > 1.0:
+            # In lockstep the stack rests at t = 0 until the goal: send it only once this
+            # observer sees /odom and the planner listens, so the trajectory starts at t = 0.
+            ready = self.obs.count_publishers("/odom") > 0 and self.obs.count_subscribers("/goal_pose") > 0
+            if ready and self.ready_since is None:
+                self.ready_since = now
+            if self.ready_since is not None and now - self.ready_since > 0.5 \
+                    and (status is None or status.message.startswith("planning: waiting")) and now - last_goal > 1.0:
                 self.obs.send_goal(*self.goal)
                 last_goal = now
             dead = self.dead_child()
@@ -289,7 +296,7 @@ class StackRun:
     def mean_rtf(self) -> float:
         if self.obs.first_tick_wall is None:
             return 0.0
-        return self.obs.sim_time / max(time.monotonic() - self.obs.first_tick_wall, 1e-9)
+        return (self.obs.sim_time - self.obs.first_sim_time) / max(time.monotonic() - self.obs.first_tick_wall, 1e-9)
 
     def progress_line(self) -> str:
         o = self.obs

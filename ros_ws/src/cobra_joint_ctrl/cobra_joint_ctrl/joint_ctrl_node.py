@@ -1,7 +1,11 @@
 """/joint_ctrl: the PID joint loop (cobra_joint_ctrl.pid) between /joint_targets and the sim.
 
 For every /joint_states tick t it publishes /joint_commands (efforts, N·m) stamped t.
-- lockstep: it answers tick t once /joint_targets stamped t are in as well;
+- lockstep: it answers tick t once the targets it pairs with are in: with
+  ``target_delay_ticks`` = 1 (the default) those of the tick before, /joint_targets(t - 1),
+  so the tick's critical path is sim -> joint_ctrl -> sim while /local_nav computes the next
+  targets alongside (a one-tick, 10 ms, pipeline delay, the same in every run); with 0 it
+  waits for /joint_targets(t);
 - realtime: it uses the newest targets it has.
 ``command_timeout`` (sim s): when the targets are older than that, the joints hold the posture
 they had when the targets went stale, and the node says so once. Non-finite or wrong-size
@@ -12,7 +16,7 @@ at run time.
 from __future__ import annotations
 
 import numpy as np
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
@@ -41,11 +45,17 @@ class JointCtrlNode(Node):
             description="sim seconds after which targets are stale and the posture is held",
             floating_point_range=[FloatingPointRange(from_value=0.01, to_value=10.0, step=0.0)]))
         self.declare_parameter("lockstep", True, ParameterDescriptor(
-            description="answer tick t only with targets stamped t", read_only=True))
+            description="answer each tick only with the targets it pairs with (see target_delay_ticks)",
+            read_only=True))
+        self.declare_parameter("target_delay_ticks", 1, ParameterDescriptor(
+            description="lockstep: pair /joint_states(t) with /joint_targets of this many ticks before "
+                        "(1 takes /local_nav off the tick's critical path; 0 waits for targets(t))",
+            read_only=True, integer_range=[IntegerRange(from_value=0, to_value=1, step=1)]))
         self.pid = JointPID(N, defaults)
         self.set_gains_from_parameters()
         self.add_on_set_parameters_callback(self.on_set_parameters)
         self.lockstep = self.get_parameter("lockstep").value
+        self.delay = self.get_parameter("target_delay_ticks").value
         self.buffer = StampBuffer(["states", "targets"])
         self.last_tick = -1
         self.targets_ns = None
@@ -82,7 +92,8 @@ class JointCtrlNode(Node):
         self.buffer.put("targets", ns, (position, velocity))
         if self.targets_ns is None or ns >= self.targets_ns:
             self.targets_ns, self.targets = ns, (position, velocity)
-        self.try_answer(ns)
+        for pending in sorted(k for k in self.buffer.store["states"] if k > self.last_tick):
+            self.try_answer(pending)          # a tick that was waiting for these targets
 
     def on_states(self, msg: JointState) -> None:
         q = np.asarray(msg.position, dtype=float)
@@ -100,9 +111,12 @@ class JointCtrlNode(Node):
             return
         q, qd = self.buffer.get("states", ns)
         if self.lockstep:
-            paired = self.buffer.get("targets", ns)
+            # The first tick has no tick before it: it waits for its own targets, which also
+            # holds the whole stack at t = 0 until /local_nav has a waypoint.
+            key = ns if (self.delay == 0 or self.last_tick < 0) else self.last_tick
+            paired = self.buffer.get("targets", key)
             if paired is None:
-                return                       # wait for /joint_targets stamped ns
+                return                           # wait for /joint_targets stamped key
             target, target_velocity = paired
         else:
             target, target_velocity = self.current_targets(ns, q)
@@ -111,7 +125,7 @@ class JointCtrlNode(Node):
             dt = 0.01
         effort = self.pid.update(target, q, qd, dt, target_velocity)
         self.last_tick = ns
-        self.buffer.drop_before(ns)
+        self.buffer.drop_before(ns if self.delay == 0 else self.last_tick)
         out = JointState()
         out.header.stamp.sec, out.header.stamp.nanosec = split_ns(ns)
         out.name = JOINT_NAMES

@@ -52,6 +52,7 @@ class PlannerNode(Node):
         self.create_subscription(Odometry, "/odom", self.on_odom, TICK_QOS)
         self.create_subscription(PoseStamped, "/goal_pose", self.on_goal, TICK_QOS)
         self.odom = None
+        self.last_odom = None
         self.goal = None
         self.last_status_ns = -1
 
@@ -73,6 +74,8 @@ class PlannerNode(Node):
             return
         self.goal = (p.x, p.y, math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z)))
         self.replan()
+        if self.last_odom is not None:
+            self.on_odom(self.last_odom)      # answer the newest /odom at once (lockstep waits for it)
 
     def replan(self) -> None:
         if self.grid is None or self.odom is None:
@@ -103,6 +106,7 @@ class PlannerNode(Node):
     def on_odom(self, msg: Odometry) -> None:
         p = msg.pose.pose.position
         self.odom = (p.x, p.y)
+        self.last_odom = msg
         if self.goal is None:
             return
         if self.plan is None and self.hold is None:

@@ -149,7 +149,7 @@ class SimNode(Node):
         if self.ticks % self.tactile_every == 0:
             self.pub_tactile.publish(ros_io.tactile_msg(ns, sim.taxel_positions(), sim.tactile(), self.links))
         self.pub_imu.publish(ros_io.imu_msg(ns, sim.imu()))
-        if self.ticks % self.odom_every == 0:
+        if self.ticks % self.odom_every == 0 or republish:
             pos, yaw = sim.robot_pose()
             lin, rate = sim.robot_velocity()
             self.pub_odom.publish(ros_io.odom_msg(ns, pos, yaw, lin, rate))
