@@ -119,6 +119,11 @@ class LocalNavNode(Node):
         if policy_tick:
             odom, waypoint = self.inputs_for(ns)
             if odom is None or waypoint is None:
+                missing = [n for n, m in (("/odom", odom), ("/waypoint", waypoint)) if m is None]
+                self.get_logger().info(
+                    f"policy step at t={ns / 1e9:.2f} s waits for {' and '.join(missing)} stamped t "
+                    "(a goal must be set, and /cobra_sim's odom_rate must put an /odom on every "
+                    "policy step)", throttle_duration_sec=10.0)
                 return False                     # wait for them
             self.policy_step(ns, odom, waypoint)
         # Integrate with the step the CPG is really advanced by: the stamps' difference.

@@ -114,7 +114,10 @@ class TactileSkin:
         self._out = np.zeros(layout.n_taxels)
 
     def contact_normal_forces(self, data: mujoco.MjData) -> np.ndarray:
-        """(ncon,) normal force of each contact (N), from the constraint solver's efc_force."""
+        """(ncon,) normal force of each contact (N), from the constraint solver's efc_force.
+
+        The per-contact reference the tests check against mj_contactForce; read() does the
+        same inside its compiled kernel."""
         ncon = data.ncon
         contact = data.contact
         adr, dim = contact.efc_address[:ncon], contact.dim[:ncon]
