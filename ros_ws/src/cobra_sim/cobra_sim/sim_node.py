@@ -145,15 +145,8 @@ class SimNode(Node):
 
     def publish_state(self, republish: bool = False) -> None:
         ns, sim = self.now_ns, self.sim
-        self.pub_clock.publish(ros_io.clock_msg(ns))
-        if self.ticks % self.tactile_every == 0:
-            self.pub_tactile.publish(ros_io.tactile_msg(ns, sim.taxel_positions(), sim.tactile(), self.links))
-        self.pub_imu.publish(ros_io.imu_msg(ns, sim.imu()))
-        if self.ticks % self.odom_every == 0 or republish:
-            pos, yaw = sim.robot_pose()
-            lin, rate = sim.robot_velocity()
-            self.pub_odom.publish(ros_io.odom_msg(ns, pos, yaw, lin, rate))
-        # Last: /joint_states is what the controllers answer.
+        # /joint_states first: it is what the controllers answer, so it starts the tick's
+        # critical path; the rest of the tick's messages follow while they compute.
         self.pub_joints.publish(ros_io.joint_state_msg(ns, sim.joint_positions(), sim.joint_velocities(),
                                                        sim.joint_efforts()))
         if not republish:
@@ -161,6 +154,14 @@ class SimNode(Node):
             self.published_at[ns] = self.waiting_since
             if len(self.published_at) > 200:
                 del self.published_at[min(self.published_at)]
+        self.pub_clock.publish(ros_io.clock_msg(ns))
+        if self.ticks % self.odom_every == 0 or republish:
+            pos, yaw = sim.robot_pose()
+            lin, rate = sim.robot_velocity()
+            self.pub_odom.publish(ros_io.odom_msg(ns, pos, yaw, lin, rate))
+        self.pub_imu.publish(ros_io.imu_msg(ns, sim.imu()))
+        if self.ticks % self.tactile_every == 0:
+            self.pub_tactile.publish(ros_io.tactile_msg(ns, sim.taxel_positions(), sim.tactile(), self.links))
 
     def open_viewer(self) -> None:
         import os
