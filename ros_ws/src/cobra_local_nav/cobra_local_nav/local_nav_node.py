@@ -14,6 +14,7 @@ and the running policy stays.
 
 from __future__ import annotations
 
+import collections
 import math
 
 import numpy as np
@@ -22,7 +23,7 @@ from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
-from sensor_msgs.msg import JointState
+from sensor_msgs.msg import Imu, JointState, PointCloud2
 from std_msgs.msg import UInt8MultiArray
 
 from cobra_joint_ctrl.spin_ros import run
@@ -70,6 +71,12 @@ class LocalNavNode(Node):
         self.create_subscription(JointState, "/joint_states", self.on_states, TICK_QOS)
         self.create_subscription(Odometry, "/odom", self.on_odom, TICK_QOS)
         self.create_subscription(PoseStamped, "/waypoint", self.on_waypoint, TICK_QOS)
+        # Touch and IMU for the learned policies (the Adaptors read the last 1 s of taxels);
+        # the scripted policies steer from /odom and /waypoint alone. Kept raw, parsed on use.
+        self.tactile = collections.deque(maxlen=50)
+        self.imu = None
+        self.create_subscription(PointCloud2, "/tactile", self.tactile.append, TICK_QOS)
+        self.create_subscription(Imu, "/imu/data", self.on_imu, TICK_QOS)
         self.get_logger().info(f"policy {self.policy_name}, policy step {self.period_ns / 1e9} s, "
                                f"{'lockstep' if self.lockstep else 'free running'}")
 
@@ -86,6 +93,9 @@ class LocalNavNode(Node):
         return SetParametersResult(successful=True)
 
     # ---------------------------------------------------------------- messages
+    def on_imu(self, msg: Imu) -> None:
+        self.imu = msg
+
     def on_odom(self, msg: Odometry) -> None:
         self.buffer.put("odom", stamp_ns(msg.header.stamp), msg)
         self.try_tick()
