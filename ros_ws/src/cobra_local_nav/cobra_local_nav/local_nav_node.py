@@ -75,7 +75,7 @@ class LocalNavNode(Node):
         # the scripted policies steer from /odom and /waypoint alone. Kept raw, parsed on use.
         self.tactile = collections.deque(maxlen=50)
         self.imu = None
-        self.create_subscription(PointCloud2, "/tactile", self.tactile.append, TICK_QOS)
+        self.create_subscription(PointCloud2, "/tactile", lambda msg: self.tactile.append(msg), TICK_QOS)
         self.create_subscription(Imu, "/imu/data", self.on_imu, TICK_QOS)
         self.get_logger().info(f"policy {self.policy_name}, policy step {self.period_ns / 1e9} s, "
                                f"{'lockstep' if self.lockstep else 'free running'}")
