@@ -18,16 +18,13 @@ from __future__ import annotations
 import numpy as np
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
-from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
-from cobra_joint_ctrl.spin_ros import run
+from cobra_joint_ctrl.spin_ros import JOINT_NAMES, TICK_QOS, run
 from cobra_joint_ctrl.pid import GAIN_RANGES, JointPID, check_gain, load_gains
 from cobra_joint_ctrl.tick_sync import StampBuffer, split_ns, stamp_ns
 
 N = 11
-JOINT_NAMES = [f"joint_{i}" for i in range(1, N + 1)]
-TICK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE)
 
 
 class JointCtrlNode(Node):

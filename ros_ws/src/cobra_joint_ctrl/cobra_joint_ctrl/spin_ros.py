@@ -1,4 +1,5 @@
-"""The main() every node shares: init, build the node, spin it, shut down cleanly.
+"""What every node shares: the contract's joint names and QoS, and main(): init, build the
+node, spin it, shut down cleanly.
 
 The executor is rclpy's SingleThreadedExecutor. (rclpy.experimental's EventsExecutor would be
 cheaper per callback, but in this rclpy build its timers never fire and its shutdown hangs, so
@@ -13,6 +14,15 @@ import sys
 
 import rclpy
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+# The interface contract every node and tool shares (README, "The ROS 2 stack").
+JOINT_NAMES = [f"joint_{i}" for i in range(1, 12)]
+# Tick topics: reliable (a lost message would stall lockstep), keep the last 10, volatile.
+TICK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE)
+# /map and /plan: latched for late joiners.
+LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
 def make_executor():

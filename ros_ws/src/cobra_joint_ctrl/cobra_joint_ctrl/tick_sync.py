@@ -37,9 +37,6 @@ class StampBuffer:
     def get(self, topic: str, ns: int):
         return self.store[topic].get(ns)
 
-    def has(self, topics: list[str], ns: int) -> bool:
-        return all(ns in self.store[t] for t in topics)
-
     def latest(self, topic: str):
         """(stamp, msg) of the newest message on ``topic``, or (None, None)."""
         slot = self.store[topic]

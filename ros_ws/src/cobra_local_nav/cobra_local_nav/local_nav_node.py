@@ -22,19 +22,16 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
-from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Imu, JointState, PointCloud2
 from std_msgs.msg import UInt8MultiArray
 
-from cobra_joint_ctrl.spin_ros import run
+from cobra_joint_ctrl.spin_ros import JOINT_NAMES, TICK_QOS, run
 from cobra_joint_ctrl.tick_sync import StampBuffer, split_ns, stamp_ns
 from cobra_local_nav.cpg import CPG
 from cobra_local_nav.gaits import cpg_config
 from cobra_local_nav.policies import PolicyError, make_policy, policy_names
 
 N = 11
-JOINT_NAMES = [f"joint_{i}" for i in range(1, N + 1)]
-TICK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE)
 
 
 def yaw_of(q) -> float:

@@ -15,9 +15,9 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState, PointCloud2, PointField
 
+from cobra_joint_ctrl.spin_ros import JOINT_NAMES
 from cobra_joint_ctrl.tick_sync import split_ns
 
-JOINT_NAMES = [f"joint_{i}" for i in range(1, 12)]
 
 # /tactile point layout: float32 x, y, z (odom frame, m), float32 force (N), uint16 link.
 CLOUD_DTYPE = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("force", "<f4"), ("link", "<u2")])

@@ -20,12 +20,11 @@ import time
 import numpy as np
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState, PointCloud2
 
-from cobra_joint_ctrl.spin_ros import run
+from cobra_joint_ctrl.spin_ros import TICK_QOS, LATCHED_QOS, run
 from cobra_joint_ctrl.pid import JointPID, load_gains
 from cobra_joint_ctrl.tick_sync import stamp_ns
 from cobra_sim import ros_io
@@ -35,10 +34,6 @@ from cobra_sim.worlds import make_world
 
 STALE_NS = 50_000_000     # a command older than 50 ms of sim time is stale (realtime mode)
 
-# Tick-critical topics: reliable, keep the last 10, volatile.
-TICK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE)
-LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
 def _float(desc, lo, hi):
