@@ -68,3 +68,6 @@ def test_bench_stack_json_shape():
     assert out["lockstep_rtf"] > 0.5
     assert set(out["realtime"]) >= {"deadline_miss_ratio", "latency_ms_p50", "latency_ms_p99"}
     assert set(out["cpu_percent"]) == {"cobra_sim", "joint_ctrl", "local_nav", "planner"}
+    # both executors ran the same lockstep stack to the end
+    assert set(out["lockstep_rtf_by_executor"]) == {"events", "single"}
+    assert all(v > 0.5 for v in out["lockstep_rtf_by_executor"].values())

@@ -1,9 +1,19 @@
 """What every node shares: the contract's joint names and QoS, and main(): init, build the
 node, spin it, shut down cleanly.
 
-The executor is rclpy's SingleThreadedExecutor. (rclpy.experimental's EventsExecutor would be
-cheaper per callback, but in this rclpy build its timers never fire and its shutdown hangs, so
-COBRA_EXECUTOR=events is there only to measure it.) A node that cannot start (a bad parameter) prints why and exits with status 2; Ctrl-C and
+The executor. In rclpy the executor, not DDS, is the cost of a message: the
+SingleThreadedExecutor rebuilds its wait set in Python on every wake-up, so each callback
+pays for every entity of the node (a parameter service, a publisher's QoS-event handlers).
+Measured here: 60 us per callback for a bare node, 200 us for a node shaped like /cobra_sim
+(7 parameter services, 6 publishers, 3 subscriptions). The EventsExecutor
+(rclpy.experimental, C++) dispatches each event as it comes, at a flat cost, and lifts the
+lockstep stack from about 4x to about 7x real time (``scripts/bench.py stack`` measures both
+side by side). It is the default. In this rclpy build (7.1.6) its ``spin()`` busy-waits and
+never fires timers, while ``spin_once(timeout)`` works; so the loop below drives it with
+``spin_once``, which also lets SIGINT/SIGTERM end the loop. ``COBRA_EXECUTOR=single`` selects
+the SingleThreadedExecutor.
+
+A node that cannot start (a bad parameter) prints why and exits with status 2; Ctrl-C and
 SIGTERM end it with status 0.
 """
 
@@ -23,16 +33,37 @@ TICK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=Rel
 # /map and /plan: latched for late joiners.
 LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
+EXECUTORS = ("events", "single")
 
 
-def make_executor():
-    if os.environ.get("COBRA_EXECUTOR", "single") == "events":
+def executor_kind() -> str:
+    kind = os.environ.get("COBRA_EXECUTOR", "events")
+    if kind not in EXECUTORS:
+        raise ValueError(f"COBRA_EXECUTOR: expected one of {EXECUTORS}, got {kind!r}")
+    return kind
+
+
+def make_executor(kind: str, context=None):
+    if kind == "events":
         from rclpy.experimental import EventsExecutor
-        return EventsExecutor()
-    return SingleThreadedExecutor()
+        return EventsExecutor(context=context)
+    return SingleThreadedExecutor(context=context)
+
+
+def spin(executor, kind: str) -> None:
+    if kind == "single":
+        executor.spin()
+        return
+    while rclpy.ok():                      # see the module docstring: spin_once, not spin
+        executor.spin_once(timeout_sec=0.1)
 
 
 def run(factory, name: str, startup_errors: tuple = (ValueError,)) -> None:
+    try:
+        kind = executor_kind()
+    except ValueError as exc:
+        print(f"{name}: {exc}", file=sys.stderr, flush=True)
+        raise SystemExit(2) from None
     rclpy.init(args=sys.argv)
     try:
         node = factory()
@@ -40,10 +71,10 @@ def run(factory, name: str, startup_errors: tuple = (ValueError,)) -> None:
         print(f"{name}: {exc}", file=sys.stderr, flush=True)
         rclpy.try_shutdown()
         raise SystemExit(2) from None
-    executor = make_executor()
+    executor = make_executor(kind)
     executor.add_node(node)
     try:
-        executor.spin()
+        spin(executor, kind)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:

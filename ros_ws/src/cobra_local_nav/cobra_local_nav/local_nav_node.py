@@ -69,11 +69,12 @@ class LocalNavNode(Node):
         self.create_subscription(Odometry, "/odom", self.on_odom, TICK_QOS)
         self.create_subscription(PoseStamped, "/waypoint", self.on_waypoint, TICK_QOS)
         # Touch and IMU for the learned policies (the Adaptors read the last 1 s of taxels);
-        # the scripted policies steer from /odom and /waypoint alone. Kept raw, parsed on use.
+        # the scripted policies steer from /odom and /waypoint alone. Kept serialized (raw=True:
+        # no deserialization at 100 Hz and 50 Hz) and parsed on use (rclpy.serialization).
         self.tactile = collections.deque(maxlen=50)
         self.imu = None
-        self.create_subscription(PointCloud2, "/tactile", lambda msg: self.tactile.append(msg), TICK_QOS)
-        self.create_subscription(Imu, "/imu/data", self.on_imu, TICK_QOS)
+        self.create_subscription(PointCloud2, "/tactile", lambda data: self.tactile.append(data), TICK_QOS, raw=True)
+        self.create_subscription(Imu, "/imu/data", self.on_imu, TICK_QOS, raw=True)
         self.get_logger().info(f"policy {self.policy_name}, policy step {self.period_ns / 1e9} s, "
                                f"{'lockstep' if self.lockstep else 'free running'}")
 
@@ -90,8 +91,8 @@ class LocalNavNode(Node):
         return SetParametersResult(successful=True)
 
     # ---------------------------------------------------------------- messages
-    def on_imu(self, msg: Imu) -> None:
-        self.imu = msg
+    def on_imu(self, data: bytes) -> None:
+        self.imu = data
 
     def on_odom(self, msg: Odometry) -> None:
         self.buffer.put("odom", stamp_ns(msg.header.stamp), msg)

@@ -28,6 +28,7 @@ import rclpy  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
 
+UNKNOWN_NODE = "_NODE_NAME_UNKNOWN_"   # what rmw reports for a node whose name has not arrived yet
 DISCOVERY_WAIT = 1.5      # s to let discovery settle before listing the graph
 
 
@@ -106,16 +107,25 @@ class Cli(Node):
         super().__init__(f"_ros2cli_{os.getpid()}", start_parameter_services=False)
 
     def settle(self):
-        """Spin until discovery settles: at least 2 s, then the graph unchanged for 1 s (at
-        most 8 s). ros2cli keeps a daemon for this; without one, every call discovers anew."""
+        """Spin until discovery settles: at least 2 s, then the graph unchanged for 1 s and
+        every endpoint's node known (at most 8 s). ros2cli keeps a daemon for this; without
+        one, every call discovers anew. Node names come later than the endpoints (in each
+        participant's ros_discovery_info), so an endpoint of an unnamed node means: not yet."""
         start = changed = time.monotonic()
         seen = None
-        while (time.monotonic() - start < 2.0 or time.monotonic() - changed < 1.0) \
-                and time.monotonic() - start < 8.0:
+        while time.monotonic() - start < 8.0:
             rclpy.spin_once(self, timeout_sec=0.05)
             graph = (sorted(self.get_topic_names_and_types()), sorted(self.get_node_names_and_namespaces()))
             if graph != seen:
                 seen, changed = graph, time.monotonic()
+            now = time.monotonic()
+            if now - start >= 2.0 and now - changed >= 1.0 and not self.unnamed_endpoints(graph[0]):
+                return
+
+    def unnamed_endpoints(self, topics) -> bool:
+        return any(info.node_name in ("", UNKNOWN_NODE)
+                   for topic, _ in topics
+                   for info in self.get_publishers_info_by_topic(topic) + self.get_subscriptions_info_by_topic(topic))
 
     def topic_types(self, topic):
         return dict(self.get_topic_names_and_types()).get(topic)
