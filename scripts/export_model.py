@@ -55,23 +55,25 @@ def main() -> int:
           f"{check.njnt} joints, {check.nu} actuators, {check.nsensor} sensors; "
           f"world {world.name}, {world.heights.shape[1]}x{world.heights.shape[0]} heightfield")
     if args.map is not None:
-        write_map(args.map, world.occupancy_grid())
-        print(f"wrote {args.map} and {args.map.with_suffix('.pgm')}: {world.blocks.shape[1]}x"
-              f"{world.blocks.shape[0]} blocks of {world.block} m")
+        grid = world.traversability_grid()
+        write_map(args.map, grid)
+        print(f"wrote {args.map} and {args.map.with_suffix('.pgm')}: the /map traversability grid, "
+              f"{grid['width']}x{grid['height']} cells of {grid['resolution']} m")
     return 0
 
 
 def write_map(path: Path, grid: dict) -> None:
-    """map_server format: a binary PGM (top row = highest y) and its YAML description."""
+    """map_server format: a binary PGM (top row = highest y) and its YAML description, in
+    ``scale`` mode: pixel 255 (free) .. 0 (lethal) for cost 0..100, 205 for unknown."""
     import numpy as np
-    cells = np.asarray(grid["data"]).reshape(grid["height"], grid["width"])
-    image = np.where(cells >= 50, 0, 254).astype(np.uint8)[::-1]          # walls black
+    cells = np.asarray(grid["data"], dtype=int).reshape(grid["height"], grid["width"])
+    image = np.where(cells < 0, 205, np.round(255 * (1 - cells / 100))).astype(np.uint8)[::-1]
     pgm = path.with_suffix(".pgm")
     path.parent.mkdir(parents=True, exist_ok=True)
     pgm.write_bytes(f"P5\n{grid['width']} {grid['height']}\n255\n".encode() + image.tobytes())
-    path.write_text(f"image: {pgm.name}\nmode: trinary\nresolution: {grid['resolution']}\n"
+    path.write_text(f"image: {pgm.name}\nmode: scale\nresolution: {grid['resolution']}\n"
                     f"origin: [{grid['origin'][0]}, {grid['origin'][1]}, 0.0]\nnegate: 0\n"
-                    "occupied_thresh: 0.65\nfree_thresh: 0.25\n")
+                    "occupied_thresh: 0.99\nfree_thresh: 0.0\n")
 
 
 if __name__ == "__main__":

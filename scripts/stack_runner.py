@@ -62,14 +62,14 @@ def choose_goal(world, which) -> tuple[float, float]:
                 queue.append((nr, nc))
     cells = sorted(dist, key=lambda cell: (dist[cell], cell))
     cell = next(c for c in cells if dist[c] >= 4) if which == "near" else cells[-1]
-    astar(free, start, cell)          # reachable by the planner's moves too
+    astar(np.where(free, 1.0, np.inf), start, cell)      # reachable by the planner's moves too
     return world.block_center(*cell)
 
 
 class Observer(Node):
     def __init__(self):
         super().__init__("run_stack", parameter_overrides=[])
-        self.rows, self.status, self.plan = [], None, []
+        self.rows, self.status, self.plan, self.waypoints = [], None, [], []
         self.waypoint, self.gaits, self.sim_time, self.k_of_n = None, "", 0.0, ""
         self.first_tick_wall = None
         self.create_subscription(Odometry, "/odom", self.on_odom, TICK_QOS)
@@ -104,6 +104,8 @@ class Observer(Node):
 
     def on_waypoint(self, msg):
         self.waypoint = (msg.pose.position.x, msg.pose.position.y)
+        if not self.waypoints or self.waypoints[-1] != self.waypoint:
+            self.waypoints.append(self.waypoint)
 
     def on_gaits(self, msg):
         self.gaits = " ".join(str(v) for v in msg.data)
@@ -273,7 +275,8 @@ class StackRun:
             if ready and self.ready_since is None:
                 self.ready_since = now
             if self.ready_since is not None and now - self.ready_since > 0.5 \
-                    and (status is None or status.message.startswith("planning: waiting")) and now - last_goal > 1.0:
+                    and (status is None or status.message.startswith(("waiting", "planning: waiting"))) \
+                    and now - last_goal > 1.0:
                 self.obs.send_goal(*self.goal)
                 last_goal = now
             dead = self.dead_child()
@@ -351,7 +354,10 @@ class StackRun:
         ax.imshow(world.heights, origin="lower", cmap="gray_r", extent=(0, sx, 0, sy), alpha=0.9)
         if self.obs.plan:
             plan = np.array(self.obs.plan)
-            ax.plot(plan[:, 0], plan[:, 1], "o--", color="tab:blue", ms=3, lw=1, label="plan (waypoints)")
+            ax.plot(plan[:, 0], plan[:, 1], "--", color="tab:blue", lw=1, label="plan (A* path)")
+        if self.obs.waypoints:
+            wps = np.array(self.obs.waypoints)
+            ax.plot(wps[:, 0], wps[:, 1], "o", color="tab:blue", ms=4, label="waypoints")
         if len(xy):
             ax.plot(xy[:, 0], xy[:, 1], "-", color="tab:red", lw=1.5, label="CoM trajectory")
             ax.plot(*xy[0], "wo", mec="k", label="start")

@@ -48,15 +48,16 @@ def test_sim_demo_writes_png(tmp_path):
     assert bad.returncode != 0 and "unknown preset 'moonwalk'" in bad.stderr
 
 
-def test_export_cave_with_block_map(tmp_path):
+def test_export_cave_with_traversability_map(tmp_path):
     import yaml
     result = run_script("export_model.py", "--out", tmp_path / "cave.xml", "--world", "cave",
                         "--cave-seed", 3, "--map", tmp_path / "cave3.yaml")
     assert result.returncode == 0, result.stderr
     meta = yaml.safe_load((tmp_path / "cave3.yaml").read_text())
-    assert meta["resolution"] == 4.0 and meta["image"] == "cave3.pgm"
+    assert meta["resolution"] == 0.5 and meta["image"] == "cave3.pgm" and meta["mode"] == "scale"
     header, _, pixels = (tmp_path / "cave3.pgm").read_bytes().partition(b"255\n")
-    assert header.split()[1:3] == [b"39", b"26"] and len(pixels) == 39 * 26
+    assert header.split()[1:3] == [b"310", b"204"] and len(pixels) == 310 * 204
+    assert min(pixels) == 0 and max(pixels) > 200      # walls black, open floor light
     model = mujoco.MjModel.from_xml_path(str(tmp_path / "cave.xml"))
     assert model.hfield_nrow[0] == 1021 and model.hfield_ncol[0] == 1551
 
@@ -71,3 +72,14 @@ def test_bench_stack_json_shape():
     # both executors ran the same lockstep stack to the end
     assert set(out["lockstep_rtf_by_executor"]) == {"events", "single"}
     assert all(v > 0.5 for v in out["lockstep_rtf_by_executor"].values())
+
+
+def test_bench_planner_json_shape():
+    result = run_script("bench.py", "planner", "--json", "--repeats", "1", timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    out = json.loads(result.stdout)
+    assert [c["seed"] for c in out["caves"]] == [0, 1, 2, 3, 4]
+    for cave in out["caves"]:
+        assert set(cave) >= {"seed", "block_ms", "costmap_ms", "expanded", "dijkstra_ms"}
+        assert cave["optimal"] and cave["expanded"] <= cave["dijkstra_expanded"]
+    assert out["block_ms_max"] == max(c["block_ms"] for c in out["caves"])

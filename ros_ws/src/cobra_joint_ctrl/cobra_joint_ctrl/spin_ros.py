@@ -55,7 +55,13 @@ def spin(executor, kind: str) -> None:
         executor.spin()
         return
     while rclpy.ok():                      # see the module docstring: spin_once, not spin
-        executor.spin_once(timeout_sec=0.1)
+        try:
+            executor.spin_once(timeout_sec=0.1)
+        except RuntimeError:
+            # SIGINT/SIGTERM shut the context down under a spin_once in flight: it then fails
+            # to hand its event to Python. Anything else is a real error.
+            if rclpy.ok():
+                raise
 
 
 def run(factory, name: str, startup_errors: tuple = (ValueError,)) -> None:

@@ -1,145 +1,160 @@
-"""/planner: A* on the /map block grid, then the waypoint the robot is steering to.
+"""/planner: the thin ROS wrapper of cobra_planner.navigator.
 
-Subscribes /map (transient local), /odom and /goal_pose; publishes /plan (transient local),
-/waypoint and /navigation/status. Once a goal is in, it answers every /odom stamped t with the
-current /waypoint stamped t (what /local_nav waits for in lockstep), advancing when the robot
-comes within ``waypoint_tolerance``. A goal it cannot plan to gives an ERROR status with the
-reason; the node keeps running and the robot holds where it is.
+Subscribes /map (transient local), /odom and /goal_pose; publishes /plan (transient local:
+the whole path, with the heading along it), /waypoint and /navigation/status
+(diagnostic_msgs/DiagnosticStatus: level OK/WARN/ERROR, a readable message, values
+error_code, progress k/N, distance_left, replans). Once a goal is in, it answers every /odom
+stamped t with the /waypoint stamped t (what /local_nav waits for in lockstep). The status is
+published when it changes and once a second of sim time. Bad messages are dropped with a
+warning; a goal that cannot be reached gives ERROR and the robot holds; the node keeps running.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 
-from cobra_joint_ctrl.spin_ros import TICK_QOS, LATCHED_QOS, run
-from cobra_planner.grid_astar import NoPath
-from cobra_planner.waypoints import Grid, WaypointPlan
+from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, run
+from cobra_joint_ctrl.tick_sync import stamp_ns
+from cobra_planner.costmap import Costmap
+from cobra_planner.navigator import ERROR, OK, NavConfig, Navigator
+
+LEVELS = {OK: DiagnosticStatus.OK, "WARN": DiagnosticStatus.WARN, ERROR: DiagnosticStatus.ERROR}
+# parameter: (description, range, changeable at run time)
+PARAMETERS = {
+    "grid": ("plan on 'costmap' (the /map cells) or 'block' (the paper's 4 m blocks)", None, False),
+    "block_size": ("the paper's block (m)", (0.5, 20.0), False),
+    "robot_half_width": ("inflation: lethal within this distance of a wall (m)", (0.0, 5.0), False),
+    "inflation_radius": ("inflation: cost decays to 0 at this distance (m)", (0.0, 10.0), False),
+    "cost_scaling": ("inflation: exp(-scaling (d - half width)) (1/m)", (0.0, 100.0), False),
+    "cost_weight": ("step cost = length (1 + w cost / 100)", (0.0, 100.0), False),
+    "unknown_cost": ("-1: unknown cells are lethal; 0..99: their cost", (-1, 99), False),
+    "plan_tolerance": ("a lethal start or goal moves to a passable cell this near (m)", (0.0, 20.0), False),
+    "waypoint_tolerance": ("advance to the next waypoint within this distance (m)", (0.05, 10.0), True),
+    "goal_tolerance": ("the goal is reached within this distance (m)", (0.05, 10.0), True),
+    "replan_distance": ("replan when this far from the path ahead (m)", (0.1, 100.0), True),
+    "shortcut": ("shortcut waypoints with line of sight on the costmap", None, False),
+    "shortcut_max_cost": ("a shortcut crosses no cell costlier than this", (0, 99), False),
+    "max_waypoint_spacing": ("a shortcut skips to at most this far (m)", (0.5, 100.0), False),
+    "max_iterations": ("A*: give up after this many expansions", (1, 100_000_000), False),
+    "max_planning_time": ("A*: give up after this long (wall s)", (0.001, 600.0), False),
+}
 
 
+def _descriptor(name: str) -> ParameterDescriptor:
+    desc, rng, dynamic = PARAMETERS[name]
+    d = ParameterDescriptor(description=desc, read_only=not dynamic)
+    if isinstance(rng, tuple) and isinstance(rng[0], int):
+        d.integer_range = [IntegerRange(from_value=rng[0], to_value=rng[1], step=1)]
+    elif isinstance(rng, tuple):
+        d.floating_point_range = [FloatingPointRange(from_value=float(rng[0]), to_value=float(rng[1]), step=0.0)]
+    return d
 
-def _range(desc, lo, hi):
-    return ParameterDescriptor(description=desc, floating_point_range=[
-        FloatingPointRange(from_value=lo, to_value=hi, step=0.0)])
+
+def yaw_of(q) -> float:
+    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
 
 
-def yaw_quaternion(yaw: float):
-    return math.sin(yaw / 2), math.cos(yaw / 2)
+def pose(stamp, x, y, yaw) -> PoseStamped:
+    out = PoseStamped()
+    out.header.stamp, out.header.frame_id = stamp, "map"
+    out.pose.position.x, out.pose.position.y = float(x), float(y)
+    out.pose.orientation.z, out.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+    return out
 
 
 class PlannerNode(Node):
     def __init__(self):
         super().__init__("planner")
-        self.declare_parameter("waypoint_tolerance", 1.0, _range("advance within this distance (m)", 0.05, 10.0))
-        self.declare_parameter("goal_tolerance", 0.5, _range("goal reached within this distance (m)", 0.05, 10.0))
-        self.grid = None
-        self.plan = None
-        self.hold = None               # (x, y) to hold at after a failure or at the goal
-        self.status = None
+        defaults = NavConfig()
+        for name in PARAMETERS:
+            self.declare_parameter(name, getattr(defaults, name), _descriptor(name))
+        self.nav = Navigator(NavConfig(**{n: self.get_parameter(n).value for n in PARAMETERS}))
+        self.add_on_set_parameters_callback(self.on_set_parameters)
         self.pub_plan = self.create_publisher(Path, "/plan", LATCHED_QOS)
         self.pub_waypoint = self.create_publisher(PoseStamped, "/waypoint", TICK_QOS)
         self.pub_status = self.create_publisher(DiagnosticStatus, "/navigation/status", TICK_QOS)
         self.create_subscription(OccupancyGrid, "/map", self.on_map, LATCHED_QOS)
         self.create_subscription(Odometry, "/odom", self.on_odom, TICK_QOS)
         self.create_subscription(PoseStamped, "/goal_pose", self.on_goal, TICK_QOS)
-        self.odom = None
         self.last_odom = None
-        self.goal = None
+        self.route = None                     # the route last published on /plan
+        self.last_status = None
         self.last_status_ns = -1
 
+    def on_set_parameters(self, params) -> SetParametersResult:
+        try:
+            config = dataclasses.replace(self.nav.config, **{p.name: p.value for p in params if p.name in PARAMETERS})
+        except (TypeError, ValueError) as exc:
+            return SetParametersResult(successful=False, reason=str(exc))
+        self.nav.config = config
+        return SetParametersResult(successful=True)
+
+    # ---------------------------------------------------------------- messages
     def on_map(self, msg: OccupancyGrid) -> None:
         info = msg.info
-        if info.width * info.height != len(msg.data) or info.resolution <= 0:
-            self.get_logger().error("/map: data size does not match width x height; ignored")
+        try:
+            costmap = Costmap.from_occupancy(info.resolution, (info.origin.position.x, info.origin.position.y),
+                                             info.width, info.height, msg.data)
+        except ValueError as exc:
+            self.get_logger().error(f"/map: {exc}; ignored")
             return
-        self.grid = Grid.from_occupancy(info.resolution, (info.origin.position.x, info.origin.position.y),
-                                        info.width, info.height, msg.data)
-        self.get_logger().info(f"map {info.width}x{info.height} blocks of {info.resolution} m")
-        if self.goal is not None:
-            self.replan()
+        self.get_logger().info(f"map {info.width}x{info.height} cells of {info.resolution} m")
+        self.after(self.nav.set_map(costmap), stamp_ns(msg.header.stamp))
 
     def on_goal(self, msg: PoseStamped) -> None:
-        p, q = msg.pose.position, msg.pose.orientation
-        if not all(math.isfinite(v) for v in (p.x, p.y, q.z, q.w)):
-            self.report(DiagnosticStatus.ERROR, "failed: goal pose is not finite", "invalid_goal")
-            return
-        self.goal = (p.x, p.y, math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z)))
-        self.replan()
+        p = msg.pose.position
+        self.get_logger().info(f"goal ({p.x:.2f}, {p.y:.2f})")
+        self.after(self.nav.set_goal(p.x, p.y, yaw_of(msg.pose.orientation)), stamp_ns(msg.header.stamp))
         if self.last_odom is not None:
             self.on_odom(self.last_odom)      # answer the newest /odom at once (lockstep waits for it)
 
-    def replan(self) -> None:
-        if self.grid is None or self.odom is None:
-            self.report(DiagnosticStatus.WARN, "planning: waiting for /map and /odom", "waiting")
-            return
-        x, y = self.odom
-        try:
-            self.plan = WaypointPlan(self.grid, (x, y), self.goal[:2], self.goal[2],
-                                     self.get_parameter("waypoint_tolerance").value,
-                                     self.get_parameter("goal_tolerance").value)
-        except NoPath as exc:
-            self.plan, self.hold = None, (x, y)
-            self.report(DiagnosticStatus.ERROR, f"failed: {exc}", "no_path")
-            return
-        self.hold = None
-        path = Path()
-        path.header.frame_id = "map"
-        path.header.stamp = self.get_clock().now().to_msg()
-        for wx, wy, wyaw in self.plan.waypoints:
-            pose = PoseStamped()
-            pose.header.frame_id = "map"
-            pose.pose.position.x, pose.pose.position.y = wx, wy
-            pose.pose.orientation.z, pose.pose.orientation.w = yaw_quaternion(wyaw)
-            path.poses.append(pose)
-        self.pub_plan.publish(path)
-        self.report(DiagnosticStatus.OK, f"planning: {len(self.plan.waypoints)} waypoints", "planned")
-
     def on_odom(self, msg: Odometry) -> None:
-        p = msg.pose.pose.position
-        self.odom = (p.x, p.y)
-        self.last_odom = msg
-        if self.goal is None:
+        p = msg.pose.pose
+        if not all(math.isfinite(v) for v in (p.position.x, p.position.y, p.orientation.z, p.orientation.w)):
+            self.get_logger().warn("/odom: non-finite pose; dropped", throttle_duration_sec=5.0)
             return
-        if self.plan is None and self.hold is None:
-            self.replan()
-        out = PoseStamped()
-        out.header = msg.header
-        out.header.frame_id = "map"
-        if self.plan is not None:
-            reached = self.plan.update(p.x, p.y)
-            wx, wy, wyaw = self.plan.current
-            k, n = self.plan.index + 1, len(self.plan.waypoints)
-            left = self.plan.distance_left(p.x, p.y)
-            if reached:
-                self.status_every(msg, DiagnosticStatus.OK, "goal reached", "reached", k, n, left)
-            else:
-                self.status_every(msg, DiagnosticStatus.OK, f"following {k}/{n}", "following", k, n, left)
-        else:
-            (wx, wy), wyaw = self.hold, 0.0
-        out.pose.position.x, out.pose.position.y = wx, wy
-        out.pose.orientation.z, out.pose.orientation.w = yaw_quaternion(wyaw)
-        self.pub_waypoint.publish(out)
+        self.last_odom = msg
+        waypoint, status = self.nav.update(p.position.x, p.position.y, yaw_of(p.orientation))
+        if waypoint is None:
+            return
+        ns = stamp_ns(msg.header.stamp)
+        self.after(status, ns)
+        self.pub_waypoint.publish(pose(msg.header.stamp, *waypoint))
 
-    def status_every(self, msg, level, text, code, k, n, left) -> None:
-        """Status on change, and once a second of sim time."""
-        ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
-        if text != self.status or ns - self.last_status_ns >= 1_000_000_000:
-            self.last_status_ns = ns
-            self.report(level, text, code, progress=f"{k}/{n}", distance_left=f"{left:.2f}")
-
-    def report(self, level, message, code, **values) -> None:
-        self.status = message
-        status = DiagnosticStatus(level=level, name="planner", message=message, hardware_id="cobra")
-        status.values = [KeyValue(key="error_code", value=code)] + [
-            KeyValue(key=k, value=str(v)) for k, v in values.items()]
-        self.pub_status.publish(status)
-        if level == DiagnosticStatus.ERROR:
-            self.get_logger().error(message)
+    # ---------------------------------------------------------------- outputs
+    def after(self, status, ns: int) -> None:
+        """Publish a new route on /plan, and the status when it changed or a second went by."""
+        route = self.nav.route
+        if route is not None and route is not self.route:
+            self.route = route
+            path = Path()
+            path.header.frame_id = "map"
+            path.header.stamp = self.get_clock().now().to_msg()
+            stamp = path.header.stamp
+            heads = [math.atan2(b[1] - a[1], b[0] - a[0]) for a, b in zip(route.path[:-1], route.path[1:])]
+            heads.append(route.waypoints[-1, 2])
+            path.poses = [pose(stamp, x, y, yaw) for (x, y), yaw in zip(route.path, heads)]
+            self.pub_plan.publish(path)
+        key = (status.level, status.message)
+        changed = key != self.last_status
+        if changed or ns - self.last_status_ns >= 1_000_000_000:
+            self.last_status, self.last_status_ns = key, ns
+            out = DiagnosticStatus(level=LEVELS[status.level], name="planner", message=status.message,
+                                   hardware_id="cobra")
+            out.values = [KeyValue(key="error_code", value=str(int(status.code)))] + [
+                KeyValue(key=k, value=str(v)) for k, v in status.values.items()]
+            self.pub_status.publish(out)
+            if changed and status.level == ERROR:
+                self.get_logger().error(status.message)
+            elif changed:
+                self.get_logger().info(status.message)
 
 
 def main():

@@ -1,81 +1,127 @@
-"""Plan on the block grid and follow it waypoint by waypoint (ROS-free core of /planner).
+"""From an A* path to the waypoints the local policy steers to (ROS-free).
 
-The path of block cells from A* becomes waypoints at the block centres (paper Fig. 4a), the
-last one replaced by the goal itself; each waypoint's heading points along the path. The
-robot advances to the next waypoint when it comes within ``tolerance`` of the current one
-(the goal uses ``goal_tolerance``).
+Paper Fig. 4a: the path is cut into contiguous waypoints one block apart. Here
+- ``cut`` keeps the first path point at or past every multiple of ``spacing`` (one block,
+  4 m) of arc length, and the goal;
+- ``shortcut`` then drops a waypoint where the straight segment that skips it is safe on the
+  costmap (every cell it crosses passable and no costlier than ``max_cost``) and no longer
+  than ``max_spacing``;
+- ``with_headings`` gives each waypoint the heading of the path leaving it (the goal keeps
+  the goal pose's yaw): the local policy's goal is a pose.
+``Route`` follows the result: it advances within ``tolerance`` (the goal: ``goal_tolerance``),
+measures how far the robot is from the path still ahead, and the distance left.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
-from cobra_planner.grid_astar import astar
+
+def cut(points: np.ndarray, spacing: float) -> np.ndarray:
+    """Indices of ``points`` (n, 2) one ``spacing`` of arc length apart, the last one included."""
+    if len(points) < 2:
+        return np.array([len(points) - 1])
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
+    marks = np.arange(spacing, arc[-1], spacing)
+    idx = np.unique(np.searchsorted(arc, marks - 1e-9))
+    idx = idx[idx < len(points) - 1]
+    return np.append(idx, len(points) - 1)
 
 
-@dataclass(frozen=True)
-class Grid:
-    resolution: float
-    origin: tuple[float, float]
-    free: np.ndarray              # (rows, cols) bool, row 0 at y = origin[1]
-
-    @staticmethod
-    def from_occupancy(resolution, origin_xy, width, height, data, lethal: int = 50,
-                       unknown_free: bool = False) -> "Grid":
-        cells = np.asarray(data, dtype=int).reshape(height, width)
-        free = (cells >= 0) & (cells < lethal) if not unknown_free else cells < lethal
-        return Grid(float(resolution), (float(origin_xy[0]), float(origin_xy[1])), free)
-
-    def cell_of(self, x: float, y: float) -> tuple[int, int]:
-        return (int(math.floor((y - self.origin[1]) / self.resolution)),
-                int(math.floor((x - self.origin[0]) / self.resolution)))
-
-    def center_of(self, cell: tuple[int, int]) -> tuple[float, float]:
-        return (self.origin[0] + (cell[1] + 0.5) * self.resolution,
-                self.origin[1] + (cell[0] + 0.5) * self.resolution)
+def segment_cells(a, b, origin, resolution) -> np.ndarray:
+    """(row, col) of every cell the segment a-b passes through, sampled at resolution / 4."""
+    n = max(int(math.ceil(math.hypot(b[0] - a[0], b[1] - a[1]) / (resolution / 4))), 1)
+    t = np.linspace(0.0, 1.0, n + 1)
+    xs, ys = a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])
+    rows, cols = np.floor((ys - origin[1]) / resolution), np.floor((xs - origin[0]) / resolution)
+    return np.column_stack([rows, cols]).astype(int)
 
 
-class WaypointPlan:
-    def __init__(self, grid: Grid, start_xy, goal_xy, goal_yaw: float = 0.0,
-                 tolerance: float = 1.0, goal_tolerance: float = 0.5):
-        cells = astar(grid.free, grid.cell_of(*start_xy), grid.cell_of(*goal_xy))
-        points = [grid.center_of(c) for c in cells[1:-1]] + [tuple(goal_xy)]
-        self.waypoints = []
-        prev = tuple(start_xy)
-        for i, p in enumerate(points):
-            nxt = points[i + 1] if i + 1 < len(points) else None
-            yaw = goal_yaw if nxt is None else math.atan2(nxt[1] - prev[1], nxt[0] - prev[0])
-            self.waypoints.append((p[0], p[1], yaw))
-            prev = p
-        self.cells = cells
+def line_of_sight(costmap, a, b, max_cost: int) -> bool:
+    cells = segment_cells(a, b, costmap.origin, costmap.resolution)
+    rows, cols = costmap.shape
+    if (cells < 0).any() or (cells[:, 0] >= rows).any() or (cells[:, 1] >= cols).any():
+        return False
+    cost = costmap.cost[cells[:, 0], cells[:, 1]]
+    return bool(((cost >= 0) & (cost <= max_cost)).all())
+
+
+def shortcut(start, points: np.ndarray, costmap, max_cost: int, max_spacing: float) -> np.ndarray:
+    """Indices of the waypoints kept: greedily the farthest one visible from the last kept."""
+    keep, anchor, i = [], np.asarray(start, float), 0
+    while i < len(points):
+        j = i
+        for k in range(len(points) - 1, i, -1):
+            if (math.hypot(*(points[k] - anchor)) <= max_spacing
+                    and line_of_sight(costmap, anchor, points[k], max_cost)):
+                j = k
+                break
+        keep.append(j)
+        anchor, i = points[j], j + 1
+    return np.array(keep, dtype=int)
+
+
+def with_headings(points: np.ndarray, start, goal_yaw: float) -> np.ndarray:
+    """(n, 3) x, y, yaw: the heading from each waypoint to the next; the goal keeps goal_yaw."""
+    out = np.zeros((len(points), 3))
+    out[:, :2] = points
+    if len(points) > 1:
+        d = np.diff(points, axis=0)
+        out[:-1, 2] = np.arctan2(d[:, 1], d[:, 0])
+    out[-1, 2] = goal_yaw
+    return out
+
+
+def distance_to_polyline(p, poly: np.ndarray) -> float:
+    """Euclidean distance from point p to the polyline through ``poly`` (n, 2)."""
+    p = np.asarray(p, float)
+    if len(poly) == 1:
+        return float(np.hypot(*(poly[0] - p)))
+    a, b = poly[:-1], poly[1:]
+    ab = b - a
+    t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-12), 0, 1)
+    closest = a + t[:, None] * ab
+    return float(np.min(np.hypot(*(closest - p).T)))
+
+
+class Route:
+    """Waypoints (n, 3) and the path they came from (m, 2), followed from ``index``."""
+
+    def __init__(self, waypoints: np.ndarray, path: np.ndarray, tolerance: float, goal_tolerance: float):
+        self.waypoints = np.asarray(waypoints, float)
+        self.path = np.asarray(path, float)
+        self.tolerance, self.goal_tolerance = tolerance, goal_tolerance
         self.index = 0
-        self.tolerance = tolerance
-        self.goal_tolerance = goal_tolerance
         self.reached = False
+        self.passed: list[tuple[float, float]] = []
 
     @property
     def current(self) -> tuple[float, float, float]:
-        return self.waypoints[self.index]
+        return tuple(float(v) for v in self.waypoints[self.index])
 
     def update(self, x: float, y: float) -> bool:
-        """Advance past every waypoint within tolerance; True when the goal is reached."""
+        """Advance past every waypoint within tolerance; True once the goal is reached."""
         while not self.reached:
             wx, wy, _ = self.waypoints[self.index]
             last = self.index == len(self.waypoints) - 1
             if math.hypot(wx - x, wy - y) > (self.goal_tolerance if last else self.tolerance):
                 break
+            self.passed.append((float(wx), float(wy)))
             if last:
                 self.reached = True
             else:
                 self.index += 1
         return self.reached
 
+    def deviation(self, x: float, y: float) -> float:
+        """How far the robot is from the path still ahead: the path from the point nearest to
+        the last waypoint passed (or from its start) to the goal."""
+        anchor = self.passed[-1] if self.passed else self.path[0]
+        k = int(np.argmin(np.hypot(*(self.path - anchor).T)))
+        return distance_to_polyline((x, y), self.path[k:])
+
     def distance_left(self, x: float, y: float) -> float:
-        wx, wy, _ = self.waypoints[self.index]
-        d = math.hypot(wx - x, wy - y)
-        for (ax, ay, _), (bx, by, _) in zip(self.waypoints[self.index:], self.waypoints[self.index + 1:]):
-            d += math.hypot(bx - ax, by - ay)
-        return d
+        pts = np.vstack([[x, y], self.waypoints[self.index:, :2]])
+        return float(np.sum(np.hypot(*np.diff(pts, axis=0).T)))

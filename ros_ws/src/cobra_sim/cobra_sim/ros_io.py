@@ -120,5 +120,5 @@ def occupancy_msg(ns: int, grid: dict) -> OccupancyGrid:
     origin.position.x, origin.position.y = (float(v) for v in grid["origin"])
     origin.orientation.w = 1.0
     msg.info.origin = origin
-    msg.data = [int(v) for v in grid["data"]]
+    msg.data = np.asarray(grid["data"], dtype=np.int8).ravel().tolist()
     return msg

@@ -2,7 +2,7 @@
 
 Publishes /clock, /joint_states and /imu/data every control tick, /tactile at the tactile rate
 (50 Hz), /odom at ``odom_rate`` (20 Hz: the planner and the policy step need no more), and /map
-once (transient local). Applies the efforts of /joint_commands.
+once (transient local: the traversability grid of cobra_sim.traversability). Applies the efforts of /joint_commands.
 
 Modes (parameter ``mode``):
 - ``lockstep``: tick t is published, then the sim waits until /joint_commands stamped t arrive,
@@ -118,7 +118,7 @@ class SimNode(Node):
         self.late_ticks = 0              # realtime: ticks that ran more than a period late
         self.last_tick_wall = None
         self.hold = JointPID(self.n, load_gains(self.n))
-        self.pub_map.publish(ros_io.occupancy_msg(0, self.world.occupancy_grid()))
+        self.pub_map.publish(ros_io.occupancy_msg(0, self.world.traversability_grid()))
         self.viewer, self.viewer_synced = None, 0.0
         if g("viewer"):
             self.open_viewer()

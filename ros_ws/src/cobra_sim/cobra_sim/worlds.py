@@ -75,18 +75,10 @@ class World:
         return ((1 - fx) * (1 - fy) * h[iy, ix] + fx * (1 - fy) * h[iy, ix + 1]
                 + (1 - fx) * fy * h[iy + 1, ix] + fx * fy * h[iy + 1, ix + 1])
 
-    def occupancy_grid(self) -> dict:
-        """The block grid in nav_msgs/OccupancyGrid terms (REP-103 units, row-major from y = 0).
-
-        Keys: resolution (m/cell), width, height (cells), origin (x, y) of cell (0, 0)'s corner,
-        data (list of int, 0 free / 100 wall). A terrain has no walls: all its blocks are free.
-        """
-        sx, sy = self.size
-        blocks = self.blocks if self.blocks is not None else np.full(
-            (math.ceil(sy / self.block - 1e-9), math.ceil(sx / self.block - 1e-9)), FREE, np.int8)
-        rows, cols = blocks.shape
-        return {"resolution": self.block, "width": cols, "height": rows,
-                "origin": self.origin, "data": blocks.astype(int).ravel().tolist()}
+    def traversability_grid(self) -> dict:
+        """The /map of this world: cobra_sim.traversability on config/worlds.yaml's limits."""
+        from cobra_sim.traversability import traversability_grid
+        return traversability_grid(self, world_config()["traversability"])
 
     def block_of(self, x: float, y: float) -> tuple[int, int]:
         """(row, col) of the block holding world point (x, y)."""

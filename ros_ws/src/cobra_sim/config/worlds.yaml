@@ -71,3 +71,14 @@ cave:
   floor:
     - {amplitude: 0.30, wavelength: 8.0, octaves: 3, ridged: false}
     - {amplitude: 0.04, wavelength: 0.8, octaves: 2, ridged: false}
+
+# The traversability grid /cobra_sim publishes as /map (cobra_sim.traversability).
+traversability:
+  resolution: 0.5         # m per cell: 8 cells per 4 m block; ~63k cells on a cave
+  # A cell is lethal at this plane tilt. A design choice (the paper gives no limit): about
+  # three times the steepest tilt the gaits are trained on (T3, 12 deg), so the hills of the
+  # cave floor are costed, not forbidden (README "Planner" lists the floor's slopes).
+  lethal_slope_deg: 35.0
+  # RMS height about the cell's plane at which a cell is lethal: the module diameter
+  # (2 x 0.05 m link radius, config/robot.yaml), the bump a link cannot ride over.
+  lethal_roughness: 0.10

@@ -78,13 +78,27 @@ def test_cave_heightfield_and_blocks():
     assert cave.blocks[cave.block_of(sx, sy)] == FREE
 
 
-def test_occupancy_grid_matches_blocks():
+def test_traversability_grid_marks_walls_lethal_and_scores_the_floor():
     cave = make_cave(2)
-    grid = cave.occupancy_grid()
-    assert (grid["width"], grid["height"], grid["resolution"]) == (39, 26, 4.0)
-    data = np.array(grid["data"]).reshape(26, 39)
-    assert np.array_equal(data, cave.blocks)
-    r, c = cave.block_of(10.0, 6.0)            # row from y, column from x
-    assert (r, c) == (1, 2) and data[r, c] == cave.blocks[1, 2]
-    terrain = make_terrain("T1").occupancy_grid()
-    assert (terrain["width"], terrain["height"]) == (4, 4) and set(terrain["data"]) == {FREE}
+    grid = cave.traversability_grid()
+    assert (grid["width"], grid["height"], grid["resolution"]) == (310, 204, 0.5)
+    data = np.asarray(grid["data"])
+    assert data.shape == (204, 310) and data.min() >= 0 and data.max() == 100
+    # cell (row, col) from (y, x); 8 cells per block: every wall block's cells are lethal
+    walls = np.kron(cave.blocks[:25, :38] != FREE, np.ones((8, 8), bool))
+    assert (data[:200, :304][walls] == 100).all()
+    free = data[:200, :304][~walls]
+    assert np.median(free) < 50           # most of the open floor is cheap to cross
+    # steeper and rougher terrain costs more
+    flat, hilly = make_terrain("T1").traversability_grid(), make_terrain("T5").traversability_grid()
+    assert np.median(flat["data"]) < np.median(hilly["data"])
+
+
+def test_slope_and_roughness_of_known_surfaces():
+    from cobra_sim.traversability import score_cells
+    ys, xs = np.mgrid[0:21, 0:21] * 0.1
+    slope, rough = score_cells(np.tan(np.radians(20)) * xs, 0.1, 0.5)   # a 20 deg ramp
+    assert slope.shape == (4, 4) and np.allclose(np.degrees(slope), 20) and np.allclose(rough, 0, atol=1e-12)
+    bumps = 0.02 * ((-1.0) ** (np.add.outer(np.arange(21), np.arange(21))))
+    slope, rough = score_cells(bumps, 0.1, 0.5)
+    assert np.allclose(rough, 0.02, atol=2e-3)

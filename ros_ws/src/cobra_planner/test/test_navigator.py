@@ -1,0 +1,112 @@
+import numpy as np
+
+from cobra_planner.costmap import LETHAL, Costmap
+from cobra_planner.grid_astar import PlanError
+from cobra_planner.navigator import ERROR, OK, WARN, NavConfig, Navigator
+
+
+def corridor_map():
+    """40 m x 20 m at 0.5 m: walls all round, a wall across x = 20 m with a gap at the top."""
+    cost = np.zeros((40, 80), np.int16)
+    cost[0, :] = cost[-1, :] = cost[:, 0] = cost[:, -1] = LETHAL
+    cost[:30, 39:41] = LETHAL
+    return Costmap(0.5, (0.0, 0.0), cost)
+
+
+def make_nav(**kw):
+    nav = Navigator(NavConfig(**kw))
+    nav.set_map(corridor_map())
+    nav.update(5.0, 5.0)
+    return nav
+
+
+def test_plan_goes_through_the_gap_with_waypoints_about_a_block_apart():
+    nav = make_nav(shortcut=False)
+    status = nav.set_goal(35.0, 5.0)
+    assert status.level == OK and status.message.startswith("planning:")
+    wps = nav.route.waypoints
+    assert np.allclose(wps[-1, :2], (35.0, 5.0))
+    assert wps[:, 1].max() > 15.0                         # through the gap at y > 15 m
+    steps = np.hypot(*np.diff(np.vstack([[5.0, 5.0], wps[:, :2]]), axis=0).T)
+    assert (steps <= 4.0 * np.sqrt(2) + 0.75).all() and (steps[:-1] >= 3.0).all()
+
+
+def test_shortcut_keeps_fewer_waypoints_but_the_same_goal():
+    full, short = make_nav(shortcut=False), make_nav(shortcut=True)
+    full.set_goal(35.0, 5.0)
+    short.set_goal(35.0, 5.0)
+    assert len(short.route.waypoints) < len(full.route.waypoints)
+    assert np.allclose(short.route.waypoints[-1, :2], (35.0, 5.0))
+
+
+def test_waypoints_advance_and_the_goal_is_reached():
+    nav = make_nav()
+    nav.set_goal(35.0, 5.0)
+    seen = []
+    for _ in range(200):
+        (wx, wy, _), status = nav.update(*nav.pose)
+        if status.message == "goal reached":
+            break
+        seen.append((wx, wy))
+        # walk 0.5 m toward the waypoint
+        x, y = nav.pose
+        d = np.hypot(wx - x, wy - y)
+        nav.pose = (x + (wx - x) * min(1, 0.5 / d), y + (wy - y) * min(1, 0.5 / d))
+    assert status.level == OK and status.message == "goal reached"
+    assert len(set(seen)) == len(nav.route.waypoints)       # every waypoint, in turn
+    assert status.values["progress"] == f"{len(nav.route.waypoints)}/{len(nav.route.waypoints)}"
+
+
+def test_straying_replans_without_repeating_passed_waypoints():
+    nav = make_nav(shortcut=False, replan_distance=2.0)
+    nav.set_goal(35.0, 5.0)
+    first = nav.route.waypoints[0]
+    nav.update(first[0], first[1])                         # pass the first waypoint
+    assert nav.passed
+    _, status = nav.update(first[0] + 3.0, first[1] - 3.5)  # pushed off the path
+    assert status.level == WARN and status.message.startswith("replanned (strayed")
+    assert nav.replans == 1
+    passed = np.array(nav.passed)
+    for wx, wy, _ in nav.route.waypoints[:-1]:
+        assert np.hypot(*(passed - (wx, wy)).T).min() > nav.config.waypoint_tolerance
+    _, status = nav.update(first[0] + 3.0, first[1] - 3.5)
+    assert status.level == OK and status.message.startswith("following")
+
+
+def test_goal_in_a_wall_moves_to_the_nearest_free_cell_within_the_tolerance():
+    nav = make_nav(plan_tolerance=1.5)
+    status = nav.set_goal(20.0, 5.0)                        # inside the cross wall (+ inflation)
+    assert status.level == OK
+    gx, gy, _ = nav.route.waypoints[-1]
+    assert 0.5 <= np.hypot(gx - 20.0, gy - 5.0) <= 1.5 + 0.25 * np.sqrt(2)   # a cell centre
+    assert nav.costmap.cost[nav.costmap.cell_of(gx, gy)] < LETHAL
+
+
+def test_unreachable_goal_is_an_error_and_the_robot_holds():
+    nav = make_nav(plan_tolerance=0.25)
+    status = nav.set_goal(20.0, 5.0)                        # inside the cross wall
+    assert status.level == ERROR and status.code == PlanError.GOAL_OCCUPIED
+    waypoint, status = nav.update(5.0, 5.0, 0.2)
+    assert waypoint == (5.0, 5.0, 0.0) and status.level == ERROR
+    status = nav.set_goal(200.0, 5.0)
+    assert status.code == PlanError.GOAL_OUTSIDE_MAP
+    status = nav.set_goal(35.0, 5.0)                        # a good goal plans again
+    assert status.level == OK
+
+
+def test_a_closed_map_replans_and_fails_with_no_path():
+    nav = make_nav()
+    nav.set_goal(35.0, 5.0)
+    closed = corridor_map()
+    closed.cost[:, 39:41] = LETHAL
+    status = nav.set_map(closed)
+    assert status.level == ERROR and status.code == PlanError.NO_VALID_PATH
+
+
+def test_goal_before_map_waits_then_plans():
+    nav = Navigator(NavConfig())
+    status = nav.set_goal(35.0, 5.0)
+    assert status.level == WARN and status.code == PlanError.NO_MAP
+    nav.set_map(corridor_map())
+    waypoint, status = nav.update(5.0, 5.0)
+    assert nav.route is not None and waypoint is not None
