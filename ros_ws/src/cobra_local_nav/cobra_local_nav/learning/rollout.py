@@ -1,0 +1,90 @@
+"""Rollout workers: each runs its own simulator with a copy of the actor and returns chunks
+of transitions to the learner (paper Fig. 7). The same class runs in the learner's process
+(``--workers 0``) or as a Ray actor (``ray_worker_class``), so both paths share one code.
+
+A worker tags every chunk with the version of the weights that produced it, so the learner
+can measure staleness (learner version - chunk version).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from cobra_local_nav.learning.sac import SquashedGaussianActor, act, scale_action
+
+
+def make_env(spec: dict):
+    """An env from a picklable spec {"id": gym id, "kwargs": {...}}; imports register the ids."""
+    import gymnasium as gym
+    import cobra_local_nav  # noqa: F401  (registers CobraCPG-v0)
+    return gym.make(spec["id"], **spec.get("kwargs", {}))
+
+
+class RolloutWorker:
+    def __init__(self, env_spec: dict, hidden: tuple, seed: int, worker_id: int = 0):
+        torch.set_num_threads(1)
+        self.env = make_env(env_spec)
+        self.low = self.env.action_space.low.astype(np.float64)
+        self.high = self.env.action_space.high.astype(np.float64)
+        obs_dim = int(np.prod(self.env.observation_space.shape))
+        self.act_dim = int(np.prod(self.env.action_space.shape))
+        self.actor = SquashedGaussianActor(obs_dim, self.act_dim, tuple(hidden))
+        self.version = -1
+        self.worker_id = worker_id
+        self.rng = np.random.default_rng([seed, worker_id])
+        self.episode_seed = int(self.rng.integers(2**31))
+        self.obs, _ = self.env.reset(seed=self.episode_seed)
+        self.ep_return, self.ep_len = 0.0, 0
+
+    def set_weights(self, tensors: dict, version: int) -> int:
+        self.actor.load_state_dict(tensors)
+        self.version = int(version)
+        return self.version
+
+    def collect(self, n: int, random: bool = False) -> dict:
+        """``n`` transitions; actions uniform in [-1, 1] while ``random`` (the warm-up)."""
+        obs_l, act_l, rew_l, nxt_l, done_l, episodes = [], [], [], [], [], []
+        for _ in range(n):
+            a = self.rng.uniform(-1.0, 1.0, self.act_dim) if random else act(self.actor, self.obs)
+            nxt, r, terminated, truncated, info = self.env.step(scale_action(a, self.low, self.high))
+            obs_l.append(self.obs)
+            act_l.append(a)
+            rew_l.append(r)
+            nxt_l.append(nxt)
+            done_l.append(float(terminated))        # a truncated episode is bootstrapped
+            self.ep_return += float(r)
+            self.ep_len += 1
+            self.obs = nxt
+            if terminated or truncated:
+                episodes.append({"return": self.ep_return, "length": self.ep_len,
+                                 "success": bool(info.get("success", False))})
+                self.episode_seed = int(self.rng.integers(2**31))
+                self.obs, _ = self.env.reset(seed=self.episode_seed)
+                self.ep_return, self.ep_len = 0.0, 0
+        return {"batch": {"obs": np.asarray(obs_l, np.float32), "act": np.asarray(act_l, np.float32),
+                          "rew": np.asarray(rew_l, np.float32), "next_obs": np.asarray(nxt_l, np.float32),
+                          "done": np.asarray(done_l, np.float32)},
+                "episodes": episodes, "version": self.version, "worker": self.worker_id}
+
+    def evaluate(self, seeds: list[int]) -> list[float]:
+        """Deterministic-actor returns on episodes with these reset seeds (a separate env)."""
+        returns = []
+        for s in seeds:
+            obs, _ = self.env.reset(seed=int(s))
+            total, done = 0.0, False
+            while not done:
+                obs, r, terminated, truncated, _ = self.env.step(
+                    scale_action(act(self.actor, obs, deterministic=True), self.low, self.high))
+                total += float(r)
+                done = terminated or truncated
+            returns.append(total)
+        self.obs, _ = self.env.reset(seed=self.episode_seed)       # back to collecting
+        self.ep_return, self.ep_len = 0.0, 0
+        return returns
+
+
+def ray_worker_class():
+    """RolloutWorker as a Ray actor that Ray restarts when its process dies."""
+    import ray
+    return ray.remote(num_cpus=1, max_restarts=-1, max_task_retries=0)(RolloutWorker)

@@ -1,0 +1,174 @@
+"""Soft Actor-Critic for continuous actions, in the spirit of CleanRL's single-file version.
+
+Haarnoja et al., "Soft Actor-Critic Algorithms and Applications" (arXiv:1812.05905); equation
+numbers below are that paper's.
+- Twin soft Q-functions with target copies (Polyak averaging, rate tau). Soft Bellman target
+  (eq. 3 with the clipped double-Q of TD3):
+      y = r + gamma (1 - done) [min_i Q'_i(s', a') - alpha log pi(a'|s')],  a' ~ pi(.|s')
+  critic loss J_Q = 1/2 E[(Q_i(s, a) - y)^2]                                    (eq. 5)
+- Actor: a tanh-squashed Gaussian, a = tanh(u), u ~ N(mu(s), sigma(s)), sampled with the
+  reparameterization trick (eq. 11); its log-likelihood
+      log pi(a|s) = log N(u; mu, sigma) - sum_j log(1 - tanh(u_j)^2)            (eq. 21)
+  actor loss J_pi = E[alpha log pi(a|s) - min_i Q_i(s, a)]                      (eq. 7)
+- Temperature: J(alpha) = E[-alpha (log pi(a|s) + H_target)]                    (eq. 18)
+  with the usual H_target = -dim(A); optimized through log alpha.
+Actions live in [-1, 1]^d; ``scale_action`` maps them onto an env's box.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+LOG_STD_MIN, LOG_STD_MAX = -5.0, 2.0
+
+
+@dataclass(frozen=True)
+class SACConfig:
+    hidden: tuple = (256, 256)
+    lr: float = 3e-4
+    gamma: float = 0.99
+    tau: float = 0.005
+    batch_size: int = 256
+    init_alpha: float = 0.2
+    target_entropy: float | None = None    # None: -dim(A)
+    autotune: bool = True
+
+
+def mlp(sizes, out_act=None) -> nn.Sequential:
+    layers = []
+    for i, (a, b) in enumerate(zip(sizes[:-1], sizes[1:])):
+        layers.append(nn.Linear(a, b))
+        if i < len(sizes) - 2:
+            layers.append(nn.ReLU())
+    if out_act is not None:
+        layers.append(out_act)
+    return nn.Sequential(*layers)
+
+
+class SquashedGaussianActor(nn.Module):
+    def __init__(self, obs_dim: int, act_dim: int, hidden=(256, 256)):
+        super().__init__()
+        self.body = mlp([obs_dim, *hidden], nn.ReLU())
+        self.mu = nn.Linear(hidden[-1], act_dim)
+        self.log_std = nn.Linear(hidden[-1], act_dim)
+
+    def forward(self, obs: torch.Tensor, deterministic: bool = False):
+        """(action in [-1, 1], log pi(action|obs)) per eqs. 11 and 21."""
+        h = self.body(obs)
+        mu = self.mu(h)
+        log_std = torch.clamp(self.log_std(h), LOG_STD_MIN, LOG_STD_MAX)
+        std = log_std.exp()
+        u = mu if deterministic else mu + std * torch.randn_like(mu)          # eq. 11
+        a = torch.tanh(u)
+        log_prob = (-0.5 * ((u - mu) / std) ** 2 - log_std - 0.5 * math.log(2 * math.pi)).sum(-1)
+        log_prob = log_prob - (2 * (math.log(2) - u - F.softplus(-2 * u))).sum(-1)   # eq. 21, stable form
+        return a, log_prob
+
+
+class TwinQ(nn.Module):
+    def __init__(self, obs_dim: int, act_dim: int, hidden=(256, 256)):
+        super().__init__()
+        self.q1 = mlp([obs_dim + act_dim, *hidden, 1])
+        self.q2 = mlp([obs_dim + act_dim, *hidden, 1])
+
+    def forward(self, obs, act):
+        x = torch.cat([obs, act], dim=-1)
+        return self.q1(x).squeeze(-1), self.q2(x).squeeze(-1)
+
+
+class SAC:
+    """The learner's networks and one gradient step (``update``)."""
+
+    def __init__(self, obs_dim: int, act_dim: int, config: SACConfig = SACConfig(), seed: int = 0):
+        torch.manual_seed(seed)
+        self.config, self.obs_dim, self.act_dim = config, obs_dim, act_dim
+        self.actor = SquashedGaussianActor(obs_dim, act_dim, config.hidden)
+        self.critic = TwinQ(obs_dim, act_dim, config.hidden)
+        self.critic_target = TwinQ(obs_dim, act_dim, config.hidden)
+        self.critic_target.load_state_dict(self.critic.state_dict())
+        for p in self.critic_target.parameters():
+            p.requires_grad_(False)
+        self.log_alpha = torch.tensor(math.log(config.init_alpha), requires_grad=True)
+        self.target_entropy = -float(act_dim) if config.target_entropy is None else config.target_entropy
+        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=config.lr)
+        self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=config.lr)
+        self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=config.lr)
+        self.updates = 0
+
+    @property
+    def alpha(self) -> float:
+        return float(self.log_alpha.detach().exp())
+
+    def update(self, batch: dict) -> dict:
+        obs, act, rew = batch["obs"], batch["act"], batch["rew"]
+        nxt, done = batch["next_obs"], batch["done"]
+        alpha = self.log_alpha.exp().detach()
+        gamma = self.config.gamma
+        # Critic: soft Bellman target with the clipped double Q (eqs. 3, 5).
+        with torch.no_grad():
+            a2, logp2 = self.actor(nxt)
+            q1t, q2t = self.critic_target(nxt, a2)
+            y = rew + gamma * (1.0 - done) * (torch.min(q1t, q2t) - alpha * logp2)
+        q1, q2 = self.critic(obs, act)
+        critic_loss = 0.5 * (F.mse_loss(q1, y) + F.mse_loss(q2, y))
+        self.critic_opt.zero_grad()
+        critic_loss.backward()
+        self.critic_opt.step()
+        # Actor (eq. 7), through the reparameterized sample (eq. 11).
+        a, logp = self.actor(obs)
+        q1p, q2p = self.critic(obs, a)
+        actor_loss = (alpha * logp - torch.min(q1p, q2p)).mean()
+        self.actor_opt.zero_grad()
+        actor_loss.backward()
+        self.actor_opt.step()
+        # Temperature (eq. 18).
+        alpha_loss = torch.zeros(())
+        if self.config.autotune:
+            alpha_loss = -(self.log_alpha * (logp.detach() + self.target_entropy)).mean()
+            self.alpha_opt.zero_grad()
+            alpha_loss.backward()
+            self.alpha_opt.step()
+        # Polyak averaging of the target critic.
+        with torch.no_grad():
+            for p, pt in zip(self.critic.parameters(), self.critic_target.parameters()):
+                pt.mul_(1.0 - self.config.tau).add_(self.config.tau * p)
+        self.updates += 1
+        return {"critic_loss": critic_loss.item(), "actor_loss": actor_loss.item(),
+                "alpha_loss": alpha_loss.item(), "alpha": self.alpha, "entropy": -logp.mean().item(),
+                "q": q1.mean().item()}
+
+    # ---------------------------------------------------------------- state
+    def state_dict(self) -> dict:
+        return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
+                "critic_target": self.critic_target.state_dict(), "log_alpha": self.log_alpha.detach().clone(),
+                "actor_opt": self.actor_opt.state_dict(), "critic_opt": self.critic_opt.state_dict(),
+                "alpha_opt": self.alpha_opt.state_dict(), "updates": self.updates}
+
+    def load_state_dict(self, state: dict) -> None:
+        self.actor.load_state_dict(state["actor"])
+        self.critic.load_state_dict(state["critic"])
+        self.critic_target.load_state_dict(state["critic_target"])
+        with torch.no_grad():
+            self.log_alpha.copy_(state["log_alpha"])
+        self.actor_opt.load_state_dict(state["actor_opt"])
+        self.critic_opt.load_state_dict(state["critic_opt"])
+        self.alpha_opt.load_state_dict(state["alpha_opt"])
+        self.updates = int(state["updates"])
+
+
+def act(actor: SquashedGaussianActor, obs: np.ndarray, deterministic: bool = False) -> np.ndarray:
+    """One action in [-1, 1] for one observation (numpy in, numpy out)."""
+    with torch.no_grad():
+        a, _ = actor(torch.as_tensor(obs, dtype=torch.float32).unsqueeze(0), deterministic)
+    return a.squeeze(0).numpy()
+
+
+def scale_action(a: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
+    """[-1, 1] -> [low, high], elementwise."""
+    return low + 0.5 * (np.asarray(a) + 1.0) * (high - low)

@@ -1,0 +1,264 @@
+"""The off-policy training loop: rollout workers -> central replay -> SAC learner (paper
+Fig. 7), with checkpoints that a killed run resumes from.
+
+- Workers (rollout.RolloutWorker) run in this process (``workers=0``) or as Ray actors. Each
+  is asked for ``chunk`` transitions at a time; the learner adds every chunk to its one replay
+  buffer, does ``updates_per_step`` gradient steps per transition, and pushes the actor to all
+  workers every ``sync_every`` updates with a version number (chunks report the version they
+  were collected with: the staleness in the CSV).
+- A Ray worker that dies is restarted by Ray (max_restarts=-1); the learner re-sends it the
+  weights and asks again, so training goes on.
+- Every ``checkpoint_every`` env steps the run folder gets ``checkpoints/step_<n>/`` (SAC state
+  via torch.save, loaded back with weights_only=True; the replay as .npz without pickle;
+  counters and RNG states as JSON), written to a .tmp folder and renamed, then ``latest``
+  pointed at it (write + rename). ``resume`` picks ``latest`` up: the replay, the step and
+  update counters and the CSV carry on.
+- Curves go to ``progress.csv`` and TensorBoard event files in ``tb/``.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import shutil
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from cobra_local_nav.learning.replay import ReplayBuffer
+from cobra_local_nav.learning.rollout import RolloutWorker, make_env, ray_worker_class
+from cobra_local_nav.learning.sac import SAC, SACConfig
+
+CSV_FIELDS = ["env_steps", "updates", "wall_s", "episodes", "return_mean", "success_rate", "alpha",
+              "critic_loss", "actor_loss", "entropy", "env_steps_per_s", "staleness", "eval_return"]
+
+
+@dataclass
+class TrainConfig:
+    total_steps: int = 100_000
+    start_steps: int = 2_000           # uniform random actions before the policy acts
+    updates_per_step: float = 1.0
+    buffer_size: int = 300_000
+    chunk: int = 50                    # transitions per worker call
+    sync_every: int = 50               # updates between weight pushes
+    checkpoint_every: int = 5_000      # env steps
+    log_every: int = 1_000             # env steps
+    eval_episodes: int = 5
+    eval_every: int = 10_000           # env steps (and at the end)
+    sac: SACConfig = field(default_factory=SACConfig)
+
+    @staticmethod
+    def from_dict(d: dict) -> "TrainConfig":
+        d = dict(d)
+        sac = SACConfig(**{k: tuple(v) if k == "hidden" else v for k, v in d.pop("sac", {}).items()})
+        unknown = set(d) - set(TrainConfig.__dataclass_fields__)
+        if unknown:
+            raise ValueError(f"training config: unknown keys {sorted(unknown)}")
+        return TrainConfig(sac=sac, **d)
+
+
+class Workers:
+    """N rollout workers behind one interface: in this process (n = 0) or Ray actors."""
+
+    def __init__(self, env_spec, hidden, seed, n: int, address: str | None = None):
+        self.ray = None
+        if n == 0:
+            self.local = RolloutWorker(env_spec, hidden, seed, 0)
+            return
+        import ray
+        if not ray.is_initialized():
+            if address:
+                ray.init(address=address, log_to_driver=False)
+            else:
+                ray.init(num_cpus=max(n, 1) + 1, include_dashboard=False, log_to_driver=False,
+                         configure_logging=False)
+        self.ray = ray
+        cls = ray_worker_class()
+        self.actors = [cls.remote(env_spec, tuple(hidden), seed, i) for i in range(n)]
+        self.pending = {}
+        self.restarts = 0
+
+    def push(self, tensors, version) -> None:
+        if self.ray is None:
+            self.local.set_weights(tensors, version)
+            return
+        ref = self.ray.put(tensors)
+        self.ray.get([a.set_weights.remote(ref, version) for a in self.actors])
+        self.weights = (ref, version)
+
+    def next_chunk(self, n: int, random: bool) -> dict:
+        if self.ray is None:
+            return self.local.collect(n, random)
+        for i, a in enumerate(self.actors):
+            if i not in self.pending.values():
+                self.pending[a.collect.remote(n, random)] = i
+        while True:
+            ready, _ = self.ray.wait(list(self.pending), num_returns=1)
+            i = self.pending.pop(ready[0])
+            try:
+                out = self.ray.get(ready[0])
+            except self.ray.exceptions.RayActorError:
+                # Ray restarts the actor's process; give it the weights again and ask again.
+                self.restarts += 1
+                try:
+                    self.ray.get(self.actors[i].set_weights.remote(*self.weights), timeout=120)
+                except Exception:   # noqa: BLE001  still restarting: the next round retries
+                    pass
+                self.pending[self.actors[i].collect.remote(n, random)] = i
+                continue
+            self.pending[self.actors[i].collect.remote(n, random)] = i
+            return out
+
+    def evaluate(self, tensors, seeds) -> list[float]:
+        if self.ray is None:
+            return self.local.evaluate(seeds)
+        return self.ray.get(self.actors[0].evaluate.remote(seeds))
+
+    def close(self) -> None:
+        if self.ray is not None:
+            for a in self.actors:
+                self.ray.kill(a)
+
+
+def actor_tensors(sac: SAC) -> dict:
+    return {k: v.detach().clone() for k, v in sac.actor.state_dict().items()}
+
+
+# ----------------------------------------------------------------- checkpoints
+def save_checkpoint(run: Path, sac: SAC, buf: ReplayBuffer, counters: dict, keep: int = 2) -> Path:
+    root = run / "checkpoints"
+    root.mkdir(parents=True, exist_ok=True)
+    final = root / f"step_{counters['env_steps']:09d}"
+    tmp = root / (final.name + ".tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    tmp.mkdir()
+    torch.save(sac.state_dict(), tmp / "sac.pt")
+    state = buf.state()
+    np.savez(tmp / "replay.npz", **state["data"])
+    meta = {k: v for k, v in state.items() if k != "data"}
+    (tmp / "state.json").write_text(json.dumps({"counters": counters, "replay": meta}))
+    if final.exists():
+        shutil.rmtree(final)
+    os.replace(tmp, final)
+    latest_tmp = root / "latest.tmp"
+    latest_tmp.write_text(final.name)
+    os.replace(latest_tmp, root / "latest")
+    for old in sorted(p for p in root.glob("step_*") if p.is_dir() and not p.name.endswith(".tmp"))[:-keep]:
+        shutil.rmtree(old)
+    return final
+
+
+def load_checkpoint(run: Path, sac: SAC):
+    root = run / "checkpoints"
+    latest = root / "latest"
+    if not latest.is_file():
+        raise FileNotFoundError(f"no checkpoint to resume in {root} (start without --resume)")
+    folder = root / latest.read_text().strip()
+    state = torch.load(folder / "sac.pt", weights_only=True)
+    sac.load_state_dict(state)
+    meta = json.loads((folder / "state.json").read_text())
+    with np.load(folder / "replay.npz", allow_pickle=False) as z:
+        data = {k: z[k] for k in z.files}
+    buf = ReplayBuffer.from_state({"data": data, **meta["replay"]})
+    return buf, meta["counters"]
+
+
+# ----------------------------------------------------------------- the loop
+def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: int = 0,
+          address: str | None = None, resume: bool = False, progress: bool = True) -> dict:
+    run = Path(run)
+    run.mkdir(parents=True, exist_ok=True)
+    probe = make_env(env_spec)
+    obs_dim = int(np.prod(probe.observation_space.shape))
+    act_dim = int(np.prod(probe.action_space.shape))
+    probe.close()
+    sac = SAC(obs_dim, act_dim, cfg.sac, seed)
+    counters = {"env_steps": 0, "episodes": 0, "version": 0, "wall_s": 0.0}
+    buf = ReplayBuffer(obs_dim, act_dim, cfg.buffer_size, seed)
+    if resume:
+        buf, counters = load_checkpoint(run, sac)
+    (run / "config.json").write_text(json.dumps({"env": env_spec, "train": asdict(cfg), "seed": seed,
+                                                 "workers": workers, "obs_dim": obs_dim, "act_dim": act_dim}, indent=2))
+    pool = Workers(env_spec, cfg.sac.hidden, seed + 1000 * (counters["env_steps"] + 1), workers, address)
+    pool.push(actor_tensors(sac), counters["version"])
+    from torch.utils.tensorboard import SummaryWriter
+    tb = SummaryWriter(str(run / "tb"))
+    new_csv = not (run / "progress.csv").exists() or not resume
+    csv_file = open(run / "progress.csv", "w" if new_csv else "a", newline="")
+    writer = csv.DictWriter(csv_file, fieldnames=CSV_FIELDS)
+    if new_csv:
+        writer.writeheader()
+    bar = None
+    if progress:
+        from tqdm import tqdm
+        bar = tqdm(total=cfg.total_steps, initial=counters["env_steps"], unit="step", dynamic_ncols=True)
+    recent, stats, stale = [], {}, []
+    t0, wall0 = time.monotonic(), counters["wall_s"]
+    last_log = last_ckpt = last_eval = counters["env_steps"]
+    since_sync, steps_at_log, time_at_log = 0, counters["env_steps"], time.monotonic()
+    eval_seeds = [10_000 + i for i in range(cfg.eval_episodes)]
+    eval_return = float("nan")
+    try:
+        while counters["env_steps"] < cfg.total_steps:
+            out = pool.next_chunk(cfg.chunk, random=counters["env_steps"] < cfg.start_steps)
+            n = len(out["batch"]["rew"])
+            buf.add_batch(out["batch"])
+            counters["env_steps"] += n
+            counters["episodes"] += len(out["episodes"])
+            recent = (recent + out["episodes"])[-20:]
+            stale.append(counters["version"] - out["version"])
+            if buf.size >= cfg.sac.batch_size and counters["env_steps"] >= cfg.start_steps:
+                for _ in range(int(round(n * cfg.updates_per_step))):
+                    stats = sac.update(buf.sample(cfg.sac.batch_size))
+                    since_sync += 1
+                if since_sync >= cfg.sync_every:
+                    counters["version"] += 1
+                    pool.push(actor_tensors(sac), counters["version"])
+                    since_sync = 0
+            if bar is not None:
+                bar.update(n)
+            steps = counters["env_steps"]
+            if steps - last_eval >= cfg.eval_every or steps >= cfg.total_steps:
+                last_eval = steps
+                pool.push(actor_tensors(sac), counters["version"])
+                eval_return = float(np.mean(pool.evaluate(actor_tensors(sac), eval_seeds)))
+                counters["last_eval_return"] = eval_return
+            if steps - last_log >= cfg.log_every or steps >= cfg.total_steps:
+                now = time.monotonic()
+                row = {"env_steps": steps, "updates": sac.updates, "wall_s": round(wall0 + now - t0, 1),
+                       "episodes": counters["episodes"],
+                       "return_mean": np.mean([e["return"] for e in recent]) if recent else float("nan"),
+                       "success_rate": np.mean([e["success"] for e in recent]) if recent else float("nan"),
+                       "alpha": stats.get("alpha", sac.alpha), "critic_loss": stats.get("critic_loss", float("nan")),
+                       "actor_loss": stats.get("actor_loss", float("nan")), "entropy": stats.get("entropy", float("nan")),
+                       "env_steps_per_s": (steps - steps_at_log) / max(now - time_at_log, 1e-9),
+                       "staleness": float(np.mean(stale)) if stale else 0.0, "eval_return": eval_return}
+                writer.writerow({k: (round(v, 5) if isinstance(v, float) else v) for k, v in row.items()})
+                csv_file.flush()
+                for k, v in row.items():
+                    if k != "env_steps" and isinstance(v, (int, float)) and np.isfinite(v):
+                        tb.add_scalar(k, v, steps)
+                tb.flush()
+                if bar is not None:
+                    bar.set_postfix(sps=f"{row['env_steps_per_s']:.0f}", ret=f"{row['return_mean']:.2f}",
+                                    alpha=f"{row['alpha']:.3f}")
+                last_log, steps_at_log, time_at_log, stale = steps, steps, now, []
+                eval_return = float("nan")
+            if steps - last_ckpt >= cfg.checkpoint_every or steps >= cfg.total_steps:
+                last_ckpt = steps
+                counters["wall_s"] = wall0 + time.monotonic() - t0
+                save_checkpoint(run, sac, buf, counters)
+    finally:
+        if bar is not None:
+            bar.close()
+        csv_file.close()
+        tb.close()
+        restarts = getattr(pool, "restarts", 0)
+        pool.close()
+    return {"sac": sac, "counters": counters, "worker_restarts": restarts,
+            "final_eval_return": counters.get("last_eval_return", float("nan")),
+            "obs_dim": obs_dim, "act_dim": act_dim}
