@@ -23,7 +23,7 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_msgs.msg import UInt8MultiArray
 
-from cobra_joint_ctrl.spin_ros import TICK_QOS, LATCHED_QOS
+from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, executor_kind, make_executor
 from _bootstrap import WS
 
 
@@ -250,6 +250,10 @@ class StackRun:
         rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
         self.obs = Observer()
         self.recorder = BagRecorder(self.obs, self.out / "bag") if getattr(self.args, "record", False) else None
+        # The nodes' executor (cobra_joint_ctrl.spin_ros): with --record this process takes
+        # every message of every contract topic, which only the EventsExecutor keeps up with.
+        self.executor = make_executor(executor_kind())
+        self.executor.add_node(self.obs)
         print(f"run folder {self.out}; ROS_DOMAIN_ID={os.environ['ROS_DOMAIN_ID']}; cave {self.args.cave_seed}, "
               f"goal ({self.goal[0]:.1f}, {self.goal[1]:.1f})", flush=True)
         try:
@@ -266,7 +270,7 @@ class StackRun:
         self.ready_since = None
         last_goal, last_print = 0.0, 0.0
         while self.stop_reason is None:
-            rclpy.spin_once(self.obs, timeout_sec=0.05)
+            self.executor.spin_once(timeout_sec=0.05)
             now = time.monotonic()
             status = self.obs.status
             # In lockstep the stack rests at t = 0 until the goal: send it only once this
@@ -322,6 +326,8 @@ class StackRun:
                 print(f"recorded {sum(self.recorder.count.values())} messages on "
                       f"{len(self.recorder.count)} topics to {self.out / 'bag'}", flush=True)
             self.write_outputs(success, reason, rtf)
+            if hasattr(self, "executor"):
+                self.executor.shutdown()
             self.obs.destroy_node()
         rclpy.try_shutdown()
         return 0 if success else 1

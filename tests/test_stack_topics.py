@@ -26,7 +26,8 @@ RATES = {"/clock": 100, "/joint_states": 100, "/imu/data": 100, "/tactile": 50, 
 def stack(tmp_path_factory):
     dom = domain(10)
     out = tmp_path_factory.mktemp("stack")
-    proc = start_stack(out, "--goal", "far", "--timeout", 170, dom=dom)
+    # Realtime at 2x: lockstep would reach the far goal (and end the run) before the last test.
+    proc = start_stack(out, "--goal", "far", "--mode", "realtime", "--rtf", 2, "--timeout", 240, dom=dom)
     env = dict(os.environ, ROS_DOMAIN_ID=str(dom))
     deadline = time.monotonic() + 120
     while True:                              # until the robot is moving

@@ -52,7 +52,11 @@ class RolloutWorker:
             act_l.append(a)
             rew_l.append(r)
             nxt_l.append(nxt)
-            done_l.append(float(terminated))        # a truncated episode is bootstrapped
+            # Only a failure (left the terrain, diverged) ends the return. Reaching the goal
+            # resets the episode but is bootstrapped like a time limit: were success terminal,
+            # hovering just outside the tolerance would earn more r1 than arriving (r1 is
+            # largest at the goal), and the agent would learn not to arrive.
+            done_l.append(float(terminated and not info.get("success", False)))
             self.ep_return += float(r)
             self.ep_len += 1
             self.obs = nxt
@@ -85,6 +89,7 @@ class RolloutWorker:
 
 
 def ray_worker_class():
-    """RolloutWorker as a Ray actor that Ray restarts when its process dies."""
+    """RolloutWorker as a Ray actor that Ray restarts when its process dies, re-running the
+    task it was on (a collect has no side effect but the env's state, so at-least-once is fine)."""
     import ray
-    return ray.remote(num_cpus=1, max_restarts=-1, max_task_retries=0)(RolloutWorker)
+    return ray.remote(num_cpus=1, max_restarts=-1, max_task_retries=-1)(RolloutWorker)

@@ -6,8 +6,9 @@ Fig. 7), with checkpoints that a killed run resumes from.
   buffer, does ``updates_per_step`` gradient steps per transition, and pushes the actor to all
   workers every ``sync_every`` updates with a version number (chunks report the version they
   were collected with: the staleness in the CSV).
-- A Ray worker that dies is restarted by Ray (max_restarts=-1); the learner re-sends it the
-  weights and asks again, so training goes on.
+- A Ray worker that dies is restarted by Ray (max_restarts=-1), which re-runs the collect it
+  was on; the restarted worker reports weight version -1, and the learner re-sends it the
+  weights (its chunk is kept: off-policy data from an older actor is still valid data).
 - Every ``checkpoint_every`` env steps the run folder gets ``checkpoints/step_<n>/`` (SAC state
   via torch.save, loaded back with weights_only=True; the replay as .npz without pickle;
   counters and RNG states as JSON), written to a .tmp folder and renamed, then ``latest``
@@ -86,13 +87,14 @@ class Workers:
         if self.ray is None:
             self.local.set_weights(tensors, version)
             return
-        ref = self.ray.put(tensors)
-        self.ray.get([a.set_weights.remote(ref, version) for a in self.actors])
-        self.weights = (ref, version)
+        self.weights = (self.ray.put(tensors), version)
+        for a in self.actors:                    # queued before each actor's next collect
+            a.set_weights.remote(*self.weights)
 
     def next_chunk(self, n: int, random: bool) -> dict:
         if self.ray is None:
             return self.local.collect(n, random)
+        errors = (self.ray.exceptions.RayActorError, self.ray.exceptions.ActorUnavailableError)
         for i, a in enumerate(self.actors):
             if i not in self.pending.values():
                 self.pending[a.collect.remote(n, random)] = i
@@ -101,15 +103,13 @@ class Workers:
             i = self.pending.pop(ready[0])
             try:
                 out = self.ray.get(ready[0])
-            except self.ray.exceptions.RayActorError:
-                # Ray restarts the actor's process; give it the weights again and ask again.
-                self.restarts += 1
-                try:
-                    self.ray.get(self.actors[i].set_weights.remote(*self.weights), timeout=120)
-                except Exception:   # noqa: BLE001  still restarting: the next round retries
-                    pass
+            except errors:                       # died for good, or still restarting: ask again
                 self.pending[self.actors[i].collect.remote(n, random)] = i
                 continue
+            if out["version"] < 0:
+                # A restarted worker (Ray re-ran its constructor): it lost the weights.
+                self.restarts += 1
+                self.actors[i].set_weights.remote(*self.weights)
             self.pending[self.actors[i].collect.remote(n, random)] = i
             return out
 
@@ -210,7 +210,8 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
             counters["env_steps"] += n
             counters["episodes"] += len(out["episodes"])
             recent = (recent + out["episodes"])[-20:]
-            stale.append(counters["version"] - out["version"])
+            if out["version"] >= 0:
+                stale.append(counters["version"] - out["version"])
             if buf.size >= cfg.sac.batch_size and counters["env_steps"] >= cfg.start_steps:
                 for _ in range(int(round(n * cfg.updates_per_step))):
                     stats = sac.update(buf.sample(cfg.sac.batch_size))

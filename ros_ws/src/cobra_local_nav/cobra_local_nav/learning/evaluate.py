@@ -1,0 +1,48 @@
+"""Episode returns of a policy on CobraCPG-v0 with fixed reset seeds: the measure the
+trainers' evaluation, the shipped manifests and scripts/evaluate.py share.
+
+A policy is ``act(env) -> CPG action in env units``. ``scripted(gait)`` gives the scripted
+steering of cobra_local_nav.policies on the env's own robot pose and goal (privileged, as the
+stack's /odom is ground truth), so a learned gait is compared with the presets on the very
+same episodes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cobra_local_nav.policies import ScriptedSteering
+
+
+def run_episodes(env, policy, seeds) -> list[dict]:
+    """[{return, success, length}] of one episode per reset seed."""
+    out = []
+    for s in seeds:
+        obs, _ = env.reset(seed=int(s))
+        reset = getattr(policy, "reset", None)
+        if reset is not None:
+            reset()
+        total, n, done, info = 0.0, 0, False, {}
+        while not done:
+            obs, r, terminated, truncated, info = env.step(policy(env, obs))
+            total, n, done = total + float(r), n + 1, terminated or truncated
+        out.append({"return": total, "success": bool(info.get("success", False)), "length": n})
+    return out
+
+
+class scripted:
+    """ScriptedSteering of ``gait`` as a CobraCPG-v0 policy."""
+
+    def __init__(self, gait: str):
+        self.gait = gait
+        self.reset()
+
+    def reset(self):
+        self.steer = ScriptedSteering(self.gait)
+
+    def __call__(self, env, obs):
+        base = env.unwrapped                        # CobraTerrainEnv under the CPG wrapper
+        x, y, _, yaw = base.sim.robot_frame()
+        gx, gy = base.goal_pos[:2]
+        d = self.steer.act(x, y, yaw, gx, gy)
+        return np.concatenate([d.R, d.omega, d.theta, d.delta]).astype(np.float32)

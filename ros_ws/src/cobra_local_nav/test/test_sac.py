@@ -1,0 +1,82 @@
+import math
+
+import numpy as np
+import pytest
+import torch
+from torch.distributions import Normal, TransformedDistribution
+from torch.distributions.transforms import TanhTransform
+
+from cobra_local_nav.learning.replay import ReplayBuffer
+from cobra_local_nav.learning.sac import SAC, SACConfig, SquashedGaussianActor, scale_action
+
+
+def test_squashed_log_prob_matches_torch_distributions():
+    torch.manual_seed(0)
+    actor = SquashedGaussianActor(3, 2, (16, 16))
+    obs = torch.randn(64, 3)
+    a, logp = actor(obs)
+    h = actor.body(obs)
+    mu, std = actor.mu(h), torch.clamp(actor.log_std(h), -5, 2).exp()
+    ref = TransformedDistribution(Normal(mu, std), [TanhTransform(cache_size=1)])
+    expect = ref.log_prob(a.clamp(-1 + 1e-6, 1 - 1e-6)).sum(-1)
+    assert torch.allclose(logp, expect, atol=2e-3)
+    assert (a.abs() <= 1).all()
+
+
+def test_sac_solves_a_one_step_bandit():
+    """r = -(a - 0.5)^2 with done = 1: the deterministic action must move to 0.5."""
+    sac = SAC(1, 1, SACConfig(hidden=(32, 32), batch_size=128, lr=3e-3, init_alpha=0.05), seed=0)
+    buf = ReplayBuffer(1, 1, 5000, seed=0)
+    rng = np.random.default_rng(0)
+    a = rng.uniform(-1, 1, (2000, 1)).astype(np.float32)
+    buf.add_batch({"obs": np.zeros((2000, 1)), "act": a, "rew": -((a[:, 0] - 0.5) ** 2),
+                   "next_obs": np.zeros((2000, 1)), "done": np.ones(2000)})
+    for _ in range(600):
+        sac.update(buf.sample(128))
+    with torch.no_grad():
+        best, _ = sac.actor(torch.zeros(1, 1), deterministic=True)
+    assert abs(float(best) - 0.5) < 0.15
+
+
+def test_temperature_falls_when_entropy_is_above_target():
+    sac = SAC(2, 2, SACConfig(hidden=(16, 16), batch_size=32, target_entropy=-20.0), seed=1)
+    buf = ReplayBuffer(2, 2, 100)
+    buf.add_batch({k: np.zeros((100, 2)) if k in ("obs", "act", "next_obs") else np.zeros(100)
+                   for k in ReplayBuffer.FIELDS})
+    before = sac.alpha
+    for _ in range(50):
+        stats = sac.update(buf.sample(32))
+    assert sac.alpha < before and math.isfinite(stats["critic_loss"])
+
+
+def test_state_dict_round_trip_continues_identically():
+    cfg = SACConfig(hidden=(8, 8), batch_size=16)
+    a, b = SAC(3, 2, cfg, seed=2), SAC(3, 2, cfg, seed=3)
+    buf = ReplayBuffer(3, 2, 64, seed=0)
+    rng = np.random.default_rng(1)
+    buf.add_batch({"obs": rng.normal(size=(64, 3)), "act": rng.uniform(-1, 1, (64, 2)), "rew": rng.normal(size=64),
+                   "next_obs": rng.normal(size=(64, 3)), "done": np.zeros(64)})
+    a.update(buf.sample(16))
+    b.load_state_dict(a.state_dict())
+    batch = buf.sample(16)
+    torch.manual_seed(5)
+    sa = a.update(batch)
+    torch.manual_seed(5)
+    sb = b.update(batch)
+    assert sa == pytest.approx(sb, rel=1e-3) and b.updates == a.updates == 2
+
+
+def test_replay_ring_and_state():
+    buf = ReplayBuffer(1, 1, 4, seed=0)
+    for i in range(6):
+        buf.add_batch({"obs": [[i]], "act": [[i]], "rew": [i], "next_obs": [[i]], "done": [0]})
+    assert buf.size == 4 and buf.added == 6 and sorted(buf.data["rew"].tolist()) == [2, 3, 4, 5]
+    again = ReplayBuffer.from_state(buf.state())
+    assert np.array_equal(again.data["rew"], buf.data["rew"]) and again.pos == buf.pos
+    assert np.array_equal(again.sample(8)["rew"].numpy(), buf.sample(8)["rew"].numpy())
+
+
+def test_scale_action_maps_the_box():
+    low, high = np.array([0.0, -5.0]), np.array([1.5, 5.0])
+    assert np.allclose(scale_action([-1, 1], low, high), [0.0, 5.0])
+    assert np.allclose(scale_action([0, 0], low, high), [0.75, 0.0])

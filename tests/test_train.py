@@ -1,0 +1,97 @@
+"""scripts/train.py on tiny budgets: two Ray workers, the loss falls, a killed worker is
+restarted while training goes on, and a killed learner resumes from its checkpoint with its
+replay and counters."""
+
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+import yaml
+
+from conftest import ROOT
+
+TINY = {"start_steps": 100, "updates_per_step": 1.0, "buffer_size": 5000, "chunk": 25, "sync_every": 25,
+        "checkpoint_every": 100, "log_every": 50, "eval_episodes": 1, "eval_every": 100000,
+        "sac": {"hidden": [32, 32], "batch_size": 32, "lr": 0.001}}
+
+
+@pytest.fixture
+def tiny_config(tmp_path):
+    path = tmp_path / "tiny.yaml"
+    path.write_text(yaml.safe_dump({"env": {"id": "CobraCPG-v0", "kwargs": {"tactile": False, "episode_time": 3.0}},
+                                    "train": TINY}))
+    return path
+
+
+def train(*args, **kw):
+    return subprocess.Popen([sys.executable, str(ROOT / "scripts" / "train.py"), "gaits", "--terrain", "T1",
+                             "--no-progress", *map(str, args)], cwd=ROOT, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, **kw)
+
+
+def rows(run):
+    with open(run / "progress.csv") as f:
+        return list(csv.DictReader(f))
+
+
+def test_two_ray_workers_loss_falls_and_a_killed_worker_is_restarted(tmp_path, tiny_config):
+    run = tmp_path / "run"
+    proc = train("--steps", 700, "--workers", 2, "--config", tiny_config, "--out", run)
+    deadline = time.monotonic() + 300
+    while not (run / "progress.csv").exists() or len(rows(run)) < 4:      # updates are running
+        assert proc.poll() is None and time.monotonic() < deadline, proc.stdout.read()
+        time.sleep(0.5)
+    workers = subprocess.run(["pgrep", "-f", "ray::RolloutWorker"], capture_output=True, text=True).stdout.split()
+    assert workers, "no Ray rollout worker processes found"
+    os.kill(int(workers[0]), signal.SIGKILL)
+    out, _ = proc.communicate(timeout=600)
+    assert proc.returncode == 0, out[-3000:]
+    manifest = json.loads((run / "policy" / "manifest.json").read_text())
+    assert manifest["steps"] >= 700 and manifest["workers"] == 2 and manifest["worker_restarts"] >= 1
+    losses = [float(r["critic_loss"]) for r in rows(run) if r["critic_loss"] not in ("", "nan")]
+    assert len(losses) >= 4 and min(losses[-2:]) < losses[0]
+    assert all(float(r["staleness"]) >= 0 for r in rows(run))
+
+
+def test_killed_learner_resumes_from_its_checkpoint(tmp_path, tiny_config):
+    run = tmp_path / "run"
+    proc = train("--steps", 100000, "--config", tiny_config, "--out", run, start_new_session=True)
+    latest = run / "checkpoints" / "latest"
+    deadline = time.monotonic() + 300
+    while not latest.exists() or latest.read_text().strip() < "step_000000300":
+        assert proc.poll() is None and time.monotonic() < deadline, proc.stdout.read()
+        time.sleep(0.3)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait(timeout=30)
+    state = json.loads((run / "checkpoints" / latest.read_text().strip() / "state.json").read_text())
+    saved_steps, saved_size = state["counters"]["env_steps"], state["replay"]["size"]
+    assert saved_steps >= 300 and saved_size == saved_steps
+    before = rows(run)
+    resumed = train("--steps", saved_steps + 200, "--config", tiny_config, "--out", run, "--resume")
+    out, _ = resumed.communicate(timeout=600)
+    assert resumed.returncode == 0, out[-3000:]
+    after = rows(run)
+    steps = [int(r["env_steps"]) for r in after]
+    assert steps[:len(before)] == [int(r["env_steps"]) for r in before]      # the CSV carries on
+    assert steps[-1] == saved_steps + 200
+    resumed_rows = [r for r in after[len(before):] if int(r["env_steps"]) > saved_steps]
+    assert resumed_rows and int(resumed_rows[0]["updates"]) > int(before[-1]["updates"]) - 200
+    final = json.loads((run / "checkpoints" / (run / "checkpoints" / "latest").read_text().strip()
+                        / "state.json").read_text())
+    assert final["replay"]["size"] == saved_steps + 200                        # the replay kept its data
+
+
+def test_bad_arguments_are_refused(tmp_path):
+    bad = subprocess.run([sys.executable, str(ROOT / "scripts" / "train.py"), "gaits", "--terrain", "T7"],
+                         cwd=ROOT, capture_output=True, text=True)
+    assert bad.returncode == 2 and "curriculum terrains" in bad.stderr
+    cfg = tmp_path / "bad.yaml"
+    cfg.write_text(yaml.safe_dump({"env": {"id": "CobraCPG-v0"}, "train": {"total_stepz": 5}}))
+    bad = subprocess.run([sys.executable, str(ROOT / "scripts" / "train.py"), "gaits", "--terrain", "T1",
+                          "--config", str(cfg)], cwd=ROOT, capture_output=True, text=True)
+    assert bad.returncode == 2 and "total_stepz" in bad.stderr
