@@ -83,3 +83,25 @@ def test_bench_planner_json_shape():
         assert set(cave) >= {"seed", "block_ms", "costmap_ms", "expanded", "dijkstra_ms"}
         assert cave["optimal"] and cave["expanded"] <= cave["dijkstra_expanded"]
     assert out["block_ms_max"] == max(c["block_ms"] for c in out["caves"])
+
+
+def test_bench_train_json_shape():
+    result = run_script("bench.py", "train", "--json", "--seconds", "2", "--updates", "20", "--repeats", "2",
+                        timeout=600)
+    assert result.returncode == 0, result.stderr[-3000:]
+    out = json.loads(result.stdout)
+    assert set(out["env_steps_per_s"]) == {"inproc", "ray_1", "ray_2"}
+    assert all(v > 0 for v in out["env_steps_per_s"].values())
+    assert {"scaling_efficiency_2", "learner_updates_per_s", "sb3_updates_per_s", "weight_sync_ms"} <= set(out)
+
+
+def test_compare_sb3_writes_both_curves(tmp_path):
+    import csv
+    result = run_script("compare_sb3.py", "--steps", "300", "--start-steps", "100", "--eval-every", "150",
+                        "--eval-episodes", "1", "--seeds", "0", "--out", tmp_path, timeout=600)
+    assert result.returncode == 0, result.stderr[-3000:]
+    rows = list(csv.DictReader(open(tmp_path / "sac_vs_sb3_Pendulum-v1.csv")))
+    assert {r["algo"] for r in rows} == {"ours", "sb3"} and {r["env_steps"] for r in rows} == {"150", "300"}
+    assert (tmp_path / "sac_vs_sb3_Pendulum-v1.png").exists()
+    bad = run_script("compare_sb3.py", "--steps", "10", "--start-steps", "100")
+    assert bad.returncode == 2 and "--start-steps" in bad.stderr

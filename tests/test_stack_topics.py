@@ -45,9 +45,14 @@ def ros2(env, *args, timeout=30):
 
 
 def test_topic_list_has_the_contract(stack):
-    listed = ros2(stack, "topic", "list", "-t")
-    assert listed.returncode == 0, listed.stderr
-    lines = dict(line.split(" ", 1) for line in listed.stdout.splitlines())
+    # Without ros2cli's daemon every call discovers the graph anew; on a loaded machine one
+    # call can end before the sim's endpoints are in, so a few tries are allowed.
+    for _ in range(4):
+        listed = ros2(stack, "topic", "list", "-t")
+        assert listed.returncode == 0, listed.stderr
+        lines = dict(line.split(" ", 1) for line in listed.stdout.splitlines())
+        if all(topic in lines for topic in CONTRACT):
+            break
     for topic, kind in CONTRACT.items():
         assert lines.get(topic) == f"[{kind}]", (topic, listed.stdout)
     nodes = ros2(stack, "node", "list").stdout.split()

@@ -120,8 +120,12 @@ class Workers:
 
     def close(self) -> None:
         if self.ray is not None:
+            try:                                 # let the chunks in flight finish (< 1 s):
+                self.ray.get(list(self.pending), timeout=30)   # a killed task would be retried
+            except Exception:   # noqa: BLE001  a dead or restarting worker: kill it anyway
+                pass
             for a in self.actors:
-                self.ray.kill(a)
+                self.ray.kill(a, no_restart=True)
 
 
 def actor_tensors(sac: SAC) -> dict:
@@ -183,6 +187,8 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
         buf, counters = load_checkpoint(run, sac)
     (run / "config.json").write_text(json.dumps({"env": env_spec, "train": asdict(cfg), "seed": seed,
                                                  "workers": workers, "obs_dim": obs_dim, "act_dim": act_dim}, indent=2))
+    # Workers' episode seeds derive from the run seed and the step count, so a resumed run does
+    # not replay the episodes it already collected.
     pool = Workers(env_spec, cfg.sac.hidden, seed + 1000 * (counters["env_steps"] + 1), workers, address)
     pool.push(actor_tensors(sac), counters["version"])
     from torch.utils.tensorboard import SummaryWriter

@@ -1,0 +1,101 @@
+"""Distributed training throughput: env steps/s in process and with 1 and 2 Ray rollout
+workers (scaling efficiency), learner updates/s beside Stable-Baselines3's SAC on the same
+network sizes, and the weight-sync latency. All on the phase-1 env (CobraCPG-v0, 21-D state,
+43-D action, T1), side by side in one run."""
+
+from __future__ import annotations
+
+import statistics
+import time
+
+SPEC = {"id": "CobraCPG-v0", "kwargs": {"tactile": False, "terrain": "T1", "episode_time": 30.0}}
+HIDDEN = (256, 256)
+
+
+def steps_per_s(workers, seconds: float, chunk: int = 25) -> float:
+    workers.next_chunk(chunk, False)                   # warm: envs built, first chunks in flight
+    n, t0 = 0, time.perf_counter()
+    while time.perf_counter() - t0 < seconds:
+        n += len(workers.next_chunk(chunk, False)["batch"]["rew"])
+    return n / (time.perf_counter() - t0)
+
+
+def learner_updates_per_s(updates: int) -> float:
+    import numpy as np
+    from cobra_local_nav.learning.replay import ReplayBuffer
+    from cobra_local_nav.learning.sac import SAC, SACConfig
+    sac, buf = SAC(21, 43, SACConfig(hidden=HIDDEN)), ReplayBuffer(21, 43, 10_000)
+    rng = np.random.default_rng(0)
+    buf.add_batch({"obs": rng.normal(size=(10_000, 21)), "act": rng.uniform(-1, 1, (10_000, 43)),
+                   "rew": rng.normal(size=10_000), "next_obs": rng.normal(size=(10_000, 21)),
+                   "done": np.zeros(10_000)})
+    sac.update(buf.sample(256))
+    t0 = time.perf_counter()
+    for _ in range(updates):
+        sac.update(buf.sample(256))
+    return updates / (time.perf_counter() - t0)
+
+
+def sb3_updates_per_s(updates: int) -> float:
+    import gymnasium as gym
+    import numpy as np
+    from stable_baselines3 import SAC
+    import cobra_local_nav  # noqa: F401
+    env = gym.make(SPEC["id"], **SPEC["kwargs"])
+    model = SAC("MlpPolicy", env, batch_size=256, buffer_size=10_000, ent_coef="auto_0.2",
+                policy_kwargs={"net_arch": list(HIDDEN)}, device="cpu", verbose=0)
+    rng = np.random.default_rng(0)
+    for _ in range(2_000):
+        model.replay_buffer.add(rng.normal(size=(1, 21)), rng.normal(size=(1, 21)), rng.uniform(-1, 1, (1, 43)),
+                                rng.normal(size=1), np.zeros(1), [{}])
+    model._setup_learn(total_timesteps=1)
+    model.train(gradient_steps=1, batch_size=256)
+    t0 = time.perf_counter()
+    model.train(gradient_steps=updates, batch_size=256)
+    return updates / (time.perf_counter() - t0)
+
+
+def bench_train(args) -> dict:
+    import torch
+    from cobra_local_nav.learning.sac import SquashedGaussianActor
+    from cobra_local_nav.learning.trainer import Workers
+    torch.set_num_threads(1)
+    weights = SquashedGaussianActor(21, 43, HIDDEN).state_dict()
+    out = {"env_steps_per_s": {}}
+    inproc = Workers(SPEC, HIDDEN, 0, 0)
+    inproc.push(weights, 0)
+    out["env_steps_per_s"]["inproc"] = round(steps_per_s(inproc, args.seconds), 2)
+    sync = []
+    for n in (1, 2):
+        pool = Workers(SPEC, HIDDEN, 0, n)
+        pool.push(weights, 0)
+        out["env_steps_per_s"][f"ray_{n}"] = round(steps_per_s(pool, args.seconds), 2)
+        if n == 2:
+            for _ in range(args.repeats):
+                t0 = time.perf_counter()
+                ref = pool.ray.put(weights)
+                pool.ray.get([a.set_weights.remote(ref, 1) for a in pool.actors])
+                sync.append(1e3 * (time.perf_counter() - t0))
+        pool.close()
+    import ray
+    ray.shutdown()
+    eps = out["env_steps_per_s"]
+    out["scaling_efficiency_2"] = round(eps["ray_2"] / (2 * eps["ray_1"]), 3)
+    out["ray_1_over_inproc"] = round(eps["ray_1"] / eps["inproc"], 3)
+    out["learner_updates_per_s"] = round(learner_updates_per_s(args.updates), 1)
+    out["sb3_updates_per_s"] = round(sb3_updates_per_s(args.updates), 1)
+    out["weight_sync_ms"] = round(statistics.median(sync), 2)
+    out["setup"] = {"env": SPEC, "hidden": list(HIDDEN), "batch": 256, "torch_threads": 1,
+                    "seconds": args.seconds, "updates": args.updates}
+    return out
+
+
+def print_train(out: dict) -> None:
+    e = out["env_steps_per_s"]
+    print(f"env steps/s (CobraCPG-v0, 0.5 s of sim each): in process {e['inproc']:.1f}, 1 Ray worker "
+          f"{e['ray_1']:.1f} ({out['ray_1_over_inproc']:.2f}x), 2 Ray workers {e['ray_2']:.1f}; "
+          f"scaling efficiency {out['scaling_efficiency_2']:.2f}")
+    print(f"learner updates/s (256x256, batch 256, 1 thread): ours {out['learner_updates_per_s']:.0f}, "
+          f"Stable-Baselines3 SAC {out['sb3_updates_per_s']:.0f} "
+          f"(ratio {out['learner_updates_per_s'] / out['sb3_updates_per_s']:.2f})")
+    print(f"weight sync to 2 workers (put + set_weights, median): {out['weight_sync_ms']:.1f} ms")
