@@ -7,6 +7,10 @@ ranges follow the public re-implementation of the sister paper (BRIEF §2), whos
     omega in [-5, 5] rad/s      frequency
     theta in [-pi, pi] rad      phase lag between neighbouring joints
     delta in [-0.1, 0.1] rad    offset
+``action="wave"`` instead takes the 6 parameters of a travelling wave, [R_yaw, R_pitch,
+kappa, psi, omega, delta] in the ranges of cobra_local_nav.gaits.FIELDS, and expands them
+into the 43 inputs (gaits.wave_inputs): the family the scripted gaits of Fig. 2 belong to.
+It is not the paper's action; README "Learning" says why it is there.
 One step is one policy step (0.5 s): the inputs are held while the CPG is integrated at the
 control tick and its output x drives the PID targets.
 Observation: {"state": (21,), "tactile": (history, 207)} with the last ``history_time``
@@ -22,7 +26,7 @@ import gymnasium as gym
 from gymnasium import spaces
 
 from cobra_local_nav.cpg import CPG
-from cobra_local_nav.gaits import cpg_config
+from cobra_local_nav.gaits import FIELDS, cpg_config, wave_inputs
 from cobra_sim import mdp
 from cobra_sim.env import CobraTerrainEnv
 
@@ -43,7 +47,7 @@ def split_action(action: np.ndarray, n: int = 11):
 
 class CobraCPGEnv(gym.Wrapper):
     def __init__(self, env: CobraTerrainEnv, policy_dt: float = 0.5, history_time: float = 1.0,
-                 tactile: bool = True):
+                 tactile: bool = True, action: str = "full"):
         super().__init__(env)
         base: CobraTerrainEnv = env.unwrapped
         self.base = base
@@ -52,7 +56,12 @@ class CobraCPGEnv(gym.Wrapper):
         self.policy_dt = self.ticks_per_step * base.dt
         cfg = cpg_config()
         self.cpg = CPG(self.n, a=cfg["a"], mu=cfg["mu"], dt=base.dt)
-        low, high = action_bounds(self.n)
+        if action not in ("full", "wave"):
+            raise ValueError(f"action: expected 'full' or 'wave', got {action!r}")
+        self.action_kind = action
+        self.full_low, self.full_high = action_bounds(self.n)
+        low, high = ((self.full_low, self.full_high) if action == "full" else
+                     (np.array([lo for lo, _ in FIELDS.values()]), np.array([hi for _, hi in FIELDS.values()])))
         self.action_space = spaces.Box(low.astype(np.float32), high.astype(np.float32))
         self.with_tactile = tactile
         tactile_dt = base.dt * base.tactile_every
@@ -84,8 +93,10 @@ class CobraCPGEnv(gym.Wrapper):
         return self._obs(inner), info
 
     def step(self, action):
-        R, omega, theta, delta = split_action(np.clip(action, self.action_space.low,
-                                                      self.action_space.high), self.n)
+        action = np.clip(action, self.action_space.low, self.action_space.high)
+        if self.action_kind == "wave":
+            action = np.concatenate(wave_inputs(*action, n=self.n))
+        R, omega, theta, delta = split_action(np.clip(action, self.full_low, self.full_high), self.n)
         self.cpg.set_inputs(R, omega, theta, delta)
         if not self._started:          # first inputs of the episode: start at their equilibrium
             self.cpg.reset()
@@ -108,6 +119,6 @@ class CobraCPGEnv(gym.Wrapper):
 
 
 def make_cpg_env(policy_dt: float = 0.5, history_time: float = 1.0, tactile: bool = True,
-                 **terrain_kwargs) -> CobraCPGEnv:
+                 action: str = "full", **terrain_kwargs) -> CobraCPGEnv:
     """Entry point of CobraCPG-v0: CobraTerrainEnv(**terrain_kwargs) wrapped."""
-    return CobraCPGEnv(CobraTerrainEnv(**terrain_kwargs), policy_dt, history_time, tactile)
+    return CobraCPGEnv(CobraTerrainEnv(**terrain_kwargs), policy_dt, history_time, tactile, action)

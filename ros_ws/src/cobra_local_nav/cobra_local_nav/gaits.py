@@ -15,6 +15,16 @@ FIELDS = {"R_yaw": (0.0, 1.5), "R_pitch": (0.0, 1.5), "kappa": (-math.pi, math.p
           "psi": (-math.pi, math.pi), "omega": (-5.0, 5.0), "delta": (-0.1, 0.1)}
 
 
+def wave_inputs(R_yaw, R_pitch, kappa, psi, omega, delta, n: int = 11, first_is_yaw: bool = True):
+    """The CPG inputs (R, omega, theta, delta) of a travelling wave (config/gaits.yaml's
+    header): amplitudes per joint kind, lags theta_j = kappa -/+ psi, one omega and delta."""
+    yaw = (np.arange(n) % 2 == 0) == first_is_yaw
+    R = np.where(yaw, R_yaw, R_pitch)
+    theta = np.where(yaw[:-1], kappa - psi, kappa + psi)
+    theta = (theta + np.pi) % (2 * np.pi) - np.pi          # a lag is defined modulo 2 pi (eq. 2)
+    return R, np.full(n, float(omega)), theta, np.full(n, float(delta))
+
+
 @dataclass(frozen=True)
 class Gait:
     name: str
@@ -28,10 +38,7 @@ class Gait:
 
     def cpg_inputs(self, n: int = 11, first_is_yaw: bool = True):
         """(R, omega, theta, delta) for an n-channel CPG (see config/gaits.yaml)."""
-        yaw = (np.arange(n) % 2 == 0) == first_is_yaw
-        R = np.where(yaw, self.R_yaw, self.R_pitch)
-        theta = np.where(yaw[:-1], self.kappa - self.psi, self.kappa + self.psi)
-        return R, np.full(n, self.omega), theta, np.full(n, self.delta)
+        return wave_inputs(self.R_yaw, self.R_pitch, self.kappa, self.psi, self.omega, self.delta, n, first_is_yaw)
 
     def action(self, n: int = 11) -> np.ndarray:
         """The same inputs as one CobraCPG-v0 action vector [R, omega, theta, delta]."""

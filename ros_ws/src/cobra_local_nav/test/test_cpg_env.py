@@ -31,3 +31,18 @@ def test_state_only_variant():
     env = gym.make("CobraCPG-v0", terrain="T2", tactile=False)
     obs, _ = env.reset(seed=0)
     assert obs.shape == (21,)
+
+
+def test_wave_action_expands_to_the_scripted_gait_inputs():
+    import gymnasium as gym
+    from cobra_local_nav.gaits import FIELDS, get_gait
+    env = gym.make("CobraCPG-v0", tactile=False, action="wave", episode_time=1.0)
+    assert env.action_space.shape == (6,)
+    g = get_gait("sidewinding")
+    wave = np.array([getattr(g, k) for k in FIELDS])
+    full = gym.make("CobraCPG-v0", tactile=False, episode_time=1.0)
+    env.reset(seed=3)
+    full.reset(seed=3)
+    a = env.step(wave)[0]
+    b = full.step(g.action())[0]
+    assert np.array_equal(a, b)

@@ -1,0 +1,111 @@
+"""Soft Actor-Critic for discrete actions with factorized heads (the Adaptors' learner).
+
+Christodoulou, "Soft Actor-Critic for Discrete Action Settings" (arXiv:1910.07207); its
+equation numbers below. An action is one choice among m options for each of K heads (the
+Adaptors: K = 11 joints, m = 6 gaits of the library). With a policy that outputs the full
+distribution pi(.|s) per head, every expectation over actions is computed exactly:
+- soft state value (eq. 3):  V(s') = sum_a pi(a|s') [min_i Q'_i(s', a) - alpha log pi(a|s')]
+- critic target:             y = r + gamma (1 - done) V(s'), per head; J_Q = 1/2 (Q_i(s, a_t) - y)^2
+- actor (eq. 12):            J_pi = sum_a pi(a|s) [alpha log pi(a|s) - min_i Q_i(s, a)]
+- temperature (eq. 11):      J(alpha) = alpha (H(pi(.|s)) - H_target), through log alpha
+Each head has its own Q_j(s, .), all computed from the same (centralized) critic input, and
+the heads' losses are summed: the critic of a decentralized actor (decSAC: each head sees its
+own local input) or of one centralized actor with factorized heads (SAC) alike.
+
+``target_entropy_fraction`` sets H_target = fraction * log m per head. Near 1 (the maximum,
+log m) the temperature grows without bound when few actions are good, as others have
+reported; the fraction is a config value chosen by a measured sweep (README "Learning").
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+
+@dataclass(frozen=True)
+class DiscreteSACConfig:
+    lr: float = 3e-4
+    gamma: float = 0.99
+    tau: float = 0.005
+    batch_size: int = 256
+    init_alpha: float = 0.2
+    target_entropy_fraction: float = 0.5
+
+
+class DiscreteSAC:
+    """``actor(obs_actor) -> (B, K, m) logits``; ``critic_factory() -> module(obs_critic) ->
+    (B, K, m)`` Q-values (called three times: twin critics and a target copy of each)."""
+
+    def __init__(self, actor: nn.Module, critic_factory, n_heads: int, n_actions: int,
+                 config: DiscreteSACConfig = DiscreteSACConfig()):
+        if not 0.0 < config.target_entropy_fraction < 1.0:
+            raise ValueError("target_entropy_fraction must lie in (0, 1)")
+        self.config, self.K, self.m = config, n_heads, n_actions
+        self.actor = actor
+        self.q1, self.q2 = critic_factory(), critic_factory()
+        self.q1_t, self.q2_t = critic_factory(), critic_factory()
+        self.q1_t.load_state_dict(self.q1.state_dict())
+        self.q2_t.load_state_dict(self.q2.state_dict())
+        for p in list(self.q1_t.parameters()) + list(self.q2_t.parameters()):
+            p.requires_grad_(False)
+        self.target_entropy = config.target_entropy_fraction * math.log(n_actions)
+        self.log_alpha = torch.tensor(math.log(config.init_alpha), requires_grad=True)
+        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=config.lr)
+        self.critic_opt = torch.optim.Adam(list(self.q1.parameters()) + list(self.q2.parameters()), lr=config.lr)
+        self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=config.lr)
+        self.updates = 0
+
+    @property
+    def alpha(self) -> float:
+        return float(self.log_alpha.detach().exp())
+
+    def policy(self, obs_actor):
+        logits = self.actor(obs_actor)
+        return F.softmax(logits, -1), F.log_softmax(logits, -1)        # (B, K, m) each
+
+    def act(self, obs_actor, deterministic: bool = False) -> torch.Tensor:
+        """(B, K) chosen options: one-hot choices, sampled (or the most likely)."""
+        with torch.no_grad():
+            probs, _ = self.policy(obs_actor)
+            return probs.argmax(-1) if deterministic else torch.distributions.Categorical(probs=probs).sample()
+
+    def update(self, batch: dict) -> dict:
+        """batch: obs_actor, obs_critic, act (B, K) long, rew (B,), next_obs_actor,
+        next_obs_critic, done (B,)."""
+        a, r, done = batch["act"].long(), batch["rew"], batch["done"]
+        alpha = self.log_alpha.exp().detach()
+        with torch.no_grad():                                              # eq. 3
+            p2, logp2 = self.policy(batch["next_obs_actor"])
+            q_next = torch.min(self.q1_t(batch["next_obs_critic"]), self.q2_t(batch["next_obs_critic"]))
+            v_next = (p2 * (q_next - alpha * logp2)).sum(-1)               # (B, K)
+            y = r[:, None] + self.config.gamma * (1.0 - done[:, None]) * v_next
+        q1 = self.q1(batch["obs_critic"]).gather(-1, a[..., None]).squeeze(-1)
+        q2 = self.q2(batch["obs_critic"]).gather(-1, a[..., None]).squeeze(-1)
+        critic_loss = 0.5 * (F.mse_loss(q1, y) + F.mse_loss(q2, y)) * self.K
+        self.critic_opt.zero_grad()
+        critic_loss.backward()
+        self.critic_opt.step()
+        probs, logp = self.policy(batch["obs_actor"])                      # eq. 12
+        with torch.no_grad():
+            q = torch.min(self.q1(batch["obs_critic"]), self.q2(batch["obs_critic"]))
+        actor_loss = (probs * (alpha * logp - q)).sum(-1).sum(-1).mean()
+        self.actor_opt.zero_grad()
+        actor_loss.backward()
+        self.actor_opt.step()
+        entropy = -(probs.detach() * logp.detach()).sum(-1)               # (B, K)
+        alpha_loss = (self.log_alpha * (entropy - self.target_entropy)).mean()   # eq. 11
+        self.alpha_opt.zero_grad()
+        alpha_loss.backward()
+        self.alpha_opt.step()
+        with torch.no_grad():
+            for net, tgt in ((self.q1, self.q1_t), (self.q2, self.q2_t)):
+                for p, pt in zip(net.parameters(), tgt.parameters()):
+                    pt.mul_(1.0 - self.config.tau).add_(self.config.tau * p)
+        self.updates += 1
+        return {"critic_loss": critic_loss.item(), "actor_loss": actor_loss.item(), "alpha": self.alpha,
+                "entropy": entropy.mean().item(), "alpha_loss": alpha_loss.item()}

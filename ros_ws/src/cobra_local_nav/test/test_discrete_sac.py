@@ -1,0 +1,62 @@
+import math
+
+import pytest
+import torch
+from torch import nn
+
+from cobra_local_nav.learning.discrete_sac import DiscreteSAC, DiscreteSACConfig
+
+K, M = 2, 3
+
+
+class Heads(nn.Module):
+    def __init__(self, d_in):
+        super().__init__()
+        self.net = nn.Sequential(nn.Linear(d_in, 32), nn.ReLU(), nn.Linear(32, K * M))
+
+    def forward(self, x):
+        return self.net(x).view(-1, K, M)
+
+
+def bandit_batch(n=256):
+    """Context c in {0, 1, 2} one-hot; head 0 is rewarded for choosing c, head 1 for c + 1 mod 3."""
+    c = torch.randint(0, 3, (n,))
+    obs = nn.functional.one_hot(c, 3).float()
+    act = torch.randint(0, M, (n, K))
+    rew = (act[:, 0] == c).float() + (act[:, 1] == (c + 1) % 3).float()
+    return {"obs_actor": obs, "obs_critic": obs, "act": act, "rew": rew, "next_obs_actor": obs,
+            "next_obs_critic": obs, "done": torch.ones(n)}, obs, c
+
+
+def test_factorized_heads_learn_a_contextual_bandit():
+    torch.manual_seed(0)
+    sac = DiscreteSAC(Heads(3), lambda: Heads(3), K, M, DiscreteSACConfig(lr=3e-3, init_alpha=0.05))
+    for _ in range(400):
+        batch, _, _ = bandit_batch()
+        sac.update(batch)
+    _, obs, c = bandit_batch(60)
+    choice = sac.act(obs, deterministic=True)
+    assert (choice[:, 0] == c).float().mean() > 0.95
+    assert (choice[:, 1] == (c + 1) % 3).float().mean() > 0.95
+
+
+@pytest.mark.parametrize("fraction,falls", [(0.1, True), (0.99, False)])
+def test_temperature_tracks_the_entropy_target(fraction, falls):
+    """A uniform policy has entropy log m: below a target near log m alpha must rise."""
+    torch.manual_seed(1)
+    actor = Heads(3)
+    nn.init.zeros_(actor.net[-1].weight)
+    nn.init.zeros_(actor.net[-1].bias)
+    sac = DiscreteSAC(actor, lambda: Heads(3), K, M, DiscreteSACConfig(target_entropy_fraction=fraction, lr=1e-2))
+    assert sac.target_entropy == pytest.approx(fraction * math.log(M))
+    before = sac.alpha
+    for _ in range(20):
+        batch, _, _ = bandit_batch()
+        batch["rew"] = torch.zeros_like(batch["rew"])           # nothing to learn: the policy stays ~uniform
+        sac.update(batch)
+    assert (sac.alpha < before) == falls
+
+
+def test_fraction_out_of_range_is_refused():
+    with pytest.raises(ValueError, match="target_entropy_fraction"):
+        DiscreteSAC(Heads(3), lambda: Heads(3), K, M, DiscreteSACConfig(target_entropy_fraction=1.0))
