@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import os
 import sys
+import threading
 
 import rclpy
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
@@ -34,6 +35,7 @@ TICK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=Rel
 LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
 EXECUTORS = ("events", "single")
+TEARDOWN_S = 5.0
 
 
 def executor_kind() -> str:
@@ -84,6 +86,19 @@ def run(factory, name: str, startup_errors: tuple = (ValueError,)) -> None:
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
+        # Teardown of the EventsExecutor (rclpy 7.1.6) has been seen to hang once in many
+        # runs after the node was destroyed; a node asked to stop must stop, so a watchdog
+        # ends the process if the teardown takes longer than TEARDOWN_S.
+        watchdog = threading.Timer(TEARDOWN_S, _exit_now, args=(name,))
+        watchdog.daemon = True
+        watchdog.start()
         executor.shutdown()
         node.destroy_node()
         rclpy.try_shutdown()
+        watchdog.cancel()
+
+
+def _exit_now(name: str) -> None:
+    print(f"{name}: teardown took longer than {TEARDOWN_S} s; exiting", file=sys.stderr, flush=True)
+    sys.stdout.flush()
+    os._exit(0)

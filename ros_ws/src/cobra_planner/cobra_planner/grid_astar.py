@@ -35,7 +35,7 @@ SLICE = 20_000            # expansions between two checks of the clock
 
 
 class PlanError(IntEnum):
-    """Nav2's nav2_msgs/action/ComputePathToPose codes; 210-212 are this project's own."""
+    """Nav2's nav2_msgs/action/ComputePathToPose codes; 210-213 are this project's own."""
     NONE = 0
     START_OUTSIDE_MAP = 203
     GOAL_OUTSIDE_MAP = 204
@@ -46,6 +46,7 @@ class PlanError(IntEnum):
     MAX_ITERATIONS = 210     # Nav2's Smac reports this as NO_VALID_PATH; we keep it apart
     NO_MAP = 211
     NO_ODOM = 212
+    INVALID_GOAL = 213       # a goal pose that is not finite
 
 
 class PlanningFailed(RuntimeError):

@@ -80,12 +80,12 @@ class Navigator:
         self.costmap = inflate(costmap, c.robot_half_width, c.inflation_radius, c.cost_scaling)
         self.blocks = block_grid(self.costmap, c.block_size)
         if self.goal is not None and self.pose is not None:
-            return self._plan("map changed")
+            return self._plan("map changed" if self.route is not None else None)
         return self.status
 
     def set_goal(self, x: float, y: float, yaw: float = 0.0) -> Status:
         if not all(math.isfinite(v) for v in (x, y, yaw)):
-            self.status = Status(ERROR, "failed: the goal pose is not finite", PlanError.GOAL_OUTSIDE_MAP)
+            self.status = Status(ERROR, "failed: the goal pose is not finite", PlanError.INVALID_GOAL)
             return self.status
         self.goal, self.passed, self.replans = (float(x), float(y), float(yaw)), [], 0
         self.route = self.hold = None

@@ -110,3 +110,9 @@ def test_goal_before_map_waits_then_plans():
     nav.set_map(corridor_map())
     waypoint, status = nav.update(5.0, 5.0)
     assert nav.route is not None and waypoint is not None
+
+
+def test_a_non_finite_goal_is_refused_with_its_own_code():
+    nav = make_nav()
+    status = nav.set_goal(float("nan"), 5.0)
+    assert status.level == ERROR and status.code == PlanError.INVALID_GOAL
