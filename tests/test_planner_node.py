@@ -44,9 +44,7 @@ def planner(tmp_path):
                              "--params-file", str(cfg), "-p", "replan_distance:=2.0"],
                             stdout=open(tmp_path / "planner.log", "w"), stderr=subprocess.STDOUT, env=env)
     ctx = rclpy.Context()
-    os.environ["ROS_DOMAIN_ID"], saved = str(dom), os.environ["ROS_DOMAIN_ID"]
-    rclpy.init(context=ctx)
-    os.environ["ROS_DOMAIN_ID"] = saved
+    rclpy.init(context=ctx, domain_id=dom)
     node = rclpy.create_node("planner_test", context=ctx)
     got = {"plan": [], "waypoint": [], "status": []}
     node.create_subscription(Path, "/plan", lambda m: got["plan"].append(m), LATCHED_QOS)
