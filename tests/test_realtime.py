@@ -51,10 +51,16 @@ def test_joint_ctrl_holds_posture_when_targets_go_stale(tmp_path):
         args = [str(WS / exe), "--ros-args"] + [x for p in params for x in ("-p", p)]
         procs.append(subprocess.Popen(args, stdout=open(tmp_path / f"{name}.log", "w"),
                                       stderr=subprocess.STDOUT, env=env))
-    time.sleep(14)
-    for p in procs:
-        p.send_signal(signal.SIGINT)
-    assert [p.wait(timeout=20) for p in procs] == [0, 0]
+    try:
+        time.sleep(14)
+        for p in procs:
+            p.send_signal(signal.SIGINT)
+        assert [p.wait(timeout=20) for p in procs] == [0, 0]
+    finally:
+        for p in procs:                  # nothing outlives the test, even when it fails
+            if p.poll() is None:
+                p.kill()
+                p.wait(timeout=10)
     ctrl = (tmp_path / "ctrl.log").read_text()
     sim = (tmp_path / "sim.log").read_text()
     assert ctrl.count("/joint_targets stale: holding the measured posture") == 1, ctrl
