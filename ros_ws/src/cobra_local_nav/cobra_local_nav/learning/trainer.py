@@ -113,7 +113,7 @@ class Workers:
             self.pending[self.actors[i].collect.remote(n, random)] = i
             return out
 
-    def evaluate(self, tensors, seeds) -> list[float]:
+    def evaluate(self, seeds) -> list[float]:
         if self.ray is None:
             return self.local.evaluate(seeds)
         return self.ray.get(self.actors[0].evaluate.remote(seeds))
@@ -232,7 +232,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
             if steps - last_eval >= cfg.eval_every or steps >= cfg.total_steps:
                 last_eval = steps
                 pool.push(actor_tensors(sac), counters["version"])
-                eval_return = float(np.mean(pool.evaluate(actor_tensors(sac), eval_seeds)))
+                eval_return = float(np.mean(pool.evaluate(eval_seeds)))
                 counters["last_eval_return"] = eval_return
             if steps - last_log >= cfg.log_every or steps >= cfg.total_steps:
                 now = time.monotonic()
