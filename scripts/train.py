@@ -83,6 +83,7 @@ def plot_curves(run: Path, out_png: Path, title: str) -> None:
 def main(argv=None) -> int:
     parser, args = parse(argv)
     bootstrap()
+    import numpy as np
     import yaml
     from cobra_local_nav.learning.policy_io import git_commit, save_policy
     from cobra_local_nav.learning.trainer import TrainConfig, train
@@ -100,6 +101,21 @@ def main(argv=None) -> int:
         cfg.total_steps = args.steps
     env_spec = {"id": raw["env"]["id"], "kwargs": {**raw["env"].get("kwargs", {}),
                                                    "terrain": args.terrain, "terrain_seed": args.terrain_seed}}
+    scripted_returns = {}
+    if cfg.warmup == "auto":
+        # The teacher of the warm start: the scripted gait that scores best on this terrain,
+        # measured on the evaluation episodes (the same ones the trained Mi is judged on).
+        from cobra_local_nav.gaits import gait_names
+        from cobra_local_nav.learning.evaluate import run_episodes, scripted
+        from cobra_local_nav.learning.rollout import make_env
+        env = make_env(env_spec)
+        seeds = [10_000 + i for i in range(cfg.eval_episodes)]
+        for g in gait_names():
+            scripted_returns[g] = float(np.mean([e["return"] for e in run_episodes(env, scripted(g), seeds)]))
+        env.close()
+        cfg.warmup = "scripted_" + max(scripted_returns, key=scripted_returns.get)
+        print(f"scripted gaits on {args.terrain}: " + ", ".join(f"{g} {r:.1f}" for g, r in scripted_returns.items())
+              + f"; teacher {cfg.warmup}", flush=True)
     run = args.out or ROOT / "out" / "train" / f"{args.what}_{args.terrain}_seed{args.seed}"
     run.mkdir(parents=True, exist_ok=True)
     (run / "commit.txt").write_text(git_commit(ROOT) + "\n")
@@ -120,7 +136,8 @@ def main(argv=None) -> int:
                 "seed": args.seed, "final_eval_return": result["final_eval_return"],
                 "obs_dim": result["obs_dim"], "act_dim": result["act_dim"], "hidden": list(cfg.sac.hidden),
                 "env": env_spec, "wall_s": round(counters["wall_s"], 1), "workers": args.workers,
-                "worker_restarts": result["worker_restarts"]}
+                "worker_restarts": result["worker_restarts"], "teacher": cfg.warmup,
+                "scripted_returns": scripted_returns}
     save_policy(run / "policy", sac.actor.state_dict(), manifest)
     plot_curves(run, run / "curves.png", f"M{index} on {args.terrain}")
     print(json.dumps({k: manifest[k] for k in ("name", "steps", "final_eval_return", "wall_s")}), flush=True)

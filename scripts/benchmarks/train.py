@@ -13,10 +13,10 @@ HIDDEN = (256, 256)
 
 
 def steps_per_s(workers, seconds: float, chunk: int = 25) -> float:
-    workers.next_chunk(chunk, False)                   # warm: envs built, first chunks in flight
+    workers.next_chunk(chunk, None)                   # warm: envs built, first chunks in flight
     n, t0 = 0, time.perf_counter()
     while time.perf_counter() - t0 < seconds:
-        n += len(workers.next_chunk(chunk, False)["batch"]["rew"])
+        n += len(workers.next_chunk(chunk, None)["batch"]["rew"])
     return n / (time.perf_counter() - t0)
 
 

@@ -100,3 +100,54 @@ class CPG:
 
     def output(self) -> np.ndarray:
         return self.r * np.sin(self.phi) + self.delta
+
+
+class CPGBank:
+    """m CPGs of n channels each, integrated together (one per gait of the library), and the
+    per-joint choice of Fig. 5b: joint j follows channel j of the gait ``selection[j]``.
+
+    All m oscillators keep running whichever gait a joint follows, so a joint that switches
+    gait picks up an oscillation already in progress. Same equations as ``CPG``, batched:
+    phi, r (m, n); inputs (m, n) and theta (m, n - 1).
+    """
+
+    def __init__(self, m: int, n: int = 11, a: float = 20.0, mu: float = 1.0, dt: float = 0.01):
+        self.proto = CPG(n, a, mu, dt)                  # validates n, a, mu, dt
+        self.m, self.n, self.a, self.mu, self.dt = int(m), n, self.proto.a, self.proto.mu, self.proto.dt
+        self.A, self.B = self.proto.A, self.proto.B
+        self.R, self.omega, self.delta = (np.zeros((m, n)) for _ in range(3))
+        self.theta = np.zeros((m, n - 1))
+        self.reset()
+
+    def set_inputs(self, R, omega, theta, delta) -> None:
+        """Inputs of all m gaits, each (m, n) ((m, n - 1) for theta); finite, else ValueError."""
+        m, n = self.m, self.n
+        new = {}
+        for name, value, shape in (("R", R, (m, n)), ("omega", omega, (m, n)),
+                                   ("theta", theta, (m, n - 1)), ("delta", delta, (m, n))):
+            arr = np.asarray(value, dtype=float)
+            if arr.shape != shape:
+                raise ValueError(f"{name}: expected shape {shape}, got {arr.shape}")
+            if not np.all(np.isfinite(arr)):
+                raise ValueError(f"{name}: values must be finite")
+            new[name] = arr.copy()
+        self.R, self.omega, self.theta, self.delta = new["R"], new["omega"], new["theta"], new["delta"]
+
+    def reset(self) -> None:
+        """Zero amplitudes; phases at the equilibrium of the current lags (as CPG.reset)."""
+        self.phi = -np.concatenate([np.zeros((self.m, 1)), np.cumsum(self.theta / self.mu, axis=1)], axis=1)
+        self.r = np.zeros((self.m, self.n))
+        self.r_dot = np.zeros((self.m, self.n))
+
+    def step(self, dt: float | None = None) -> np.ndarray:
+        """Advance all m gaits; their outputs x, (m, n)."""
+        dt = self.dt if dt is None else dt
+        self.r_dot += dt * self.a * (self.a / 4.0 * (self.R - self.r) - self.r_dot)
+        self.r += dt * self.r_dot
+        self.phi += dt * (self.omega + self.phi @ self.A.T + self.theta @ self.B.T)     # eq. 1, per gait
+        return self.r * np.sin(self.phi) + self.delta
+
+    @staticmethod
+    def select(x: np.ndarray, selection: np.ndarray) -> np.ndarray:
+        """Joint j's target: channel j of gait selection[j] (x: (m, n) outputs)."""
+        return x[np.asarray(selection), np.arange(x.shape[1])]

@@ -63,6 +63,8 @@ class CobraCPGEnv(gym.Wrapper):
         low, high = ((self.full_low, self.full_high) if action == "full" else
                      (np.array([lo for lo, _ in FIELDS.values()]), np.array([hi for _, hi in FIELDS.values()])))
         self.action_space = spaces.Box(low.astype(np.float32), high.astype(np.float32))
+        # where omega (the direction of travel) sits in the action: its range is symmetric
+        self.omega_slice = slice(self.n, 2 * self.n) if action == "full" else slice(4, 5)
         self.with_tactile = tactile
         tactile_dt = base.dt * base.tactile_every
         self.history = max(1, int(round(history_time / tactile_dt)))

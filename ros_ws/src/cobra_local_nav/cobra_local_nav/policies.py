@@ -45,8 +45,11 @@ class ScriptedSteering:
     depending on the sign of omega. Each step the policy sends the robot toward the side the
     waypoint is on (bearing beta in the robot frame: left when sin(beta) > 0). Which sign of
     omega goes left is learnt from the robot's own motion: after every step the lateral part
-    of the displacement, in the robot frame of the step's start, tells which way that omega
-    went. Within ``stop_radius`` of the waypoint the amplitudes drop to zero.
+    of the displacement, in the robot frame of the step's start, is added to the evidence
+    (times the sign that was sent), and the sign that has moved the robot left more, summed
+    over the run, is taken. (A decision from the last step alone was wrong about 30 % of the
+    time: one step's lateral motion is small and noisy.) Within ``stop_radius`` of the
+    waypoint the amplitudes drop to zero.
     """
 
     def __init__(self, gait: str, n: int = 11, first_is_yaw: bool = True, stop_radius: float = 0.3):
@@ -56,15 +59,19 @@ class ScriptedSteering:
         self.n = n
         self.stop_radius = stop_radius
         self.selection = np.full(n, gait_names().index(gait), dtype=np.uint8)
-        self.left_sign = 1.0 if omega[0] >= 0 else -1.0     # a first guess, corrected online
+        # evidence > 0: omega > 0 goes left; a first guess of +1 mm, corrected online
+        self.evidence = 1e-3 if omega[0] >= 0 else -1e-3
         self._last = None                                    # (x, y, yaw, omega sign) of the last step
+
+    @property
+    def left_sign(self) -> float:
+        return 1.0 if self.evidence >= 0 else -1.0
 
     def act(self, x: float, y: float, yaw: float, goal_x: float, goal_y: float) -> Decision:
         if self._last is not None:
             lx, ly, lyaw, sign = self._last
             lateral = -math.sin(lyaw) * (x - lx) + math.cos(lyaw) * (y - ly)
-            if abs(lateral) > 0.02:                          # it moved enough to tell
-                self.left_sign = sign if lateral > 0 else -sign
+            self.evidence += sign * lateral
         dx, dy = goal_x - x, goal_y - y
         beta = math.atan2(dy, dx) - yaw
         if math.hypot(dx, dy) < self.stop_radius:

@@ -65,3 +65,28 @@ def test_bad_inputs():
         CPG(11, a=20.0, dt=0.1)
     with pytest.raises(ValueError, match="mu"):
         CPG(11, mu=-1.0)
+
+
+def test_bank_runs_each_gait_like_its_own_cpg_and_selects_per_joint():
+    from cobra_local_nav.cpg import CPGBank
+    rng = np.random.default_rng(0)
+    m, n = 3, 11
+    inputs = [(rng.uniform(0, 1.5, n), rng.uniform(-5, 5, n), rng.uniform(-3, 3, n - 1), rng.uniform(-0.1, 0.1, n))
+              for _ in range(m)]
+    bank = CPGBank(m, n)
+    bank.set_inputs(*(np.stack([g[k] for g in inputs]) for k in range(4)))
+    bank.reset()
+    singles = []
+    for g in inputs:
+        c = CPG(n)
+        c.set_inputs(*g)
+        c.reset()
+        singles.append(c)
+    for _ in range(150):
+        x = bank.step()
+        ref = np.stack([c.step() for c in singles])
+    assert x == pytest.approx(ref, abs=1e-9)
+    sel = np.array([0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1])
+    assert CPGBank.select(x, sel) == pytest.approx(ref[sel, np.arange(n)])
+    with pytest.raises(ValueError, match="omega: expected shape"):
+        bank.set_inputs(np.zeros((m, n)), np.zeros((m, n - 1)), np.zeros((m, n - 1)), np.zeros((m, n)))

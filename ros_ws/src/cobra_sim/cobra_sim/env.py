@@ -14,9 +14,13 @@ Reward: r1 + r2 of the paper (cobra_sim.mdp.reward), d = horizontal CoM-goal dis
 Episode: the robot starts straight, at rest, at a random position within ``start_box`` m of
 the terrain centre with a random heading; the goal is a random pose ``goal_distance`` m away
 (uniform in the range, random bearing and yaw, inside the terrain).
-- terminated: goal reached (d < ``goal_tolerance``), the robot's CoM left the terrain, or
-  the simulation diverged (it is reset, and info["diverged"] is True);
+- terminated: the robot's CoM left the terrain, or the simulation diverged (it is reset,
+  and info["diverged"] is True);
 - truncated: ``episode_time`` seconds of simulated time have passed.
+Reaching the goal (d < ``goal_tolerance``) does not end the episode: info["success"] turns
+True and stays so. Were it terminal, r1 (largest at the goal) would pay more for hovering
+just outside the tolerance than for arriving, and a slow approach would out-earn a fast one;
+over a fixed time the return is highest for arriving first and staying.
 ``reset(seed=s)`` is deterministic: the same seed gives the same start, goal and rollout.
 """
 
@@ -87,6 +91,7 @@ class CobraTerrainEnv(gym.Env):
         self._ticks = 0
         self._d_prev = 0.0
         self._episode_start = 0.0
+        self._reached = False
 
     # ---------------------------------------------------------------- core loop pieces
     def advance(self, targets: np.ndarray) -> bool:
@@ -121,13 +126,13 @@ class CobraTerrainEnv(gym.Env):
         """(distance, terminated, truncated, info) for the current state."""
         x, y = (self.sim.robot_frame() if frame is None else frame)[:2]
         d = mdp.goal_distance((x, y), self.goal_pos)
-        success = d < self.goal_tolerance
+        self._reached = self._reached or d < self.goal_tolerance
         left = not self.world.contains(x, y, margin=0.3)
         elapsed = self.sim.time - self._episode_start
         truncated = elapsed >= self.episode_time - 1e-9
-        info = {"distance": d, "success": bool(success), "diverged": bool(diverged),
+        info = {"distance": d, "success": bool(self._reached), "diverged": bool(diverged),
                 "left_terrain": bool(left), "time": elapsed}
-        return d, bool(success or left or diverged), bool(truncated), info
+        return d, bool(left or diverged), bool(truncated), info
 
     # ---------------------------------------------------------------- gymnasium API
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -153,6 +158,7 @@ class CobraTerrainEnv(gym.Env):
             self.advance(straight)
         self._tactile = self.sim.tactile()
         self._episode_start = self.sim.time
+        self._reached = False
         self._d_prev = self.distance()
         return self.observe(), {"distance": self._d_prev, "goal": self.goal_pos.copy()}
 

@@ -45,6 +45,17 @@ def test_reward_is_r1_plus_r2_and_goal_in_range():
     assert not terminated and not truncated
 
 
+def test_reaching_the_goal_is_a_success_that_does_not_end_the_episode():
+    env = gym.make("CobraTerrain-v0", terrain="T1", goal_distance=(2.0, 3.0), goal_tolerance=5.0)
+    env.reset(seed=0)
+    for _ in range(3):
+        _, _, terminated, truncated, info = env.step(np.zeros(11))
+        assert info["success"] and not terminated and not truncated
+    env.reset(seed=1)
+    env.unwrapped.goal_tolerance = 0.01                 # a new episode starts unsuccessful
+    assert not env.step(np.zeros(11))[4]["success"]
+
+
 def test_truncation_after_episode_time():
     env = gym.make("CobraTerrain-v0", terrain="T1", episode_time=0.05)
     env.reset(seed=0)

@@ -41,8 +41,12 @@ class scripted:
         self.steer = ScriptedSteering(self.gait)
 
     def __call__(self, env, obs):
+        """The action in the env's own kind: the 43 CPG inputs, or the 6 wave parameters."""
         base = env.unwrapped                        # CobraTerrainEnv under the CPG wrapper
         x, y, _, yaw = base.sim.robot_frame()
         gx, gy = base.goal_pos[:2]
         d = self.steer.act(x, y, yaw, gx, gy)
+        if env.get_wrapper_attr("action_kind") == "wave":
+            g, on = self.steer.gait, float(d.R.any())
+            return np.array([on * g.R_yaw, on * g.R_pitch, g.kappa, g.psi, d.omega[0], g.delta], np.float32)
         return np.concatenate([d.R, d.omega, d.theta, d.delta]).astype(np.float32)

@@ -28,9 +28,16 @@ class ReplayBuffer:
         self.size = int(min(self.size + n, self.capacity))
         self.added += n
 
-    def sample(self, batch_size: int) -> dict:
-        idx = self.rng.integers(0, self.size, size=batch_size)
+    def sample(self, batch_size: int, first: int | None = None) -> dict:
+        """A uniform batch; ``first``: from the first ``first`` transitions ever added only
+        (the warm-up's), which the ring keeps until it wraps (``wrapped``)."""
+        high = self.size if first is None else min(first, self.size)
+        idx = self.rng.integers(0, high, size=batch_size)
         return {k: torch.from_numpy(self.data[k][idx]) for k in self.FIELDS}
+
+    @property
+    def wrapped(self) -> bool:
+        return self.added > self.capacity
 
     def state(self) -> dict:
         return {"data": {k: v[:self.size] for k, v in self.data.items()}, "pos": self.pos, "size": self.size,

@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from cobra_local_nav.learning.sac import SquashedGaussianActor, act, scale_action
+from cobra_local_nav.learning.sac import SquashedGaussianActor, act, scale_action, unscale_action
+
 
 
 def make_env(spec: dict):
@@ -22,7 +23,8 @@ def make_env(spec: dict):
 
 
 class RolloutWorker:
-    def __init__(self, env_spec: dict, hidden: tuple, seed: int, worker_id: int = 0):
+    def __init__(self, env_spec: dict, hidden: tuple, seed: int, worker_id: int = 0,
+                 warmup_noise: float = 0.1):
         torch.set_num_threads(1)
         self.env = make_env(env_spec)
         self.low = self.env.action_space.low.astype(np.float64)
@@ -34,29 +36,44 @@ class RolloutWorker:
         self.worker_id = worker_id
         self.rng = np.random.default_rng([seed, worker_id])
         self.episode_seed = int(self.rng.integers(2**31))
+        self.warmup_noise = float(warmup_noise)
+        self.teacher = None
+        self._reset()
+
+    def _reset(self) -> None:
         self.obs, _ = self.env.reset(seed=self.episode_seed)
         self.ep_return, self.ep_len = 0.0, 0
+        self.teacher = None                       # the scripted teacher starts afresh
+
+    def _warmup_action(self, warmup: str) -> np.ndarray:
+        """A warm-up action in [-1, 1]: uniform (``random``, SAC's usual start), or the
+        scripted gait ``scripted_<gait>`` steered toward the goal (evaluate.scripted, the
+        teacher of the behaviour-cloning start) plus Gaussian noise of std ``warmup_noise``."""
+        if warmup == "random":
+            return self.rng.uniform(-1.0, 1.0, self.act_dim)
+        if self.teacher is None:
+            from cobra_local_nav.learning.evaluate import scripted
+            self.teacher = scripted(warmup.removeprefix("scripted_"))
+        a = unscale_action(self.teacher(self.env, self.obs), self.low, self.high)
+        return np.clip(a + self.rng.normal(0.0, self.warmup_noise, self.act_dim), -1.0, 1.0)
 
     def set_weights(self, tensors: dict, version: int) -> int:
         self.actor.load_state_dict(tensors)
         self.version = int(version)
         return self.version
 
-    def collect(self, n: int, random: bool = False) -> dict:
-        """``n`` transitions; actions uniform in [-1, 1] while ``random`` (the warm-up)."""
+    def collect(self, n: int, warmup: str | None = None) -> dict:
+        """``n`` transitions from the actor, or from the ``warmup`` policy (``random`` or
+        ``scripted_<gait>``, checked by TrainConfig)."""
         obs_l, act_l, rew_l, nxt_l, done_l, episodes = [], [], [], [], [], []
         for _ in range(n):
-            a = self.rng.uniform(-1.0, 1.0, self.act_dim) if random else act(self.actor, self.obs)
+            a = act(self.actor, self.obs) if warmup is None else self._warmup_action(warmup)
             nxt, r, terminated, truncated, info = self.env.step(scale_action(a, self.low, self.high))
             obs_l.append(self.obs)
             act_l.append(a)
             rew_l.append(r)
             nxt_l.append(nxt)
-            # Only a failure (left the terrain, diverged) ends the return. Reaching the goal
-            # resets the episode but is bootstrapped like a time limit: were success terminal,
-            # hovering just outside the tolerance would earn more r1 than arriving (r1 is
-            # largest at the goal), and the agent would learn not to arrive.
-            done_l.append(float(terminated and not info.get("success", False)))
+            done_l.append(float(terminated))    # a failure; a time limit is bootstrapped
             self.ep_return += float(r)
             self.ep_len += 1
             self.obs = nxt
@@ -64,8 +81,7 @@ class RolloutWorker:
                 episodes.append({"return": self.ep_return, "length": self.ep_len,
                                  "success": bool(info.get("success", False))})
                 self.episode_seed = int(self.rng.integers(2**31))
-                self.obs, _ = self.env.reset(seed=self.episode_seed)
-                self.ep_return, self.ep_len = 0.0, 0
+                self._reset()
         return {"batch": {"obs": np.asarray(obs_l, np.float32), "act": np.asarray(act_l, np.float32),
                           "rew": np.asarray(rew_l, np.float32), "next_obs": np.asarray(nxt_l, np.float32),
                           "done": np.asarray(done_l, np.float32)},
@@ -83,8 +99,7 @@ class RolloutWorker:
                 total += float(r)
                 done = terminated or truncated
             returns.append(total)
-        self.obs, _ = self.env.reset(seed=self.episode_seed)       # back to collecting
-        self.ep_return, self.ep_len = 0.0, 0
+        self._reset()                                               # back to collecting
         return returns
 
 

@@ -71,6 +71,15 @@ class SquashedGaussianActor(nn.Module):
         return a, log_prob
 
 
+    def log_prob(self, obs: torch.Tensor, a: torch.Tensor) -> torch.Tensor:
+        """log pi(a|obs) of given actions in (-1, 1) (eq. 21 at u = atanh a), for cloning."""
+        h = self.body(obs)
+        mu, log_std = self.mu(h), torch.clamp(self.log_std(h), LOG_STD_MIN, LOG_STD_MAX)
+        u = torch.atanh(torch.clamp(a, -0.995, 0.995))
+        log_prob = (-0.5 * ((u - mu) / log_std.exp()) ** 2 - log_std - 0.5 * math.log(2 * math.pi)).sum(-1)
+        return log_prob - (2 * (math.log(2) - u - F.softplus(-2 * u))).sum(-1)
+
+
 class TwinQ(nn.Module):
     def __init__(self, obs_dim: int, act_dim: int, hidden=(256, 256)):
         super().__init__()
@@ -105,7 +114,20 @@ class SAC:
     def alpha(self) -> float:
         return float(self.log_alpha.detach().exp())
 
-    def update(self, batch: dict) -> dict:
+    def clone_update(self, batch: dict) -> float:
+        """One behaviour-cloning step: maximize log pi(a|s) of the batch's actions (a warm
+        start from a teacher's data; its noise sets the actor's spread)."""
+        loss = -self.actor.log_prob(batch["obs"], batch["act"]).mean()
+        self.actor_opt.zero_grad()
+        loss.backward()
+        self.actor_opt.step()
+        return loss.item()
+
+    def update(self, batch: dict, actor: bool = True, demo: dict | None = None, bc_weight: float = 0.0,
+               bc_filter: bool = True) -> dict:
+        """One SAC step; ``actor=False`` updates the critics only (policy evaluation). With a
+        ``demo`` batch (teacher transitions), the actor loss adds ``bc_weight`` x the
+        cloning loss (Q-filtered unless ``bc_filter`` is False)."""
         obs, act, rew = batch["obs"], batch["act"], batch["rew"]
         nxt, done = batch["next_obs"], batch["done"]
         alpha = self.log_alpha.exp().detach()
@@ -120,10 +142,27 @@ class SAC:
         self.critic_opt.zero_grad()
         critic_loss.backward()
         self.critic_opt.step()
+        if not actor:
+            self._polyak()
+            return {"critic_loss": critic_loss.item(), "q": q1.mean().item(), "alpha": self.alpha}
         # Actor (eq. 7), through the reparameterized sample (eq. 11).
         a, logp = self.actor(obs)
         q1p, q2p = self.critic(obs, a)
         actor_loss = (alpha * logp - torch.min(q1p, q2p)).mean()
+        bc_frac = 0.0
+        if demo is not None and bc_weight > 0:
+            # Behaviour cloning with the Q-filter (Nair et al. 2018, "Overcoming Exploration
+            # in RL with Demonstrations", eq. 6): clone the teacher's action only in the states
+            # where the critics rate it above the actor's own, so the actor can outgrow it.
+            better = torch.ones(len(demo["obs"]))
+            if bc_filter:
+                with torch.no_grad():
+                    a_pi, _ = self.actor(demo["obs"], deterministic=True)
+                    better = (torch.min(*self.critic(demo["obs"], demo["act"]))
+                              > torch.min(*self.critic(demo["obs"], a_pi))).float()
+            bc = -(better * self.actor.log_prob(demo["obs"], demo["act"])).mean()
+            actor_loss = actor_loss + bc_weight * bc
+            bc_frac = better.mean().item()
         self.actor_opt.zero_grad()
         actor_loss.backward()
         self.actor_opt.step()
@@ -134,14 +173,18 @@ class SAC:
             self.alpha_opt.zero_grad()
             alpha_loss.backward()
             self.alpha_opt.step()
-        # Polyak averaging of the target critic.
+        self._polyak()
+        return {"critic_loss": critic_loss.item(), "actor_loss": actor_loss.item(),
+                "alpha_loss": alpha_loss.item(), "alpha": self.alpha, "entropy": -logp.mean().item(),
+                "bc_frac": bc_frac,
+                "q": q1.mean().item()}
+
+    def _polyak(self) -> None:
+        """Polyak averaging of the target critic; counts the update."""
         with torch.no_grad():
             for p, pt in zip(self.critic.parameters(), self.critic_target.parameters()):
                 pt.mul_(1.0 - self.config.tau).add_(self.config.tau * p)
         self.updates += 1
-        return {"critic_loss": critic_loss.item(), "actor_loss": actor_loss.item(),
-                "alpha_loss": alpha_loss.item(), "alpha": self.alpha, "entropy": -logp.mean().item(),
-                "q": q1.mean().item()}
 
     # ---------------------------------------------------------------- state
     def state_dict(self) -> dict:
@@ -172,3 +215,8 @@ def act(actor: SquashedGaussianActor, obs: np.ndarray, deterministic: bool = Fal
 def scale_action(a: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
     """[-1, 1] -> [low, high], elementwise."""
     return low + 0.5 * (np.asarray(a) + 1.0) * (high - low)
+
+
+def unscale_action(x: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
+    """[low, high] -> [-1, 1], the inverse of scale_action."""
+    return 2.0 * (np.asarray(x, dtype=float) - low) / (high - low) - 1.0

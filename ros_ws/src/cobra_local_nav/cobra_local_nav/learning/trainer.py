@@ -41,7 +41,15 @@ CSV_FIELDS = ["env_steps", "updates", "wall_s", "episodes", "return_mean", "succ
 @dataclass
 class TrainConfig:
     total_steps: int = 100_000
-    start_steps: int = 2_000           # uniform random actions before the policy acts
+    start_steps: int = 2_000           # warm-up actions before the policy acts
+    warmup: str = "random"             # "random" (uniform), "scripted_<gait>" (a teacher, + noise), or
+                                       # "auto" (scripts/train.py: the best scripted gait on the terrain)
+    warmup_noise: float = 0.1          # std of the noise on the teacher's actions (in [-1, 1] units)
+    bc_updates: int = 0                # behaviour-cloning steps of the actor on the warm-up data
+    critic_warmup: int = 0             # critic-only updates after them (the actor held)
+    bc_weight: float = 0.0             # weight of the Q-filtered cloning of the warm-up data in the
+                                       # actor loss (sac.SAC.update), while the replay keeps that data
+    bc_filter: bool = True             # clone only where the critics rate the teacher higher (Q-filter)
     updates_per_step: float = 1.0
     buffer_size: int = 300_000
     chunk: int = 50                    # transitions per worker call
@@ -59,16 +67,22 @@ class TrainConfig:
         unknown = set(d) - set(TrainConfig.__dataclass_fields__)
         if unknown:
             raise ValueError(f"training config: unknown keys {sorted(unknown)}")
-        return TrainConfig(sac=sac, **d)
+        cfg = TrainConfig(sac=sac, **d)
+        from cobra_local_nav.gaits import gait_names
+        allowed = ["random", "auto"] + [f"scripted_{g}" for g in gait_names()]
+        if cfg.warmup not in allowed:
+            raise ValueError(f"training config: warmup must be one of {allowed}, got {cfg.warmup!r}")
+        return cfg
 
 
 class Workers:
     """N rollout workers behind one interface: in this process (n = 0) or Ray actors."""
 
-    def __init__(self, env_spec, hidden, seed, n: int, address: str | None = None):
+    def __init__(self, env_spec, hidden, seed, n: int, address: str | None = None,
+                 warmup_noise: float = 0.1):
         self.ray = None
         if n == 0:
-            self.local = RolloutWorker(env_spec, hidden, seed, 0)
+            self.local = RolloutWorker(env_spec, hidden, seed, 0, warmup_noise)
             return
         import ray
         if not ray.is_initialized():
@@ -79,7 +93,7 @@ class Workers:
                          configure_logging=False)
         self.ray = ray
         cls = ray_worker_class()
-        self.actors = [cls.remote(env_spec, tuple(hidden), seed, i) for i in range(n)]
+        self.actors = [cls.remote(env_spec, tuple(hidden), seed, i, warmup_noise) for i in range(n)]
         self.pending = {}
         self.restarts = 0
 
@@ -91,26 +105,26 @@ class Workers:
         for a in self.actors:                    # queued before each actor's next collect
             a.set_weights.remote(*self.weights)
 
-    def next_chunk(self, n: int, random: bool) -> dict:
+    def next_chunk(self, n: int, warmup: str | None) -> dict:
         if self.ray is None:
-            return self.local.collect(n, random)
+            return self.local.collect(n, warmup)
         errors = (self.ray.exceptions.RayActorError, self.ray.exceptions.ActorUnavailableError)
         for i, a in enumerate(self.actors):
             if i not in self.pending.values():
-                self.pending[a.collect.remote(n, random)] = i
+                self.pending[a.collect.remote(n, warmup)] = i
         while True:
             ready, _ = self.ray.wait(list(self.pending), num_returns=1)
             i = self.pending.pop(ready[0])
             try:
                 out = self.ray.get(ready[0])
             except errors:                       # died for good, or still restarting: ask again
-                self.pending[self.actors[i].collect.remote(n, random)] = i
+                self.pending[self.actors[i].collect.remote(n, warmup)] = i
                 continue
             if out["version"] < 0:
                 # A restarted worker (Ray re-ran its constructor): it lost the weights.
                 self.restarts += 1
                 self.actors[i].set_weights.remote(*self.weights)
-            self.pending[self.actors[i].collect.remote(n, random)] = i
+            self.pending[self.actors[i].collect.remote(n, warmup)] = i
             return out
 
     def evaluate(self, seeds) -> list[float]:
@@ -189,7 +203,8 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
                                                  "workers": workers, "obs_dim": obs_dim, "act_dim": act_dim}, indent=2))
     # Workers' episode seeds derive from the run seed and the step count, so a resumed run does
     # not replay the episodes it already collected.
-    pool = Workers(env_spec, cfg.sac.hidden, seed + 1000 * (counters["env_steps"] + 1), workers, address)
+    pool = Workers(env_spec, cfg.sac.hidden, seed + 1000 * (counters["env_steps"] + 1), workers, address,
+                   cfg.warmup_noise)
     pool.push(actor_tensors(sac), counters["version"])
     from torch.utils.tensorboard import SummaryWriter
     tb = SummaryWriter(str(run / "tb"))
@@ -210,7 +225,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
     eval_return = float("nan")
     try:
         while counters["env_steps"] < cfg.total_steps:
-            out = pool.next_chunk(cfg.chunk, random=counters["env_steps"] < cfg.start_steps)
+            out = pool.next_chunk(cfg.chunk, cfg.warmup if counters["env_steps"] < cfg.start_steps else None)
             n = len(out["batch"]["rew"])
             buf.add_batch(out["batch"])
             counters["env_steps"] += n
@@ -218,9 +233,21 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
             recent = (recent + out["episodes"])[-20:]
             if out["version"] >= 0:
                 stale.append(counters["version"] - out["version"])
+            if counters["env_steps"] >= cfg.start_steps and not counters.get("warm_started"):
+                # The warm start, once, on the warm-up data: clone the teacher, then let the
+                # critics learn its values before the actor follows them.
+                for _ in range(cfg.bc_updates):
+                    stats = {"bc_loss": sac.clone_update(buf.sample(cfg.sac.batch_size))}
+                for _ in range(cfg.critic_warmup):
+                    stats = sac.update(buf.sample(cfg.sac.batch_size), actor=False)
+                counters["warm_started"] = True
+                since_sync = cfg.sync_every
             if buf.size >= cfg.sac.batch_size and counters["env_steps"] >= cfg.start_steps:
+                clone = cfg.bc_weight > 0 and cfg.warmup != "random" and not buf.wrapped
                 for _ in range(int(round(n * cfg.updates_per_step))):
-                    stats = sac.update(buf.sample(cfg.sac.batch_size))
+                    demo = buf.sample(cfg.sac.batch_size, first=cfg.start_steps) if clone else None
+                    stats = sac.update(buf.sample(cfg.sac.batch_size), demo=demo, bc_weight=cfg.bc_weight,
+                                       bc_filter=cfg.bc_filter)
                     since_sync += 1
                 if since_sync >= cfg.sync_every:
                     counters["version"] += 1

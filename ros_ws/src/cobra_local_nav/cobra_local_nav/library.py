@@ -1,0 +1,75 @@
+"""The gait library (paper section 3.1): trained gait actors M1..M6 as frozen CPG-input
+generators, and the shipped policies folder they load from. ROS-free: /local_nav, the
+phase-2 env and scripts/evaluate.py all go through this module.
+
+A gait actor maps the paper's 21-D robot state (cobra_sim.mdp) to CPG inputs
+(R, omega, theta, delta), deterministically (the mean of its squashed Gaussian, eq. 11 with
+u = mu). Its manifest says which action it was trained with (CobraCPG-v0's ``full`` 43 CPG
+inputs, or the 6 ``wave`` parameters), so it is scaled back the same way.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from cobra_local_nav.cpg_env import action_bounds, split_action
+from cobra_local_nav.gaits import FIELDS, wave_inputs
+from cobra_local_nav.learning.policy_io import PolicyFileError, check_shapes, load_policy
+from cobra_local_nav.learning.sac import SquashedGaussianActor, scale_action
+from cobra_sim import mdp
+
+LIBRARY = tuple(f"M{i}" for i in range(1, 7))
+
+
+def policies_dir() -> Path:
+    """The shipped policies folder: ros_ws/src/cobra_local_nav/policies, installed to
+    share/cobra_local_nav/policies (README "Learning" lists what is in it)."""
+    from cobra_joint_ctrl.share import share_file
+    return Path(share_file("cobra_local_nav", "policies"))
+
+
+class GaitActor:
+    """One trained gait actor (a policy folder of kind ``gait``) as state -> CPG inputs."""
+
+    def __init__(self, folder: Path, n: int = 11):
+        folder = Path(folder)
+        tensors, manifest = load_policy(folder, {"kind": "gait", "obs_dim": mdp.STATE_DIM})
+        kind = manifest.get("env", {}).get("kwargs", {}).get("action", "full")
+        if kind not in ("full", "wave"):
+            raise PolicyFileError(f"policy {folder.name!r}: unknown action kind {kind!r} in its manifest")
+        act_dim = 4 * n - 1 if kind == "full" else len(FIELDS)
+        if manifest["act_dim"] != act_dim:
+            raise PolicyFileError(f"policy {folder.name!r}: act_dim {manifest['act_dim']} does not fit "
+                                  f"the {kind!r} action ({act_dim})")
+        self.actor = SquashedGaussianActor(mdp.STATE_DIM, act_dim, tuple(manifest["hidden"]))
+        check_shapes(self.actor, tensors, folder.name)
+        self.actor.load_state_dict(tensors)
+        self.actor.eval()
+        self.name, self.manifest, self.kind, self.n = manifest["name"], manifest, kind, n
+        if kind == "full":
+            self.low, self.high = action_bounds(n)
+        else:
+            self.low = np.array([lo for lo, _ in FIELDS.values()])
+            self.high = np.array([hi for _, hi in FIELDS.values()])
+
+    def env_action(self, states: np.ndarray) -> np.ndarray:
+        """(k, act_dim) actions in env units for (k, 21) states."""
+        with torch.no_grad():
+            a, _ = self.actor(torch.as_tensor(np.asarray(states, np.float32)), deterministic=True)
+        return scale_action(a.numpy().astype(float), self.low, self.high)
+
+    def inputs(self, state: np.ndarray):
+        """(R, omega, theta, delta) for one 21-D state."""
+        a = self.env_action(np.asarray(state, np.float32)[None])[0]
+        if self.kind == "wave":
+            return wave_inputs(*a, n=self.n)
+        return split_action(a, self.n)
+
+
+def load_library(names=LIBRARY, folder: Path | None = None, n: int = 11) -> list[GaitActor]:
+    """The gait actors ``names`` from the policies folder; PolicyFileError names what is missing."""
+    root = Path(folder) if folder is not None else policies_dir()
+    return [GaitActor(root / name, n) for name in names]
