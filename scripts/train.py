@@ -5,12 +5,17 @@
     python3 scripts/train.py gaits --terrain T3 --workers 2      # two Ray rollout workers
     python3 scripts/train.py gaits --terrain T3 --resume         # carry on a killed run
     python3 scripts/train.py gaits --terrain T1 --ship           # and install it as M1
+    python3 scripts/train.py adaptors --arch dec --ship          # phase 2: decSAC -> "adaptive"
+    python3 scripts/train.py adaptors --arch central --ship      # the centralized SAC -> "sac"
+    python3 scripts/train.py adaptors --mixing softmax           # the softmax-mixture ablation
+    python3 scripts/train.py baseline --method dr --ship         # CPG, DR, RJ or Tac
 
-Hyperparameters come from the package's config/train_<what>.yaml (or --config); the run
-folder (--out, default out/train/<what>_<terrain>_seed<seed>) keeps the exact config, the
-commit, progress.csv, TensorBoard events (tb/), checkpoints/ and, at the end, policy/
-(weights.safetensors + manifest.json). --ship copies policy/ and the curves into the
-shipped policies folder (ros_ws/src/cobra_local_nav/policies/M<i>/). --workers 0 collects in
+Hyperparameters come from the package's config/train_<job>.yaml (or --config); the run
+folder (--out, default out/train/<name>_seed<seed>) keeps the exact config, the commit,
+progress.csv, TensorBoard events (tb/), checkpoints/ and, at the end, policy/
+(weights.safetensors + manifest.json, with the returns on held-out test episodes). --ship
+copies policy/ and the curves into the shipped policies folder
+(ros_ws/src/cobra_local_nav/policies/<name>/). --workers 0 collects in
 this process; N > 0 starts N Ray actors on this machine (bound to 127.0.0.1), and --address
 HOST:PORT joins an existing Ray cluster instead (the only case where traffic leaves loopback).
 """
@@ -31,23 +36,37 @@ CURRICULUM = [f"T{i}" for i in range(1, 7)]
 POLICIES = ROOT / "ros_ws" / "src" / "cobra_local_nav" / "policies"
 
 
+BASELINES = ["cpg", "dr", "rj", "tac"]
+
+
 def parse(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["gaits"], help="gaits: phase 1, one SAC agent per curriculum terrain")
-    p.add_argument("--terrain", required=True, help="curriculum terrain T1..T6")
+    p.add_argument("what", choices=["gaits", "adaptors", "baseline"],
+                   help="gaits: phase 1 (one SAC agent per curriculum terrain); adaptors: phase 2; "
+                        "baseline: the paper's baselines")
+    p.add_argument("--terrain", help="gaits: the curriculum terrain T1..T6")
+    p.add_argument("--arch", choices=["dec", "central"], default="dec",
+                   help="adaptors: decentralized actors (decSAC) or one centralized actor (SAC)")
+    p.add_argument("--mixing", choices=["onehot", "softmax"], default="onehot",
+                   help="adaptors: a one-hot gait choice per joint, or the softmax-mixture ablation")
+    p.add_argument("--method", choices=BASELINES, help="baseline: which one")
     p.add_argument("--terrain-seed", type=int, default=0)
     p.add_argument("--steps", type=int, help="env steps (default: the config's total_steps)")
     p.add_argument("--workers", type=int, default=0, help="Ray rollout workers (0: in this process)")
     p.add_argument("--address", help="HOST:PORT of an existing Ray cluster to join")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", type=Path, help="run folder")
-    p.add_argument("--config", type=Path, help="training YAML (default: the package's config/train_<what>.yaml)")
+    p.add_argument("--config", type=Path, help="training YAML (default: the package's config/train_<job>.yaml)")
     p.add_argument("--resume", action="store_true", help="resume the run folder's last checkpoint")
     p.add_argument("--ship", action="store_true", help="copy the trained policy into the shipped policies folder")
     p.add_argument("--no-progress", action="store_true", help="no progress bar (log files only)")
     args = p.parse_args(argv)
-    if args.terrain not in CURRICULUM:
+    if args.what == "gaits" and args.terrain not in CURRICULUM:
         p.error(f"--terrain: phase 1 trains on the curriculum terrains {CURRICULUM}, got {args.terrain!r}")
+    if args.what != "gaits" and args.terrain is not None:
+        p.error("--terrain is for gaits; the adaptors and baselines train on their config's terrains")
+    if args.what == "baseline" and args.method is None:
+        p.error(f"baseline: --method is required ({BASELINES})")
     if args.steps is not None and args.steps < 1:
         p.error("--steps must be >= 1")
     if args.workers < 0 or args.workers > 64:
@@ -57,6 +76,17 @@ def parse(argv=None):
     if args.seed < 0 or args.terrain_seed < 0:
         p.error("--seed and --terrain-seed must be >= 0")
     return p, args
+
+
+def job(args) -> tuple[str, str, str]:
+    """(policy name, manifest kind, config name) of the job the arguments ask for."""
+    if args.what == "gaits":
+        return f"M{CURRICULUM.index(args.terrain) + 1}", "gait", "train_gaits.yaml"
+    if args.what == "adaptors":
+        if args.mixing == "softmax":
+            return "adaptive_softmax", "adaptors", "train_adaptors_softmax.yaml"
+        return ("adaptive" if args.arch == "dec" else "sac"), "adaptors", f"train_adaptors_{args.arch}.yaml"
+    return args.method, "baseline", f"train_baseline_{args.method}.yaml"
 
 
 def plot_curves(run: Path, out_png: Path, title: str) -> None:
@@ -80,15 +110,46 @@ def plot_curves(run: Path, out_png: Path, title: str) -> None:
     plt.close(fig)
 
 
+TEST_SEEDS = [20_000 + i for i in range(10)]    # held out: not the selection episodes (10000+)
+
+
+def judge(env_spec: dict, actor_spec: dict, actor) -> dict:
+    """Mean return (and success rate) of the shipped actor on the held-out test episodes
+    (TEST_SEEDS), beside each scripted gait's where the env takes CPG inputs: the numbers that
+    say whether a policy beats the presets."""
+    import numpy as np
+    from cobra_local_nav.gaits import gait_names
+    from cobra_local_nav.learning.evaluate import run_episodes, scripted
+    from cobra_local_nav.learning.rollout import RolloutWorker
+    worker = RolloutWorker(env_spec, actor_spec, seed=0)
+    worker.set_weights(actor.state_dict(), 0)
+    env, space = worker.env, worker.env.observation_space
+    from cobra_local_nav.learning.rollout import flatten_obs
+
+    def learned(e, obs):
+        return worker.env_action(worker.policy_action(flatten_obs(space, obs), deterministic=True))
+    policies = {"policy": learned}
+    if env_spec["id"] == "CobraCPG-v0":
+        policies.update({f"scripted_{g}": scripted(g) for g in gait_names()})
+    out = {}
+    for name, pol in policies.items():
+        eps = run_episodes(env, pol, TEST_SEEDS)
+        out[name] = {"return": round(float(np.mean([e["return"] for e in eps])), 3),
+                     "success": round(float(np.mean([e["success"] for e in eps])), 3)}
+    env.close()
+    return {"seeds": [TEST_SEEDS[0], TEST_SEEDS[-1]], **out}
+
+
 def main(argv=None) -> int:
     parser, args = parse(argv)
     bootstrap()
     import numpy as np
     import yaml
     from cobra_local_nav.learning.policy_io import git_commit, save_policy
-    from cobra_local_nav.learning.trainer import TrainConfig, train
+    from cobra_local_nav.learning.trainer import TrainConfig, actor_spec, train
     from cobra_joint_ctrl.share import share_file
-    cfg_path = args.config or share_file("cobra_local_nav", "config", f"train_{args.what}.yaml")
+    name, kind, cfg_name = job(args)
+    cfg_path = args.config or share_file("cobra_local_nav", "config", cfg_name)
     try:
         raw = yaml.safe_load(Path(cfg_path).read_text())
         unknown = set(raw) - {"env", "train"}
@@ -99,8 +160,11 @@ def main(argv=None) -> int:
         parser.error(f"--config {cfg_path}: {exc}")
     if args.steps is not None:
         cfg.total_steps = args.steps
-    env_spec = {"id": raw["env"]["id"], "kwargs": {**raw["env"].get("kwargs", {}),
-                                                   "terrain": args.terrain, "terrain_seed": args.terrain_seed}}
+    env_spec = {"id": raw["env"]["id"], "kwargs": {**raw["env"].get("kwargs", {}), "terrain_seed": args.terrain_seed}}
+    if args.terrain:
+        env_spec["kwargs"]["terrain"] = args.terrain
+    terrains = env_spec["kwargs"].get("terrain", "T1")
+    terrains = [terrains] if isinstance(terrains, str) else list(terrains)
     scripted_returns = {}
     if cfg.warmup == "auto":
         # The teacher of the warm start: the scripted gait that scores best on this terrain,
@@ -114,13 +178,13 @@ def main(argv=None) -> int:
             scripted_returns[g] = float(np.mean([e["return"] for e in run_episodes(env, scripted(g), seeds)]))
         env.close()
         cfg.warmup = "scripted_" + max(scripted_returns, key=scripted_returns.get)
-        print(f"scripted gaits on {args.terrain}: " + ", ".join(f"{g} {r:.1f}" for g, r in scripted_returns.items())
+        print(f"scripted gaits on {'+'.join(terrains)}: " + ", ".join(f"{g} {r:.1f}" for g, r in scripted_returns.items())
               + f"; teacher {cfg.warmup}", flush=True)
-    run = args.out or ROOT / "out" / "train" / f"{args.what}_{args.terrain}_seed{args.seed}"
+    run = args.out or ROOT / "out" / "train" / f"{name}_seed{args.seed}"
     run.mkdir(parents=True, exist_ok=True)
     (run / "commit.txt").write_text(git_commit(ROOT) + "\n")
     shutil.copy(cfg_path, run / "config.yaml")
-    print(f"training {args.what} on {args.terrain} for {cfg.total_steps} env steps, {args.workers} workers; "
+    print(f"training {name} on {'+'.join(terrains)} for {cfg.total_steps} env steps, {args.workers} workers; "
           f"run folder {run}", flush=True)
     try:
         result = train(run, env_spec, cfg, seed=args.seed, workers=args.workers, address=args.address,
@@ -131,18 +195,25 @@ def main(argv=None) -> int:
         print(f"\ninterrupted: resume with --resume --out {run}", file=sys.stderr)
         return 130
     sac, counters = result["sac"], result["counters"]
-    index = CURRICULUM.index(args.terrain) + 1
-    manifest = {"name": f"M{index}", "kind": "gait", "terrains": [args.terrain], "steps": counters["env_steps"],
+    actor = sac.actor
+    if (run / "best_actor.safetensors").is_file():
+        from safetensors.torch import load_file
+        actor.load_state_dict(load_file(str(run / "best_actor.safetensors")))
+    test = judge(env_spec, actor_spec(cfg), actor)
+    manifest = {"name": name, "kind": kind, "terrains": terrains, "steps": counters["env_steps"],
                 "seed": args.seed, "final_eval_return": result["final_eval_return"],
+                "best_eval_return": counters.get("best_eval_return"), "selected_step": counters.get("best_step"),
                 "obs_dim": result["obs_dim"], "act_dim": result["act_dim"], "hidden": list(cfg.sac.hidden),
+                "actor": actor_spec(cfg),
                 "env": env_spec, "wall_s": round(counters["wall_s"], 1), "workers": args.workers,
                 "worker_restarts": result["worker_restarts"], "teacher": cfg.warmup,
-                "scripted_returns": scripted_returns}
-    save_policy(run / "policy", sac.actor.state_dict(), manifest)
-    plot_curves(run, run / "curves.png", f"M{index} on {args.terrain}")
-    print(json.dumps({k: manifest[k] for k in ("name", "steps", "final_eval_return", "wall_s")}), flush=True)
+                "scripted_returns": scripted_returns, "test": test}
+    save_policy(run / "policy", actor.state_dict(), manifest)
+    plot_curves(run, run / "curves.png", f"{name} on {'+'.join(terrains)}")
+    print(json.dumps({k: manifest[k] for k in ("name", "steps", "best_eval_return", "selected_step", "test",
+                                              "wall_s")}), flush=True)
     if args.ship:
-        dest = POLICIES / f"M{index}"
+        dest = POLICIES / name
         shutil.rmtree(dest, ignore_errors=True)
         shutil.copytree(run / "policy", dest)
         for f in ("progress.csv", "curves.png", "config.yaml"):

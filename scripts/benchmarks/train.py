@@ -62,12 +62,12 @@ def bench_train(args) -> dict:
     torch.set_num_threads(1)
     weights = SquashedGaussianActor(21, 43, HIDDEN).state_dict()
     out = {"env_steps_per_s": {}}
-    inproc = Workers(SPEC, HIDDEN, 0, 0)
+    inproc = Workers(SPEC, {"kind": "gaussian", "hidden": list(HIDDEN)}, 0, 0)
     inproc.push(weights, 0)
     out["env_steps_per_s"]["inproc"] = round(steps_per_s(inproc, args.seconds), 2)
     sync = []
     for n in (1, 2):
-        pool = Workers(SPEC, HIDDEN, 0, n)
+        pool = Workers(SPEC, {"kind": "gaussian", "hidden": list(HIDDEN)}, 0, n)
         pool.push(weights, 0)
         out["env_steps_per_s"][f"ray_{n}"] = round(steps_per_s(pool, args.seconds), 2)
         if n == 2:

@@ -1,8 +1,13 @@
 from glob import glob
+from pathlib import Path
 
 from setuptools import find_packages, setup
 
 package_name = "cobra_local_nav"
+# The shipped policies (policies/<name>/: weights, manifest, curves), installed to
+# share/cobra_local_nav/policies/<name>/ where cobra_local_nav.library finds them.
+POLICIES = [("share/" + package_name + "/" + str(d), [str(f) for f in sorted(d.iterdir()) if f.is_file()])
+            for d in sorted(Path("policies").glob("*")) if d.is_dir()]
 
 setup(
     name=package_name,
@@ -12,6 +17,8 @@ setup(
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
         ("share/" + package_name + "/config", glob("config/*.yaml")),
+        ("share/" + package_name + "/policies", glob("policies/*.md")),
+        *POLICIES,
     ],
     install_requires=["setuptools"],
     extras_require={"test": ["pytest"]},

@@ -2,7 +2,8 @@
 generators, and the shipped policies folder they load from. ROS-free: /local_nav, the
 phase-2 env and scripts/evaluate.py all go through this module.
 
-A gait actor maps the paper's 21-D robot state (cobra_sim.mdp) to CPG inputs
+A gait actor maps the paper's 21-D robot state (cobra_sim.mdp; the Tac baseline's also
+taxels) to CPG inputs
 (R, omega, theta, delta), deterministically (the mean of its squashed Gaussian, eq. 11 with
 u = mu). Its manifest says which action it was trained with (CobraCPG-v0's ``full`` 43 CPG
 inputs, or the 6 ``wave`` parameters), so it is scaled back the same way.
@@ -34,9 +35,14 @@ def policies_dir() -> Path:
 class GaitActor:
     """One trained gait actor (a policy folder of kind ``gait``) as state -> CPG inputs."""
 
-    def __init__(self, folder: Path, n: int = 11):
+    def __init__(self, folder: Path, n: int = 11, kinds: tuple = ("gait",)):
         folder = Path(folder)
-        tensors, manifest = load_policy(folder, {"kind": "gait", "obs_dim": mdp.STATE_DIM})
+        tensors, manifest = load_policy(folder)
+        if manifest["kind"] not in kinds:
+            raise PolicyFileError(f"policy {folder.name!r}: kind {manifest['kind']!r}, expected one of {list(kinds)}")
+        obs_dim = int(manifest["obs_dim"])
+        if obs_dim < mdp.STATE_DIM:
+            raise PolicyFileError(f"policy {folder.name!r}: obs_dim {obs_dim} < the {mdp.STATE_DIM}-D state")
         kind = manifest.get("env", {}).get("kwargs", {}).get("action", "full")
         if kind not in ("full", "wave"):
             raise PolicyFileError(f"policy {folder.name!r}: unknown action kind {kind!r} in its manifest")
@@ -44,7 +50,8 @@ class GaitActor:
         if manifest["act_dim"] != act_dim:
             raise PolicyFileError(f"policy {folder.name!r}: act_dim {manifest['act_dim']} does not fit "
                                   f"the {kind!r} action ({act_dim})")
-        self.actor = SquashedGaussianActor(mdp.STATE_DIM, act_dim, tuple(manifest["hidden"]))
+        self.actor = SquashedGaussianActor(obs_dim, act_dim, tuple(manifest["hidden"]))
+        self.obs_dim = obs_dim
         check_shapes(self.actor, tensors, folder.name)
         self.actor.load_state_dict(tensors)
         self.actor.eval()
@@ -61,9 +68,12 @@ class GaitActor:
             a, _ = self.actor(torch.as_tensor(np.asarray(states, np.float32)), deterministic=True)
         return scale_action(a.numpy().astype(float), self.low, self.high)
 
-    def inputs(self, state: np.ndarray):
-        """(R, omega, theta, delta) for one 21-D state."""
-        a = self.env_action(np.asarray(state, np.float32)[None])[0]
+    def inputs(self, obs: np.ndarray):
+        """(R, omega, theta, delta) for one observation (the 21-D state, or what it was trained on)."""
+        obs = np.asarray(obs, np.float32)
+        if obs.shape != (self.obs_dim,):
+            raise ValueError(f"{self.name}: expected an observation of {self.obs_dim} values, got {obs.shape}")
+        a = self.env_action(obs[None])[0]
         if self.kind == "wave":
             return wave_inputs(*a, n=self.n)
         return split_action(a, self.n)

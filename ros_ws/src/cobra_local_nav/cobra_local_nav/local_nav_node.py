@@ -8,8 +8,10 @@ stamped t are in, so the run is deterministic (the stack therefore rests at t = 
 goal gives the planner a waypoint to publish).
 
 ``ros2 param set /local_nav policy <name>`` swaps the policy at the next policy step; an
-unknown name, or a trained policy whose weights are missing, is rejected with the reason,
-and the running policy stays.
+unknown name, or a trained policy whose weights are missing, corrupt or mismatched, is
+rejected with the reason, and the running policy stays. The CPGs run as a bank (one per gait
+the policy drives: six for the Adaptors, one otherwise), and joint j follows channel j of
+the gait the policy chose for it.
 """
 
 from __future__ import annotations
@@ -27,8 +29,10 @@ from std_msgs.msg import UInt8MultiArray
 
 from cobra_joint_ctrl.spin_ros import JOINT_NAMES, TICK_QOS, run
 from cobra_joint_ctrl.tick_sync import StampBuffer, split_ns, stamp_ns
-from cobra_local_nav.cpg import CPG
+from cobra_sim.ros_io import cloud_points
+from cobra_local_nav.cpg import CPGBank
 from cobra_local_nav.gaits import cpg_config
+from cobra_local_nav.learned import N_TAXELS, NavObservation
 from cobra_local_nav.policies import PolicyError, make_policy, policy_names
 
 N = 11
@@ -60,6 +64,7 @@ class LocalNavNode(Node):
         self.add_on_set_parameters_callback(self.on_set_parameters)
         cfg = cpg_config()
         self.cpg = None
+        self.rows = np.zeros(N, np.int64)
         self.cpg_cfg = cfg
         self.buffer = StampBuffer(["states", "odom", "waypoint"])
         self.last_tick = -1
@@ -136,7 +141,7 @@ class LocalNavNode(Node):
             self.policy_step(ns, odom, waypoint)
         # Integrate with the step the CPG is really advanced by: the stamps' difference.
         dt = (ns - self.last_tick) / 1e9 if self.last_tick >= 0 else self.cpg.dt
-        x = np.clip(self.cpg.step(dt), -self.limit, self.limit)
+        x = np.clip(CPGBank.select(self.cpg.step(dt), self.rows), -self.limit, self.limit)
         out = JointState()
         out.header.stamp.sec, out.header.stamp.nanosec = split_ns(ns)
         out.name = JOINT_NAMES
@@ -151,22 +156,40 @@ class LocalNavNode(Node):
             return self.buffer.get("odom", ns), self.buffer.get("waypoint", ns)
         return self.buffer.latest("odom")[1], self.buffer.latest("waypoint")[1]
 
+    def observation(self, ns: int, odom: Odometry, waypoint: PoseStamped) -> NavObservation:
+        """What a policy decides on: the pose, the waypoint, and (for the learned policies)
+        the joint positions stamped t, the latest IMU orientation and the last 1 s of taxels."""
+        from rclpy.serialization import deserialize_message
+        p, w = odom.pose.pose, waypoint.pose
+        states = self.buffer.get("states", ns)
+        joints = np.asarray(states.position, float) if states is not None else np.zeros(N)
+        imu = np.array([1.0, 0.0, 0.0, 0.0])
+        if self.imu is not None:
+            q = deserialize_message(self.imu, Imu).orientation
+            imu = np.array([q.w, q.x, q.y, q.z])
+        tactile = np.zeros((0, N_TAXELS), np.float32)
+        if getattr(self.policy, "touch", False):        # parsed only for the policies that read it
+            frames = [cloud_points(deserialize_message(raw, PointCloud2))["force"] for raw in self.tactile]
+            tactile = np.array([f for f in frames if f.shape == (N_TAXELS,)], np.float32).reshape(-1, N_TAXELS)
+        return NavObservation(p.position.x, p.position.y, p.position.z, yaw_of(p.orientation),
+                              w.position.x, w.position.y, yaw_of(w.orientation), joints, imu, tactile)
+
     def policy_step(self, ns: int, odom: Odometry, waypoint: PoseStamped) -> None:
         if self.pending is not None:
             name, self.policy = self.pending
             self.pending = None
             self.get_logger().info(f"policy {self.policy_name} -> {name} at t={ns / 1e9:.2f} s")
             self.policy_name = name
-        p = odom.pose.pose
-        w = waypoint.pose.position
-        decision = self.policy.act(p.position.x, p.position.y, yaw_of(p.orientation), w.x, w.y)
-        if self.cpg is None:
-            self.cpg = CPG(N, a=self.cpg_cfg["a"], mu=self.cpg_cfg["mu"], dt=0.01)
-            self.cpg.set_inputs(decision.R, decision.omega, decision.theta, decision.delta)
+        d = self.policy.decide(self.observation(ns, odom, waypoint))
+        R, omega, theta, delta = (np.atleast_2d(v) for v in (d.R, d.omega, d.theta, d.delta))
+        self.rows = np.zeros(N, np.int64) if d.rows is None else np.asarray(d.rows, np.int64)
+        if self.cpg is None or self.cpg.m != len(R):     # the first step, or a swap to another number of gaits
+            self.cpg = CPGBank(len(R), N, a=self.cpg_cfg["a"], mu=self.cpg_cfg["mu"], dt=0.01)
+            self.cpg.set_inputs(R, omega, theta, delta)
             self.cpg.reset()
         else:
-            self.cpg.set_inputs(decision.R, decision.omega, decision.theta, decision.delta)
-        self.pub_gaits.publish(UInt8MultiArray(data=[int(v) for v in decision.gait_selection]))
+            self.cpg.set_inputs(R, omega, theta, delta)
+        self.pub_gaits.publish(UInt8MultiArray(data=[int(v) for v in d.gait_selection]))
 
 
 def main():

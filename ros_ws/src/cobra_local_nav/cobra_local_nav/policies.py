@@ -4,9 +4,12 @@ A policy is asked once per policy step (0.5 s) for the CPG inputs and the gait e
 follows, given the robot's pose and the waypoint. Names (BRIEF §3):
 - ``scripted_<gait>`` for the four gaits of config/gaits.yaml: the preset, steered toward the
   waypoint (``ScriptedSteering``);
-- ``adaptive`` (gait library + tactile Adaptors), ``sac``, ``cpg``, ``dr``, ``rj``, ``tac``: the
-  trained policies of the learning issue. Until their weight files ship, asking for one is
-  refused with that reason and the running policy stays.
+- ``adaptive`` (gait library + tactile Adaptors, the default), ``sac``, ``cpg``, ``dr``, ``tac``
+  and the library's gaits ``M1``..``M6``: the trained policies (cobra_local_nav.learned), loaded
+  from the shipped policies folder. A missing, corrupt or mismatched file is refused with the
+  reason (and /local_nav keeps its running policy). ``rj`` (joint targets every 0.1 s) is
+  refused by /local_nav with that reason; the evaluation runs it in process.
+Every policy answers ``decide(NavObservation)``; the scripted ones read only the pose.
 """
 
 from __future__ import annotations
@@ -18,7 +21,7 @@ import numpy as np
 
 from cobra_local_nav.gaits import gait_names, get_gait
 
-TRAINED = ("adaptive", "sac", "cpg", "dr", "rj", "tac")
+TRAINED = ("adaptive", "sac", "cpg", "dr", "rj", "tac", "M1", "M2", "M3", "M4", "M5", "M6")
 
 
 class PolicyError(ValueError):
@@ -31,11 +34,14 @@ def policy_names() -> list[str]:
 
 @dataclass
 class Decision:
+    """CPG inputs of one or more gaits: R, omega, delta (n,) or (m, n), theta (n-1,) or (m, n-1);
+    joint j follows channel j of gait ``rows[j]`` (default: gait 0)."""
     R: np.ndarray
     omega: np.ndarray
     theta: np.ndarray
     delta: np.ndarray
-    gait_selection: np.ndarray     # (n,) uint8: index into gait_names() of the gait each joint follows
+    gait_selection: np.ndarray     # (n,) uint8: the gait each joint follows (published as is)
+    rows: np.ndarray | None = None
 
 
 class ScriptedSteering:
@@ -63,6 +69,9 @@ class ScriptedSteering:
         self.evidence = 1e-3 if omega[0] >= 0 else -1e-3
         self._last = None                                    # (x, y, yaw, omega sign) of the last step
 
+    def decide(self, obs) -> Decision:
+        return self.act(obs.x, obs.y, obs.yaw, obs.goal_x, obs.goal_y)
+
     @property
     def left_sign(self) -> float:
         return 1.0 if self.evidence >= 0 else -1.0
@@ -87,6 +96,9 @@ def make_policy(name: str, n: int = 11, first_is_yaw: bool = True):
     if not isinstance(name, str) or name not in policy_names():
         raise PolicyError(f"unknown policy {name!r}; choose one of {policy_names()}")
     if name in TRAINED:
-        raise PolicyError(f"policy {name!r} needs trained weights, which are not in this release yet "
-                          "(they come with the learning issue); use a scripted_<gait> policy")
+        from cobra_local_nav.learned import make_learned
+        try:
+            return make_learned(name, n)
+        except ValueError as exc:             # PolicyFileError and bad shapes alike
+            raise PolicyError(str(exc)) from None
     return ScriptedSteering(name.removeprefix("scripted_"), n, first_is_yaw)

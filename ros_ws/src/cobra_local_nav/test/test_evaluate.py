@@ -20,7 +20,7 @@ def test_teacher_warmup_follows_the_scripted_gait_in_the_env_action_kind():
     from cobra_local_nav.learning.rollout import RolloutWorker
     from cobra_local_nav.learning.sac import scale_action
     spec = {"id": "CobraCPG-v0", "kwargs": {"tactile": False, "action": "wave", "terrain": "T1", "episode_time": 2.0}}
-    worker = RolloutWorker(spec, (8, 8), seed=0, warmup_noise=0.0)
+    worker = RolloutWorker(spec, {"kind": "gaussian", "hidden": [8, 8]}, seed=0, warmup_noise=0.0)
     out = worker.collect(6, "scripted_sidewinding")
     acts = scale_action(out["batch"]["act"], worker.low, worker.high)
     g = get_gait("sidewinding")

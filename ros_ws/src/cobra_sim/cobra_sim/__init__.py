@@ -7,3 +7,5 @@ import gymnasium as gym
 
 if "CobraTerrain-v0" not in gym.registry:
     gym.register(id="CobraTerrain-v0", entry_point="cobra_sim.env:CobraTerrainEnv")
+if "CobraJoint-v0" not in gym.registry:
+    gym.register(id="CobraJoint-v0", entry_point="cobra_sim.env:make_joint_env")

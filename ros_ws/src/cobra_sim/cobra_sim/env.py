@@ -22,6 +22,8 @@ True and stays so. Were it terminal, r1 (largest at the goal) would pay more for
 just outside the tolerance than for arriving, and a slow approach would out-earn a fast one;
 over a fixed time the return is highest for arriving first and staying.
 ``reset(seed=s)`` is deterministic: the same seed gives the same start, goal and rollout.
+``terrain`` may be a list of names: one is drawn per episode (phase 2 and the baselines).
+``randomize`` scales friction and masses per episode (the DR baseline; ``_check_randomize``).
 """
 
 from __future__ import annotations
@@ -48,15 +50,38 @@ def _check_range(name, value, low, high):
     return float(value)
 
 
+def _check_randomize(spec):
+    """Domain randomization: {"friction": (lo, hi), "mass": (lo, hi)}, scale factors drawn
+    uniformly at each reset (sliding friction of every geom; every body's mass)."""
+    if spec is None:
+        return None
+    if not isinstance(spec, dict) or set(spec) - {"friction", "mass"}:
+        raise ParamError(f"randomize: expected a dict with keys friction and/or mass, got {spec!r}")
+    out = {}
+    for key, rng in spec.items():
+        if not (isinstance(rng, (list, tuple)) and len(rng) == 2):
+            raise ParamError(f"randomize.{key}: expected (low, high), got {rng!r}")
+        lo = _check_range(f"randomize.{key}[0]", rng[0], 0.05, 10.0)
+        out[key] = (lo, _check_range(f"randomize.{key}[1]", rng[1], lo, 10.0))
+    return out
+
+
 class CobraTerrainEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
 
     def __init__(self, terrain: str = "T1", terrain_seed: int = 0, episode_time: float = 60.0,
                  goal_distance: tuple[float, float] = (2.0, 4.0), goal_tolerance: float = 0.3,
                  start_box: float = 4.0, settle_time: float = 0.3, robot_yaml: str | None = None,
-                 pid_yaml: str | None = None, render_mode: str | None = None):
-        self.world = make_terrain(terrain, terrain_seed)
+                 pid_yaml: str | None = None, render_mode: str | None = None,
+                 randomize: dict | None = None):
+        names = [terrain] if isinstance(terrain, str) else list(terrain)
+        if not names:
+            raise ParamError("terrain: expected a name (T1..T8) or a non-empty list of names")
+        self.worlds = [make_terrain(name, terrain_seed) for name in names]
+        self.terrain_names = names
+        self.world = self.worlds[0]
         self.params = load_robot_params(robot_yaml)
+        self.randomize = _check_randomize(randomize)
         self.episode_time = _check_range("episode_time", episode_time, 0.01, 1e5)
         if not (isinstance(goal_distance, (tuple, list)) and len(goal_distance) == 2):
             raise ParamError(f"goal_distance: expected (min, max) in metres, got {goal_distance!r}")
@@ -70,7 +95,10 @@ class CobraTerrainEnv(gym.Env):
             raise ParamError(f"render_mode: expected None or 'rgb_array', got {render_mode!r}")
         self.render_mode = render_mode
 
-        self.sim = CobraSim(self.world, self.params)
+        self.sims = [CobraSim(w, self.params) for w in self.worlds]
+        self._nominal = [(sim.model.geom_friction[:, 0].copy(), sim.model.body_mass.copy()) for sim in self.sims]
+        self.sim = self.sims[0]
+        self.terrain = names[0]
         n = self.sim.n_joints
         self.pid = JointPID(n, load_gains(n, pid_yaml))
         limit = self.params.robot["joint_range"]
@@ -138,6 +166,16 @@ class CobraTerrainEnv(gym.Env):
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
         rng = self.np_random
+        if len(self.sims) > 1:                  # a list of terrains: one drawn per episode
+            i = int(rng.integers(len(self.sims)))
+            self.sim, self.world, self.terrain = self.sims[i], self.worlds[i], self.terrain_names[i]
+        if self.randomize:                      # domain randomization: scale friction and link masses
+            i = self.sims.index(self.sim)
+            friction, mass = self._nominal[i]
+            f = rng.uniform(*self.randomize.get("friction", (1.0, 1.0)))
+            m = rng.uniform(*self.randomize.get("mass", (1.0, 1.0)))
+            self.sim.model.geom_friction[:, 0] = friction * f
+            self.sim.model.body_mass[:] = mass * m
         cx, cy = self.world.center
         half = self.start_box / 2
         for _ in range(1000):
@@ -160,7 +198,7 @@ class CobraTerrainEnv(gym.Env):
         self._episode_start = self.sim.time
         self._reached = False
         self._d_prev = self.distance()
-        return self.observe(), {"distance": self._d_prev, "goal": self.goal_pos.copy()}
+        return self.observe(), {"distance": self._d_prev, "goal": self.goal_pos.copy(), "terrain": self.terrain}
 
     def step(self, action):
         ok = self.advance(np.asarray(action, dtype=float))
@@ -205,3 +243,38 @@ def tracking_camera(sim: CobraSim):
     cam.lookat[:] = sim.com()
     cam.distance, cam.elevation, cam.azimuth = 3.0, -35.0, 135.0
     return cam
+
+
+class JointTargetsEnv(gym.Wrapper):
+    """``CobraJoint-v0``, the RJ baseline's env: the action is the 11 joint targets (rad),
+    held for ``policy_dt`` (0.1 s: 10 control ticks); the observation is the 21-D state.
+    Reward r1 + r2 between policy steps, episodes as CobraTerrain-v0's."""
+
+    def __init__(self, env: CobraTerrainEnv, policy_dt: float = 0.1):
+        super().__init__(env)
+        self.base = env.unwrapped
+        self.ticks_per_step = max(1, int(round(_check_range("policy_dt", policy_dt, 0.01, 10.0) / self.base.dt)))
+        self.observation_space = env.observation_space["state"]
+
+    def reset(self, *, seed=None, options=None):
+        obs, info = self.env.reset(seed=seed, options=options)
+        self._d_prev = info["distance"]
+        return obs["state"], info
+
+    def step(self, action):
+        base, ok = self.base, True
+        targets = np.asarray(action, dtype=float)
+        for _ in range(self.ticks_per_step):
+            ok = base.advance(targets)
+            _, terminated, truncated, _ = base.episode_status(not ok)
+            if not ok or terminated or truncated:
+                break
+        d, terminated, truncated, info = base.episode_status(diverged=not ok)
+        r1, r2 = mdp.reward(self._d_prev, d)
+        self._d_prev = d
+        info.update(r1=r1, r2=r2)
+        return base.observe()["state"], r1 + r2, terminated, truncated, info
+
+
+def make_joint_env(policy_dt: float = 0.1, **terrain_kwargs) -> JointTargetsEnv:
+    return JointTargetsEnv(CobraTerrainEnv(**terrain_kwargs), policy_dt)

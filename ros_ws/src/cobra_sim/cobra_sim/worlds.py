@@ -104,6 +104,11 @@ def terrain_names() -> list[str]:
     return list(world_config()["terrains"])
 
 
+def adaptation_terrain_names() -> list[str]:
+    """The phase-2 training terrains P1.. (worlds.yaml ``adaptation_terrains``)."""
+    return list(world_config().get("adaptation_terrains", {}))
+
+
 def check_seed(seed, name: str = "seed") -> int:
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
         raise ParamError(f"{name}: expected a non-negative integer, got {type(seed).__name__} {seed!r}")
@@ -124,9 +129,10 @@ def _layers(shape, cell, layers, rng) -> np.ndarray:
 
 
 def make_terrain(name: str, seed: int = 0) -> World:
-    """Curriculum terrain ``name`` (T1..T8), centred on the world origin."""
+    """Terrain ``name``: a curriculum one (T1..T8) or a phase-2 one (P1..), centred on the
+    world origin."""
     cfg = world_config()
-    presets = cfg["terrains"]
+    presets = {**cfg["terrains"], **cfg.get("adaptation_terrains", {})}
     if name not in presets:
         raise ParamError(f"terrain: unknown preset {name!r}; choose one of {list(presets)}")
     seed = check_seed(seed, "terrain_seed")

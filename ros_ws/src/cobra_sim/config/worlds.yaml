@@ -59,6 +59,50 @@ terrains:
     layers:
       - {amplitude: 0.15, wavelength: 2.5, octaves: 2, ridged: true}
 
+
+# Phase 2 (the tactile Adaptors) trains on these: mixtures of the curriculum's features that
+# are neither T1-T6 nor the held-out T7-T8 (paper section 3.3: "multiple new terrains not in
+# the curriculum"). One is drawn per episode (CobraTerrainEnv with a list of terrains).
+adaptation_terrains:
+  P1:
+    description: an 8 degree incline covered in fine roughness
+    friction: 0.9
+    tilt_deg: 8.0
+    layers:
+      - {amplitude: 0.05, wavelength: 0.6, octaves: 2, ridged: false}
+  P2:
+    description: long hills with low ridges on them
+    friction: 0.8
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.50, wavelength: 7.0, octaves: 2, ridged: false}
+      - {amplitude: 0.10, wavelength: 2.0, octaves: 1, ridged: true}
+  P3:
+    description: medium bumps at low friction
+    friction: 0.35
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.15, wavelength: 3.0, octaves: 3, ridged: false}
+  P4:
+    description: ridges and ditches with fine roughness between them
+    friction: 0.8
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.25, wavelength: 2.5, octaves: 1, ridged: true}
+      - {amplitude: 0.04, wavelength: 0.6, octaves: 2, ridged: false}
+  P5:
+    description: a smooth 10 degree incline at medium-low friction
+    friction: 0.5
+    tilt_deg: 10.0
+    layers:
+      - {amplitude: 0.03, wavelength: 3.0, octaves: 2, ridged: false}
+  P6:
+    description: short hills at medium friction
+    friction: 0.55
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.35, wavelength: 4.0, octaves: 2, ridged: false}
+
 cave:
   width: 155.0          # m (x), paper section 4
   height: 102.0         # m (y)

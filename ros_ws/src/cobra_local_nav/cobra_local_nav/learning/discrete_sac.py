@@ -76,7 +76,11 @@ class DiscreteSAC:
 
     def update(self, batch: dict) -> dict:
         """batch: obs_actor, obs_critic, act (B, K) long, rew (B,), next_obs_actor,
-        next_obs_critic, done (B,)."""
+        next_obs_critic, done (B,). Without the _actor/_critic keys, obs and next_obs serve
+        both (the actor module then picks its own part, as the Adaptors do)."""
+        if "obs_actor" not in batch:
+            batch = {**batch, "obs_actor": batch["obs"], "obs_critic": batch["obs"],
+                     "next_obs_actor": batch["next_obs"], "next_obs_critic": batch["next_obs"]}
         a, r, done = batch["act"].long(), batch["rew"], batch["done"]
         alpha = self.log_alpha.exp().detach()
         with torch.no_grad():                                              # eq. 3
@@ -109,3 +113,20 @@ class DiscreteSAC:
         self.updates += 1
         return {"critic_loss": critic_loss.item(), "actor_loss": actor_loss.item(), "alpha": self.alpha,
                 "entropy": entropy.mean().item(), "alpha_loss": alpha_loss.item()}
+
+    # ---------------------------------------------------------------- state
+    def state_dict(self) -> dict:
+        return {"actor": self.actor.state_dict(), "q1": self.q1.state_dict(), "q2": self.q2.state_dict(),
+                "q1_t": self.q1_t.state_dict(), "q2_t": self.q2_t.state_dict(),
+                "log_alpha": self.log_alpha.detach().clone(), "actor_opt": self.actor_opt.state_dict(),
+                "critic_opt": self.critic_opt.state_dict(), "alpha_opt": self.alpha_opt.state_dict(),
+                "updates": self.updates}
+
+    def load_state_dict(self, state: dict) -> None:
+        for name in ("actor", "q1", "q2", "q1_t", "q2_t"):
+            getattr(self, name).load_state_dict(state[name])
+        with torch.no_grad():
+            self.log_alpha.copy_(state["log_alpha"])
+        for name in ("actor_opt", "critic_opt", "alpha_opt"):
+            getattr(self, name).load_state_dict(state[name])
+        self.updates = int(state["updates"])

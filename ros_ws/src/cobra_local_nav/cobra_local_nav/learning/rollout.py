@@ -14,24 +14,55 @@ import torch
 from cobra_local_nav.learning.sac import SquashedGaussianActor, act, scale_action, unscale_action
 
 
+def flatten_obs(space, obs) -> np.ndarray:
+    """A Dict observation flattened as gymnasium does (keys sorted: state, then tactile)."""
+    from gymnasium import spaces
+    return spaces.flatten(space, obs).astype(np.float32) if isinstance(space, spaces.Dict) else obs
+
+
+def make_actor(spec: dict, env):
+    """The actor module that ``spec`` names, sized for ``env``'s spaces:
+    {"kind": "gaussian", "hidden": [...]}  a SAC actor (continuous actions);
+    {"kind": "adaptors", "arch": "dec" | "central"}  the Adaptors (cobra_local_nav.learning.adaptors)."""
+    from gymnasium import spaces
+    obs_dim = int(spaces.flatdim(env.observation_space))
+    if spec["kind"] == "gaussian":
+        return SquashedGaussianActor(obs_dim, int(np.prod(env.action_space.shape)), tuple(spec["hidden"]))
+    if spec["kind"] == "adaptors":
+        from cobra_local_nav.learning.adaptors import CentralizedHeads, DecentralizedAdaptors, joint_taxels
+        history, n_tax = env.observation_space["tactile"].shape
+        K, m = len(env.action_space.nvec), int(env.action_space.nvec[0])
+        if spec["arch"] == "dec":
+            groups = joint_taxels(env.unwrapped.sim.layout.link, K)
+            return DecentralizedAdaptors(groups, history, n_tax, m)
+        if spec["arch"] == "central":
+            return CentralizedHeads(history, n_tax, K, m)
+    raise ValueError(f"actor spec: unknown {spec!r}")
+
+
 
 def make_env(spec: dict):
     """An env from a picklable spec {"id": gym id, "kwargs": {...}}; imports register the ids."""
     import gymnasium as gym
-    import cobra_local_nav  # noqa: F401  (registers CobraCPG-v0)
+    import cobra_local_nav  # noqa: F401  (registers CobraCPG-v0, CobraAdaptive-v0)
+    import cobra_sim  # noqa: F401  (registers CobraTerrain-v0, CobraJoint-v0)
     return gym.make(spec["id"], **spec.get("kwargs", {}))
 
 
 class RolloutWorker:
-    def __init__(self, env_spec: dict, hidden: tuple, seed: int, worker_id: int = 0,
+    def __init__(self, env_spec: dict, actor_spec: dict, seed: int, worker_id: int = 0,
                  warmup_noise: float = 0.1):
         torch.set_num_threads(1)
         self.env = make_env(env_spec)
-        self.low = self.env.action_space.low.astype(np.float64)
-        self.high = self.env.action_space.high.astype(np.float64)
-        obs_dim = int(np.prod(self.env.observation_space.shape))
-        self.act_dim = int(np.prod(self.env.action_space.shape))
-        self.actor = SquashedGaussianActor(obs_dim, self.act_dim, tuple(hidden))
+        self.discrete = actor_spec["kind"] == "adaptors"
+        if self.discrete:
+            self.nvec = self.env.action_space.nvec.astype(np.int64)
+            self.act_dim = len(self.nvec)
+        else:
+            self.low = self.env.action_space.low.astype(np.float64)
+            self.high = self.env.action_space.high.astype(np.float64)
+            self.act_dim = int(np.prod(self.env.action_space.shape))
+        self.actor = make_actor(actor_spec, self.env)
         self.version = -1
         self.worker_id = worker_id
         self.rng = np.random.default_rng([seed, worker_id])
@@ -41,7 +72,7 @@ class RolloutWorker:
         self._reset()
 
     def _reset(self) -> None:
-        self.obs, _ = self.env.reset(seed=self.episode_seed)
+        self.obs = flatten_obs(self.env.observation_space, self.env.reset(seed=self.episode_seed)[0])
         self.ep_return, self.ep_len = 0.0, 0
         self.teacher = None                       # the scripted teacher starts afresh
 
@@ -50,6 +81,8 @@ class RolloutWorker:
         scripted gait ``scripted_<gait>`` steered toward the goal (evaluate.scripted, the
         teacher of the behaviour-cloning start) plus Gaussian noise of std ``warmup_noise``."""
         if warmup == "random":
+            if self.discrete:
+                return self.rng.integers(0, self.nvec).astype(np.float64)
             return self.rng.uniform(-1.0, 1.0, self.act_dim)
         if self.teacher is None:
             from cobra_local_nav.learning.evaluate import scripted
@@ -62,13 +95,28 @@ class RolloutWorker:
         self.version = int(version)
         return self.version
 
+    def policy_action(self, obs, deterministic: bool = False) -> np.ndarray:
+        """The actor's action for one flat observation: in [-1, 1] (continuous), or the
+        option indices (Adaptors: sampled from each head's softmax, or its most likely)."""
+        if not self.discrete:
+            return act(self.actor, obs, deterministic)
+        with torch.no_grad():
+            logits = self.actor(torch.as_tensor(obs).unsqueeze(0))[0]
+        if deterministic:
+            return logits.argmax(-1).numpy().astype(np.float64)
+        return torch.distributions.Categorical(logits=logits).sample().numpy().astype(np.float64)
+
+    def env_action(self, a: np.ndarray):
+        return a.astype(np.int64) if self.discrete else scale_action(a, self.low, self.high)
+
     def collect(self, n: int, warmup: str | None = None) -> dict:
         """``n`` transitions from the actor, or from the ``warmup`` policy (``random`` or
         ``scripted_<gait>``, checked by TrainConfig)."""
         obs_l, act_l, rew_l, nxt_l, done_l, episodes = [], [], [], [], [], []
         for _ in range(n):
-            a = act(self.actor, self.obs) if warmup is None else self._warmup_action(warmup)
-            nxt, r, terminated, truncated, info = self.env.step(scale_action(a, self.low, self.high))
+            a = self.policy_action(self.obs) if warmup is None else self._warmup_action(warmup)
+            nxt, r, terminated, truncated, info = self.env.step(self.env_action(a))
+            nxt = flatten_obs(self.env.observation_space, nxt)
             obs_l.append(self.obs)
             act_l.append(a)
             rew_l.append(r)
@@ -90,12 +138,13 @@ class RolloutWorker:
     def evaluate(self, seeds: list[int]) -> list[float]:
         """Deterministic-actor returns on episodes with these reset seeds (a separate env)."""
         returns = []
+        space = self.env.observation_space
         for s in seeds:
-            obs, _ = self.env.reset(seed=int(s))
+            obs = flatten_obs(space, self.env.reset(seed=int(s))[0])
             total, done = 0.0, False
             while not done:
-                obs, r, terminated, truncated, _ = self.env.step(
-                    scale_action(act(self.actor, obs, deterministic=True), self.low, self.high))
+                obs, r, terminated, truncated, _ = self.env.step(self.env_action(self.policy_action(obs, True)))
+                obs = flatten_obs(space, obs)
                 total += float(r)
                 done = terminated or truncated
             returns.append(total)

@@ -31,7 +31,8 @@ import numpy as np
 import torch
 
 from cobra_local_nav.learning.replay import ReplayBuffer
-from cobra_local_nav.learning.rollout import RolloutWorker, make_env, ray_worker_class
+from cobra_local_nav.learning.discrete_sac import DiscreteSAC, DiscreteSACConfig
+from cobra_local_nav.learning.rollout import RolloutWorker, make_actor, make_env, ray_worker_class
 from cobra_local_nav.learning.sac import SAC, SACConfig
 
 CSV_FIELDS = ["env_steps", "updates", "wall_s", "episodes", "return_mean", "success_rate", "alpha",
@@ -57,17 +58,24 @@ class TrainConfig:
     checkpoint_every: int = 5_000      # env steps
     log_every: int = 1_000             # env steps
     eval_episodes: int = 5
-    eval_every: int = 10_000           # env steps (and at the end)
+    eval_every: int = 10_000           # env steps (and at the end); the best actor is kept
+    algo: str = "sac"                  # "sac" (continuous) or "discrete_sac" (the Adaptors)
+    adaptors: str = "dec"              # discrete_sac's actor: "dec" (decSAC) or "central" (SAC)
     sac: SACConfig = field(default_factory=SACConfig)
+    discrete: DiscreteSACConfig = field(default_factory=DiscreteSACConfig)
 
     @staticmethod
     def from_dict(d: dict) -> "TrainConfig":
         d = dict(d)
         sac = SACConfig(**{k: tuple(v) if k == "hidden" else v for k, v in d.pop("sac", {}).items()})
+        discrete = DiscreteSACConfig(**d.pop("discrete", {}))
         unknown = set(d) - set(TrainConfig.__dataclass_fields__)
         if unknown:
             raise ValueError(f"training config: unknown keys {sorted(unknown)}")
-        cfg = TrainConfig(sac=sac, **d)
+        cfg = TrainConfig(sac=sac, discrete=discrete, **d)
+        if cfg.algo not in ("sac", "discrete_sac") or cfg.adaptors not in ("dec", "central"):
+            raise ValueError(f"training config: algo must be sac or discrete_sac and adaptors dec or central, "
+                             f"got {cfg.algo!r}, {cfg.adaptors!r}")
         from cobra_local_nav.gaits import gait_names
         allowed = ["random", "auto"] + [f"scripted_{g}" for g in gait_names()]
         if cfg.warmup not in allowed:
@@ -78,11 +86,11 @@ class TrainConfig:
 class Workers:
     """N rollout workers behind one interface: in this process (n = 0) or Ray actors."""
 
-    def __init__(self, env_spec, hidden, seed, n: int, address: str | None = None,
+    def __init__(self, env_spec, actor_spec: dict, seed, n: int, address: str | None = None,
                  warmup_noise: float = 0.1):
         self.ray = None
         if n == 0:
-            self.local = RolloutWorker(env_spec, hidden, seed, 0, warmup_noise)
+            self.local = RolloutWorker(env_spec, actor_spec, seed, 0, warmup_noise)
             return
         import ray
         if not ray.is_initialized():
@@ -93,7 +101,7 @@ class Workers:
                          configure_logging=False)
         self.ray = ray
         cls = ray_worker_class()
-        self.actors = [cls.remote(env_spec, tuple(hidden), seed, i, warmup_noise) for i in range(n)]
+        self.actors = [cls.remote(env_spec, actor_spec, seed, i, warmup_noise) for i in range(n)]
         self.pending = {}
         self.restarts = 0
 
@@ -142,7 +150,26 @@ class Workers:
                 self.ray.kill(a, no_restart=True)
 
 
-def actor_tensors(sac: SAC) -> dict:
+def actor_spec(cfg: TrainConfig) -> dict:
+    if cfg.algo == "sac":
+        return {"kind": "gaussian", "hidden": list(cfg.sac.hidden)}
+    return {"kind": "adaptors", "arch": cfg.adaptors}
+
+
+def make_learner(cfg: TrainConfig, env, seed: int):
+    """SAC, or DiscreteSAC with the Adaptors' actor and the centralized critic."""
+    from gymnasium import spaces
+    if cfg.algo == "sac":
+        return SAC(int(spaces.flatdim(env.observation_space)), int(np.prod(env.action_space.shape)), cfg.sac, seed)
+    from cobra_local_nav.learning.adaptors import CentralizedHeads
+    torch.manual_seed(seed)
+    history, n_tax = env.observation_space["tactile"].shape
+    K, m = len(env.action_space.nvec), int(env.action_space.nvec[0])
+    return DiscreteSAC(make_actor(actor_spec(cfg), env), lambda: CentralizedHeads(history, n_tax, K, m),
+                       K, m, cfg.discrete)
+
+
+def actor_tensors(sac) -> dict:
     return {k: v.detach().clone() for k, v in sac.actor.state_dict().items()}
 
 
@@ -190,11 +217,13 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
           address: str | None = None, resume: bool = False, progress: bool = True) -> dict:
     run = Path(run)
     run.mkdir(parents=True, exist_ok=True)
+    from gymnasium import spaces
     probe = make_env(env_spec)
-    obs_dim = int(np.prod(probe.observation_space.shape))
+    obs_dim = int(spaces.flatdim(probe.observation_space))
     act_dim = int(np.prod(probe.action_space.shape))
+    sac = make_learner(cfg, probe, seed)
     probe.close()
-    sac = SAC(obs_dim, act_dim, cfg.sac, seed)
+    batch_size = cfg.sac.batch_size if cfg.algo == "sac" else cfg.discrete.batch_size
     counters = {"env_steps": 0, "episodes": 0, "version": 0, "wall_s": 0.0}
     buf = ReplayBuffer(obs_dim, act_dim, cfg.buffer_size, seed)
     if resume:
@@ -203,7 +232,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
                                                  "workers": workers, "obs_dim": obs_dim, "act_dim": act_dim}, indent=2))
     # Workers' episode seeds derive from the run seed and the step count, so a resumed run does
     # not replay the episodes it already collected.
-    pool = Workers(env_spec, cfg.sac.hidden, seed + 1000 * (counters["env_steps"] + 1), workers, address,
+    pool = Workers(env_spec, actor_spec(cfg), seed + 1000 * (counters["env_steps"] + 1), workers, address,
                    cfg.warmup_noise)
     pool.push(actor_tensors(sac), counters["version"])
     from torch.utils.tensorboard import SummaryWriter
@@ -233,21 +262,22 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
             recent = (recent + out["episodes"])[-20:]
             if out["version"] >= 0:
                 stale.append(counters["version"] - out["version"])
-            if counters["env_steps"] >= cfg.start_steps and not counters.get("warm_started"):
+            if counters["env_steps"] >= cfg.start_steps and not counters.get("warm_started") and cfg.algo == "sac":
                 # The warm start, once, on the warm-up data: clone the teacher, then let the
                 # critics learn its values before the actor follows them.
                 for _ in range(cfg.bc_updates):
-                    stats = {"bc_loss": sac.clone_update(buf.sample(cfg.sac.batch_size))}
+                    stats = {"bc_loss": sac.clone_update(buf.sample(batch_size))}
                 for _ in range(cfg.critic_warmup):
-                    stats = sac.update(buf.sample(cfg.sac.batch_size), actor=False)
+                    stats = sac.update(buf.sample(batch_size), actor=False)
                 counters["warm_started"] = True
                 since_sync = cfg.sync_every
-            if buf.size >= cfg.sac.batch_size and counters["env_steps"] >= cfg.start_steps:
+            if buf.size >= batch_size and counters["env_steps"] >= cfg.start_steps:
                 clone = cfg.bc_weight > 0 and cfg.warmup != "random" and not buf.wrapped
                 for _ in range(int(round(n * cfg.updates_per_step))):
-                    demo = buf.sample(cfg.sac.batch_size, first=cfg.start_steps) if clone else None
-                    stats = sac.update(buf.sample(cfg.sac.batch_size), demo=demo, bc_weight=cfg.bc_weight,
-                                       bc_filter=cfg.bc_filter)
+                    demo = buf.sample(batch_size, first=cfg.start_steps) if clone else None
+                    batch = buf.sample(batch_size)
+                    stats = (sac.update(batch) if cfg.algo != "sac" else
+                             sac.update(batch, demo=demo, bc_weight=cfg.bc_weight, bc_filter=cfg.bc_filter))
                     since_sync += 1
                 if since_sync >= cfg.sync_every:
                     counters["version"] += 1
@@ -261,6 +291,13 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
                 pool.push(actor_tensors(sac), counters["version"])
                 eval_return = float(np.mean(pool.evaluate(eval_seeds)))
                 counters["last_eval_return"] = eval_return
+                if eval_return > counters.get("best_eval_return", -np.inf):
+                    # The best actor so far on the selection episodes (seeds 10000+; the
+                    # shipped policies are then judged on other seeds): what --ship installs.
+                    counters["best_eval_return"], counters["best_step"] = eval_return, steps
+                    from safetensors.torch import save_file
+                    save_file(actor_tensors(sac), str(run / "best_actor.safetensors.tmp"))
+                    os.replace(run / "best_actor.safetensors.tmp", run / "best_actor.safetensors")
             if steps - last_log >= cfg.log_every or steps >= cfg.total_steps:
                 now = time.monotonic()
                 row = {"env_steps": steps, "updates": sac.updates, "wall_s": round(wall0 + now - t0, 1),

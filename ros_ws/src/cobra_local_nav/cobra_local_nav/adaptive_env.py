@@ -1,0 +1,138 @@
+"""``CobraAdaptive-v0``: phase 2 of the paper (section 3.3, Fig. 5b), the tactile Adaptors'
+environment.
+
+The gait library M1..M6 (cobra_local_nav.library, frozen) runs every policy step: each gait
+actor turns the 21-D robot state into the inputs of its own CPG, and the m CPGs run side by
+side at the control tick (cpg.CPGBank). The action chooses, for every joint j, which gait's
+channel j drives it:
+- ``mixing="onehot"`` (the paper's): MultiDiscrete([m] * n), joint j follows gait a_j;
+- ``mixing="softmax"`` (the ablation the paper reports as failing): Box(-5, 5, (n * m,))
+  logits w, and joint j follows sum_i softmax(w_j)_i x_ij, a weighted mixture of gaits.
+Observation: {"state": (21,), "tactile": (history, 207)}: the last ``history_time`` (1 s)
+of taxels sampled at ``history_rate`` (10 Hz: 10 frames), oldest first. (The skin runs at
+50 Hz; 10 Hz keeps a replay of 10^5 transitions in memory.)
+Reward: r1 + r2 as in phase 1; one step is one policy step (0.5 s).
+"""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from cobra_local_nav.cpg import CPGBank
+from cobra_local_nav.gaits import cpg_config
+from cobra_local_nav.library import LIBRARY, load_library
+from cobra_sim import mdp
+from cobra_sim.env import CobraTerrainEnv
+
+
+class TactileHistory:
+    """The last ``frames`` taxel frames, oldest first (a ring, copied out on read)."""
+
+    def __init__(self, frames: int, n_taxels: int):
+        self.frames = np.zeros((frames, n_taxels), np.float32)
+
+    def fill(self, frame) -> None:
+        self.frames[:] = frame
+
+    def push(self, frame) -> None:
+        self.frames = np.roll(self.frames, -1, axis=0)
+        self.frames[-1] = frame
+
+    def read(self) -> np.ndarray:
+        return self.frames.copy()
+
+
+class CobraAdaptiveEnv(gym.Wrapper):
+    def __init__(self, env: CobraTerrainEnv, library=None, policy_dt: float = 0.5,
+                 history_time: float = 1.0, history_rate: float = 10.0, mixing: str = "onehot"):
+        super().__init__(env)
+        base: CobraTerrainEnv = env.unwrapped
+        self.base = base
+        self.n = base.sim.n_joints
+        if mixing not in ("onehot", "softmax"):
+            raise ValueError(f"mixing: expected 'onehot' or 'softmax', got {mixing!r}")
+        if not 0.5 <= history_rate <= 1.0 / base.dt:
+            raise ValueError(f"history_rate: expected 0.5..{1.0 / base.dt:g} Hz, got {history_rate!r}")
+        self.library = load_library() if library is None else list(library)
+        self.m = len(self.library)
+        self.mixing = mixing
+        self.ticks_per_step = max(1, int(round(policy_dt / base.dt)))
+        self.policy_dt = self.ticks_per_step * base.dt
+        self.frame_ticks = max(1, int(round(1.0 / (history_rate * base.dt))))
+        self.history = max(1, int(round(history_time * history_rate)))
+        cfg = cpg_config()
+        self.bank = CPGBank(self.m, self.n, a=cfg["a"], mu=cfg["mu"], dt=base.dt)
+        n_tax = base.sim.layout.n_taxels
+        self.observation_space = spaces.Dict({
+            "state": spaces.Box(-np.inf, np.inf, shape=(mdp.STATE_DIM,), dtype=np.float32),
+            "tactile": spaces.Box(0.0, np.inf, shape=(self.history, n_tax), dtype=np.float32)})
+        self.action_space = (spaces.MultiDiscrete([self.m] * self.n) if mixing == "onehot" else
+                             spaces.Box(-5.0, 5.0, shape=(self.n * self.m,), dtype=np.float32))
+        self.tactile = TactileHistory(self.history, n_tax)
+        self._started = False
+        self.last_selection = np.zeros(self.n, dtype=np.int64)
+
+    def _obs(self, inner: dict) -> dict:
+        return {"state": inner["state"], "tactile": self.tactile.read()}
+
+    def reset(self, *, seed=None, options=None):
+        inner, info = self.env.reset(seed=seed, options=options)
+        self.tactile.fill(inner["tactile"])
+        self._started = False
+        self._d_prev = info["distance"]
+        return self._obs(inner), info
+
+    def library_inputs(self, state: np.ndarray):
+        """The m gaits' CPG inputs for one 21-D state: R, omega, delta (m, n), theta (m, n-1)."""
+        parts = [g.inputs(state) for g in self.library]
+        return tuple(np.stack([p[k] for p in parts]) for k in range(4))
+
+    def weights(self, action) -> np.ndarray:
+        """(m, n) weights of each gait's channel j in joint j's target."""
+        if self.mixing == "onehot":
+            sel = np.asarray(action, dtype=np.int64).reshape(self.n)
+            if sel.min() < 0 or sel.max() >= self.m:
+                raise ValueError(f"action: gait indices must lie in 0..{self.m - 1}, got {sel.tolist()}")
+            self.last_selection = sel
+            w = np.zeros((self.m, self.n))
+            w[sel, np.arange(self.n)] = 1.0
+            return w
+        logits = np.clip(np.asarray(action, dtype=float).reshape(self.n, self.m), -5.0, 5.0)
+        e = np.exp(logits - logits.max(axis=1, keepdims=True))
+        w = (e / e.sum(axis=1, keepdims=True)).T
+        self.last_selection = w.argmax(axis=0)
+        return w
+
+    def step(self, action):
+        w = self.weights(action)
+        self.bank.set_inputs(*self.library_inputs(self.base.observe()["state"]))
+        if not self._started:              # first inputs of the episode: start at their equilibrium
+            self.bank.reset()
+            self._started = True
+        base, ok = self.base, True
+        for tick in range(self.ticks_per_step):
+            x = self.bank.step()
+            ok = base.advance((w * x).sum(axis=0))
+            if (tick + 1) % self.frame_ticks == 0:
+                self.tactile.push(base._tactile)
+            if not ok:
+                break
+            _, terminated, truncated, _ = base.episode_status(False)
+            if terminated or truncated:
+                break
+        d, terminated, truncated, info = base.episode_status(diverged=not ok)
+        r1, r2 = mdp.reward(self._d_prev, d)
+        self._d_prev = d
+        info.update(r1=r1, r2=r2, selection=self.last_selection.copy())
+        return self._obs(base.observe()), r1 + r2, terminated, truncated, info
+
+
+def make_adaptive_env(library_dir: str | None = None, library: tuple = LIBRARY, policy_dt: float = 0.5,
+                      history_time: float = 1.0, history_rate: float = 10.0, mixing: str = "onehot",
+                      **terrain_kwargs) -> CobraAdaptiveEnv:
+    """Entry point of CobraAdaptive-v0: the library ``library`` from ``library_dir`` (default:
+    the shipped policies folder) over CobraTerrainEnv(**terrain_kwargs)."""
+    lib = load_library(library, library_dir)
+    return CobraAdaptiveEnv(CobraTerrainEnv(**terrain_kwargs), lib, policy_dt, history_time, history_rate, mixing)

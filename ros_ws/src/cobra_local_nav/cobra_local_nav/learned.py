@@ -1,0 +1,131 @@
+"""The trained policies behind /local_nav's ``policy`` parameter (ROS-free), loaded from the
+shipped policies folder (cobra_local_nav.library.policies_dir):
+
+- ``M1``..``M6``, ``cpg``, ``dr``: a gait actor on the 21-D state (one CPG);
+- ``tac``: a gait actor on the state plus the last taxel frames;
+- ``adaptive`` (decSAC) and ``sac`` (centralized): the tactile Adaptors choosing, per joint,
+  one of the library's gaits M1..M6, whose CPGs all run (cpg.CPGBank).
+
+Each is asked once per policy step with a ``NavObservation`` and answers a policies.Decision.
+The state is built exactly as in training (cobra_sim.mdp.robot_state): joint positions, the
+head IMU's orientation, the robot frame (/odom) and the waypoint as the goal. The goal's
+height is taken as the robot's (/waypoint carries the planner's 2-D point); in training it
+was the ground's height at the goal, a few centimetres off on the curriculum terrains.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from cobra_local_nav.learning.policy_io import PolicyFileError, check_shapes, load_policy
+from cobra_local_nav.library import LIBRARY, GaitActor, load_library, policies_dir
+from cobra_sim import mdp
+
+N_TAXELS = 207
+
+
+@dataclass
+class NavObservation:
+    x: float
+    y: float
+    z: float
+    yaw: float
+    goal_x: float
+    goal_y: float
+    goal_yaw: float
+    joint_pos: np.ndarray          # (11,) rad
+    imu_quat: np.ndarray           # (4,) w, x, y, z
+    tactile: np.ndarray            # (frames, 207) N at 50 Hz, oldest first (the last 1 s)
+
+    def state(self) -> np.ndarray:
+        return mdp.robot_state(np.asarray(self.joint_pos, float), np.asarray(self.imu_quat, float),
+                               np.array([self.x, self.y, self.z]), mdp.yaw_quat(self.yaw),
+                               np.array([self.goal_x, self.goal_y, self.z]), mdp.yaw_quat(self.goal_yaw))
+
+    def taxels(self, frames: int, every: int) -> np.ndarray:
+        """The last ``frames`` frames taken every ``every``-th of the 50 Hz history (the newest
+        last), padded at the front with the oldest when the history is shorter."""
+        tac = np.asarray(self.tactile, np.float32).reshape(-1, N_TAXELS)
+        if len(tac) == 0:
+            tac = np.zeros((1, N_TAXELS), np.float32)
+        picked = tac[::-1][::every][:frames][::-1]
+        if len(picked) < frames:
+            picked = np.concatenate([np.repeat(picked[:1], frames - len(picked), axis=0), picked])
+        return picked
+
+
+def _decision(parts, rows, selection):
+    from cobra_local_nav.policies import Decision
+    R, omega, theta, delta = (np.atleast_2d(p) for p in parts)
+    return Decision(R, omega, theta, delta, np.asarray(selection, np.uint8), rows=np.asarray(rows, np.int64))
+
+
+class GaitPolicy:
+    """M_i, cpg, dr, tac: one gait actor; ``gait_selection`` is the library index (M_i) or 0."""
+
+    def __init__(self, name: str, n: int = 11):
+        self.actor = GaitActor(policies_dir() / name, n, kinds=("gait", "baseline"))
+        self.n = n
+        kwargs = self.actor.manifest.get("env", {}).get("kwargs", {})
+        self.tactile_frames = 0
+        if kwargs.get("tactile"):                       # tac: the state plus the last frames (50 Hz)
+            self.tactile_frames = (self.actor.obs_dim - mdp.STATE_DIM) // N_TAXELS
+        self.index = LIBRARY.index(name) if name in LIBRARY else 0
+        self.touch = self.tactile_frames > 0
+
+    def decide(self, obs: NavObservation):
+        x = obs.state()
+        if self.tactile_frames:
+            x = np.concatenate([x, obs.taxels(self.tactile_frames, 1).ravel()])
+        return _decision(self.actor.inputs(x), np.zeros(self.n), np.full(self.n, self.index))
+
+
+class AdaptivePolicy:
+    """The gait library M1..M6 and the Adaptors' choice per joint (most likely gait)."""
+
+    def __init__(self, name: str, n: int = 11):
+        from cobra_local_nav.learning.adaptors import CentralizedHeads, DecentralizedAdaptors, joint_taxels
+        from cobra_sim.params import load_robot_params
+        from cobra_sim.tactile import TaxelLayout
+        folder = policies_dir() / name
+        tensors, manifest = load_policy(folder, {"kind": "adaptors"})
+        self.library = load_library(tuple(manifest.get("library", LIBRARY)), n=n)
+        kwargs = manifest.get("env", {}).get("kwargs", {})
+        rate, seconds = float(kwargs.get("history_rate", 10.0)), float(kwargs.get("history_time", 1.0))
+        self.frames, self.every = int(round(seconds * rate)), int(round(50.0 / rate))
+        arch = manifest.get("actor", {}).get("arch")
+        m = len(self.library)
+        if arch == "dec":
+            link = TaxelLayout.from_params(load_robot_params()).link
+            self.net = DecentralizedAdaptors(joint_taxels(link, n), self.frames, N_TAXELS, m)
+        elif arch == "central":
+            self.net = CentralizedHeads(self.frames, N_TAXELS, n, m)
+        else:
+            raise PolicyFileError(f"policy {name!r}: manifest actor {manifest.get('actor')!r} is not an Adaptor")
+        check_shapes(self.net, tensors, name)
+        self.net.load_state_dict(tensors)
+        self.net.eval()
+        self.n = n
+        self.touch = True
+
+    def decide(self, obs: NavObservation):
+        state = obs.state()
+        parts = [g.inputs(state) for g in self.library]
+        stacked = [np.stack([p[k] for p in parts]) for k in range(4)]
+        flat = np.concatenate([state, obs.taxels(self.frames, self.every).ravel()]).astype(np.float32)
+        with torch.no_grad():
+            choice = self.net(torch.from_numpy(flat)[None])[0].argmax(-1).numpy()
+        return _decision(stacked, choice, choice)
+
+
+def make_learned(name: str, n: int = 11):
+    """The trained policy ``name``; PolicyFileError (a ValueError) says what is missing or wrong."""
+    if name in ("adaptive", "sac"):
+        return AdaptivePolicy(name, n)
+    if name == "rj":
+        raise PolicyFileError("policy 'rj' acts on joint targets every 0.1 s, which /local_nav (a CPG at a "
+                              "0.5 s policy step) does not run; evaluate it in process (scripts/evaluate.py)")
+    return GaitPolicy(name, n)

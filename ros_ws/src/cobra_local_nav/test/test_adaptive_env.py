@@ -1,0 +1,63 @@
+"""CobraAdaptive-v0 and the Adaptors' networks on a library of (untrained) gait actors."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import torch
+
+import cobra_local_nav  # noqa: F401
+from cobra_local_nav.learning.adaptors import DecentralizedAdaptors, joint_taxels
+from cobra_local_nav.learning.policy_io import save_policy
+from cobra_local_nav.learning.rollout import flatten_obs, make_actor
+from cobra_local_nav.learning.sac import SquashedGaussianActor
+
+
+@pytest.fixture(scope="module")
+def library(tmp_path_factory):
+    root = tmp_path_factory.mktemp("policies")
+    torch.manual_seed(0)
+    for i in range(1, 7):
+        actor = SquashedGaussianActor(21, 6, (8, 8))
+        save_policy(root / f"M{i}", actor.state_dict(),
+                    {"name": f"M{i}", "kind": "gait", "terrains": [f"T{i}"], "steps": 1, "seed": 0,
+                     "final_eval_return": 0.0, "obs_dim": 21, "act_dim": 6, "hidden": [8, 8],
+                     "env": {"kwargs": {"action": "wave"}}})
+    return str(root)
+
+
+def test_onehot_selection_drives_each_joint_from_its_gait(library):
+    env = gym.make("CobraAdaptive-v0", library_dir=library, terrain="T1", episode_time=2.0)
+    obs, _ = env.reset(seed=0)
+    assert obs["tactile"].shape == (10, 207) and obs["state"].shape == (21,)
+    sel = np.array([0, 1, 2, 3, 4, 5, 0, 1, 2, 3, 4])
+    obs, r, term, trunc, info = env.step(sel)
+    assert info["selection"].tolist() == sel.tolist() and np.isfinite(r)
+    with pytest.raises(ValueError, match="gait indices"):
+        env.step(np.full(11, 6))
+
+
+def test_softmax_mixing_weights_sum_to_one(library):
+    env = gym.make("CobraAdaptive-v0", library_dir=library, terrain="T1", mixing="softmax", episode_time=1.0)
+    env.reset(seed=0)
+    w = env.get_wrapper_attr("weights")(np.random.default_rng(0).normal(size=66))
+    assert w.shape == (6, 11) and w.sum(axis=0) == pytest.approx(np.ones(11))
+
+
+def test_decentralized_adaptor_sees_only_its_two_links(library):
+    env = gym.make("CobraAdaptive-v0", library_dir=library, terrain="T1", episode_time=1.0)
+    obs, _ = env.reset(seed=0)
+    link = env.unwrapped.sim.layout.link
+    groups = joint_taxels(link, 11)
+    assert set(link[groups[0][groups[0] >= 0]]) == {0, 1}
+    net = make_actor({"kind": "adaptors", "arch": "dec"}, env)
+    assert isinstance(net, DecentralizedAdaptors)
+    flat = torch.as_tensor(flatten_obs(env.observation_space, obs)).repeat(2, 1)
+    flat[1, 21:] = 0.0
+    tail = np.flatnonzero(link == 11)                   # a taxel of the tail link: joint 10's only
+    flat[1, 21 + 9 * 207 + tail[0]] = 50.0              # in the newest frame
+    with torch.no_grad():
+        out = net(flat)
+    assert out.shape == (2, 11, 6)
+    base = net(torch.cat([flat[1:, :21], torch.zeros(1, flat.shape[1] - 21)], 1))
+    changed = (out[1] - base[0]).abs().sum(-1) > 1e-7
+    assert changed.tolist() == [False] * 10 + [True]

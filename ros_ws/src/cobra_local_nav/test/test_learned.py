@@ -1,0 +1,81 @@
+"""The trained policies as /local_nav runs them: the state they are fed equals the env's, and
+the gait policies and the Adaptors answer well-formed decisions (on untrained weights)."""
+
+import numpy as np
+import pytest
+import torch
+
+import cobra_local_nav.learned as learned
+from cobra_local_nav.cpg_env import make_cpg_env
+from cobra_local_nav.learning.adaptors import DecentralizedAdaptors, joint_taxels
+from cobra_local_nav.learning.policy_io import save_policy
+from cobra_local_nav.learning.sac import SquashedGaussianActor
+from cobra_local_nav.policies import PolicyError, make_policy
+from cobra_sim import mdp
+
+GAIT = {"kind": "gait", "steps": 1, "seed": 0, "final_eval_return": 0.0, "obs_dim": 21, "act_dim": 6,
+        "hidden": [8, 8], "env": {"kwargs": {"action": "wave"}}}
+
+
+@pytest.fixture
+def shipped(tmp_path, monkeypatch):
+    torch.manual_seed(0)
+    for i in range(1, 7):
+        save_policy(tmp_path / f"M{i}", SquashedGaussianActor(21, 6, (8, 8)).state_dict(),
+                    {**GAIT, "name": f"M{i}", "terrains": [f"T{i}"]})
+    from cobra_sim.params import load_robot_params
+    from cobra_sim.tactile import TaxelLayout
+    link = TaxelLayout.from_params(load_robot_params()).link
+    save_policy(tmp_path / "adaptive", DecentralizedAdaptors(joint_taxels(link, 11), 10, 207, 6).state_dict(),
+                {"name": "adaptive", "kind": "adaptors", "terrains": ["P1"], "steps": 1, "seed": 0,
+                 "final_eval_return": 0.0, "obs_dim": 2091, "act_dim": 11, "hidden": [],
+                 "actor": {"kind": "adaptors", "arch": "dec"}, "env": {"kwargs": {}}})
+    monkeypatch.setattr(learned, "policies_dir", lambda: tmp_path)
+    import cobra_local_nav.library as library
+    monkeypatch.setattr(library, "policies_dir", lambda: tmp_path)
+    return tmp_path
+
+
+def test_the_node_side_state_is_the_env_state():
+    env = make_cpg_env(tactile=False, terrain="T2", action="wave")
+    obs, _ = env.reset(seed=3)
+    for _ in range(3):
+        obs, *_ = env.step(np.array([0.9, 0.4, 0.5, 1.57, 5.0, 0.0], np.float32))
+    base = env.unwrapped
+    x, y, z, yaw = base.sim.robot_frame()
+    imu = base.sim.data.sensordata[base.sim._imu_slices["imu_orientation"]]
+    nav = learned.NavObservation(x, y, z, yaw, base.goal_pos[0], base.goal_pos[1], mdp.quat_yaw(base.goal_quat),
+                                 base.sim.joint_positions(), imu, np.zeros((50, 207)))
+    state = nav.state()
+    keep = [i for i in range(21) if i != 16]          # 16: the goal's height (the node takes the robot's)
+    assert state[keep] == pytest.approx(obs[keep], abs=1e-5)
+
+
+def test_taxel_history_takes_the_newest_frames_every_kth():
+    tac = np.arange(50)[:, None] * np.ones((1, 207))
+    nav = learned.NavObservation(0, 0, 0, 0, 1, 0, 0, np.zeros(11), np.array([1.0, 0, 0, 0]), tac)
+    assert nav.taxels(10, 5)[:, 0].tolist() == [4, 9, 14, 19, 24, 29, 34, 39, 44, 49]
+    short = learned.NavObservation(0, 0, 0, 0, 1, 0, 0, np.zeros(11), np.array([1.0, 0, 0, 0]), tac[:3])
+    assert short.taxels(4, 1)[:, 0].tolist() == [0, 0, 1, 2]
+
+
+def test_gait_and_adaptive_policies_decide(shipped):
+    nav = learned.NavObservation(0, 0, 0.05, 0.3, 2.0, -1.0, 0.0, np.zeros(11), np.array([1.0, 0, 0, 0]),
+                                 np.random.default_rng(0).uniform(0, 5, (50, 207)))
+    d = make_policy("M3").decide(nav)
+    assert d.R.shape == (1, 11) and d.gait_selection.tolist() == [2] * 11
+    d = make_policy("adaptive").decide(nav)
+    assert d.R.shape == (6, 11) and d.theta.shape == (6, 10)
+    assert d.rows.min() >= 0 and d.rows.max() <= 5 and d.gait_selection.tolist() == d.rows.tolist()
+
+
+def test_missing_corrupt_and_unrunnable_policies_are_refused(shipped):
+    with pytest.raises(PolicyError, match="tac.*missing"):
+        make_policy("tac")
+    with pytest.raises(PolicyError, match="0.1 s"):
+        make_policy("rj")
+    (shipped / "M1" / "weights.safetensors").write_bytes(b"garbage")
+    with pytest.raises(PolicyError, match="checksum"):
+        make_policy("M1")
+    with pytest.raises(PolicyError, match="M1"):          # the Adaptors need the whole library
+        make_policy("adaptive")
