@@ -107,3 +107,24 @@ def test_compare_sb3_writes_both_curves(tmp_path):
     assert (tmp_path / "sac_vs_sb3_Pendulum-v1.png").exists()
     bad = run_script("compare_sb3.py", "--steps", "10", "--start-steps", "100")
     assert bad.returncode == 2 and "--start-steps" in bad.stderr
+
+
+def test_evaluate_generalization_json_and_bad_args():
+    """Two shipped gaits and a scripted one on one terrain, 2 episodes: the JSON shape, and the
+    same seeds give the same numbers."""
+    args = ("generalization", "--methods", "M1", "scripted_sidewinding", "--terrains", "T1", "--episodes", "2",
+            "--workers", "2", "--json")
+    first, second = run_script("evaluate.py", *args), run_script("evaluate.py", *args)
+    assert first.returncode == 0, first.stderr
+    out = json.loads(first.stdout)
+    assert set(out["returns"]) == {"M1", "scripted_sidewinding"} and out["returns"]["M1"]["T1"]["n"] == 2
+    assert json.loads(second.stdout)["returns"] == out["returns"]
+    bad = run_script("evaluate.py", "generalization", "--methods", "M9")
+    assert bad.returncode == 2 and "unknown ['M9']" in bad.stderr
+
+
+def test_plot_learning_writes_the_figure(tmp_path):
+    out = tmp_path / "curves.png"
+    result = run_script("plot_learning.py", "--out", out)
+    assert result.returncode == 0, result.stderr
+    assert out.stat().st_size > 10_000

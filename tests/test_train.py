@@ -95,3 +95,41 @@ def test_bad_arguments_are_refused(tmp_path):
     bad = subprocess.run([sys.executable, str(ROOT / "scripts" / "train.py"), "gaits", "--terrain", "T1",
                           "--config", str(cfg)], cwd=ROOT, capture_output=True, text=True)
     assert bad.returncode == 2 and "total_stepz" in bad.stderr
+
+
+@pytest.fixture
+def fake_library(tmp_path):
+    """Six untrained gait actors in the shipped layout, for the phase-2 trainer."""
+    from cobra_local_nav.learning.policy_io import save_policy
+    from cobra_local_nav.learning.sac import SquashedGaussianActor
+    for i in range(1, 7):
+        save_policy(tmp_path / "lib" / f"M{i}", SquashedGaussianActor(21, 6, (8, 8)).state_dict(),
+                    {"name": f"M{i}", "kind": "gait", "terrains": [f"T{i}"], "steps": 1, "seed": 0,
+                     "final_eval_return": 0.0, "obs_dim": 21, "act_dim": 6, "hidden": [8, 8],
+                     "env": {"kwargs": {"action": "wave"}}})
+    return tmp_path / "lib"
+
+
+@pytest.mark.parametrize("arch", ["dec", "central"])
+def test_adaptor_trainer_on_two_workers_loss_falls_and_its_checkpoint_reloads(tmp_path, fake_library, arch):
+    cfg = yaml.safe_load((ROOT / "ros_ws" / "src" / "cobra_local_nav" / "config" / "train_adaptors_dec.yaml").read_text())
+    cfg["env"]["kwargs"].update(library_dir=str(fake_library), terrain=["P1", "P3"], episode_time=3.0)
+    cfg["train"].update(adaptors=arch, start_steps=100, buffer_size=2000, chunk=25, sync_every=25,
+                        checkpoint_every=100, log_every=50, eval_episodes=1, eval_every=100000,
+                        updates_per_step=1.0, discrete={**cfg["train"]["discrete"], "batch_size": 32})
+    path = tmp_path / "adaptors.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    run = tmp_path / "run"
+    base = [sys.executable, str(ROOT / "scripts" / "train.py"), "adaptors", "--no-progress", "--config", str(path),
+            "--out", str(run)]
+    out = subprocess.run([*base, "--steps", "400", "--workers", "2"], cwd=ROOT, capture_output=True, text=True,
+                         timeout=900)
+    assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]
+    manifest = json.loads((run / "policy" / "manifest.json").read_text())
+    assert manifest["kind"] == "adaptors" and manifest["actor"] == {"kind": "adaptors", "arch": arch}
+    losses = [float(r["critic_loss"]) for r in rows(run) if r["critic_loss"] not in ("", "nan")]
+    assert len(losses) >= 4 and min(losses[-2:]) < losses[0]
+    more = subprocess.run([*base, "--steps", "500", "--resume"], cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert more.returncode == 0, (more.stdout + more.stderr)[-3000:]
+    last = rows(run)[-1]
+    assert int(last["env_steps"]) == 500 and int(last["updates"]) > 300          # the counters carried on

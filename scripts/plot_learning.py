@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""The training curves of the shipped policies, paper Fig. 9: left, phase 1 (M1-M6 on their
+terrains); right, phase 2 and the baselines (decSAC = adaptive, SAC, CPG, DR, Tac, RJ and the
+softmax ablation). Read from each policy folder's progress.csv (the trainers' CSV: the mean
+return of the last 20 training episodes, and the deterministic evaluations).
+
+    python3 scripts/plot_learning.py                   # -> results/learning_curves.png
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _bootstrap import ROOT  # noqa: E402
+
+POLICIES = ROOT / "ros_ws" / "src" / "cobra_local_nav" / "policies"
+LEFT = [f"M{i}" for i in range(1, 7)]
+RIGHT = ["adaptive", "sac", "cpg", "dr", "tac", "rj", "adaptive_softmax"]
+LABEL = {"adaptive": "decSAC (ours)", "sac": "SAC (centralized)", "adaptive_softmax": "softmax mixture"}
+
+
+def curve(name: str):
+    path = POLICIES / name / "progress.csv"
+    if not path.is_file():
+        return None
+    rows = list(csv.DictReader(open(path)))
+    return [int(r["env_steps"]) for r in rows], [float(r["return_mean"]) for r in rows]
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--out", type=Path, default=ROOT / "results" / "learning_curves.png")
+    args = p.parse_args(argv)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    missing = []
+    for ax, names, title in ((axes[0], LEFT, "phase 1: gait library (own terrain)"),
+                             (axes[1], RIGHT, "phase 2 and baselines")):
+        for name in names:
+            c = curve(name)
+            if c is None:
+                missing.append(name)
+                continue
+            ax.plot(*c, label=LABEL.get(name, name))
+        ax.set_title(title)
+        ax.set_xlabel("env steps (policy steps; RJ: 0.1 s, others 0.5 s)")
+        ax.legend(fontsize=8)
+    axes[0].set_ylabel("training return (mean of the last 20 episodes)")
+    if missing:
+        fig.text(0.5, 0.005, f"not shipped: {', '.join(missing)}", ha="center", fontsize=8)
+    fig.tight_layout()
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(args.out, dpi=100)
+    print(f"wrote {args.out}" + (f" (missing: {missing})" if missing else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
