@@ -5,6 +5,11 @@ softmax ablation). Read from each policy folder's progress.csv (the trainers' CS
 return of the last 20 training episodes, and the deterministic evaluations).
 
     python3 scripts/plot_learning.py                   # -> results/learning_curves.png
+    python3 scripts/plot_learning.py --table           # and the manifests' test returns
+
+--table prints, per shipped policy, what scripts/train.py measured at the end of its run on
+the held-out test episodes (seeds 20000-20009 of its training env): its return and success
+rate beside the best scripted gait's on the same episodes.
 """
 
 from __future__ import annotations
@@ -31,10 +36,34 @@ def curve(name: str):
     return [int(r["env_steps"]) for r in rows], [float(r["return_mean"]) for r in rows]
 
 
+def manifest_table() -> str:
+    import json
+    lines = ["| policy | trained on | steps | wall (min) | test return | success | best scripted (return) | ratio |",
+             "|---|---|---|---|---|---|---|---|"]
+    for name in LEFT + RIGHT:
+        path = POLICIES / name / "manifest.json"
+        if not path.is_file():
+            lines.append(f"| {name} | not shipped | | | | | | |")
+            continue
+        m = json.loads(path.read_text())
+        test = m.get("test", {})
+        pol = test.get("policy", {})
+        scripted = {k: v["return"] for k, v in test.items() if k.startswith("scripted_")}
+        best = max(scripted, key=scripted.get) if scripted else None
+        ratio = f"{pol['return'] / scripted[best]:.2f}" if best and scripted[best] > 0 else ""
+        lines.append(f"| {name} | {'+'.join(m['terrains'])} | {m['steps']} | {m.get('wall_s', 0) / 60:.0f} | "
+                     f"{pol.get('return', float('nan')):.1f} | {pol.get('success', float('nan')):.1f} | "
+                     + (f"{best.removeprefix('scripted_')} ({scripted[best]:.1f})" if best else "n/a") + f" | {ratio} |")
+    return "\n".join(lines)
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--out", type=Path, default=ROOT / "results" / "learning_curves.png")
+    p.add_argument("--table", action="store_true", help="print the manifests' test returns as markdown")
     args = p.parse_args(argv)
+    if args.table:
+        print(manifest_table())
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

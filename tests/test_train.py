@@ -133,3 +133,18 @@ def test_adaptor_trainer_on_two_workers_loss_falls_and_its_checkpoint_reloads(tm
     assert more.returncode == 0, (more.stdout + more.stderr)[-3000:]
     last = rows(run)[-1]
     assert int(last["env_steps"]) == 500 and int(last["updates"]) > 300          # the counters carried on
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in (ROOT / "ros_ws" / "src" / "cobra_local_nav" / "config").glob("train_*.yaml")))
+def test_every_training_config_is_valid_and_its_env_runs(name):
+    """Each committed training config parses (unknown keys are errors) and its env steps."""
+    import numpy as np
+    from cobra_local_nav.learning.rollout import make_env
+    from cobra_local_nav.learning.trainer import TrainConfig
+    raw = yaml.safe_load((ROOT / "ros_ws" / "src" / "cobra_local_nav" / "config" / f"{name}.yaml").read_text())
+    assert set(raw) == {"env", "train"}
+    TrainConfig.from_dict(raw["train"])
+    env = make_env({"id": raw["env"]["id"], "kwargs": {**raw["env"]["kwargs"], "episode_time": 1.0}})
+    env.reset(seed=0)
+    _, r, *_ = env.step(env.action_space.sample())
+    assert np.isfinite(r)
