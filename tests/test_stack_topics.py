@@ -106,11 +106,16 @@ def test_policy_swap(stack):
     assert ok.returncode == 0 and "Set parameter successful" in ok.stdout
     bad = ros2(stack, "param", "set", "/local_nav", "policy", "moonwalk")
     assert bad.returncode == 1 and "unknown policy 'moonwalk'" in bad.stdout
-    missing = ros2(stack, "param", "set", "/local_nav", "policy", "adaptive")
-    assert missing.returncode == 1 and "needs trained weights" in missing.stdout
+    refused = ros2(stack, "param", "set", "/local_nav", "policy", "rj")
+    assert refused.returncode == 1 and "every 0.1 s" in refused.stdout
     assert "scripted_lateral_rolling" in ros2(stack, "param", "get", "/local_nav", "policy").stdout
     time.sleep(3)                         # a policy step or more of sim time
     gaits = yaml.safe_load(ros2(stack, "topic", "echo", "/local_nav/gait_selection", "--once").stdout.split("---")[0])
     assert gaits["data"] == [1] * 11       # lateral_rolling is gait 1 of config/gaits.yaml
+    learned = ros2(stack, "param", "set", "/local_nav", "policy", "M4")      # a shipped gait of the library
+    assert learned.returncode == 0, learned.stdout
+    time.sleep(3)
+    gaits = yaml.safe_load(ros2(stack, "topic", "echo", "/local_nav/gait_selection", "--once").stdout.split("---")[0])
+    assert gaits["data"] == [3] * 11       # M4 is gait 3 of the library
     gains = ros2(stack, "param", "set", "/joint_ctrl", "kp", "2000.0")
     assert gains.returncode == 1 and "outside" in gains.stdout
