@@ -11,7 +11,7 @@ the scripted gaits) with the evaluation terrain swapped in, on episodes with fix
 seeds (--seeds, default 30000..: neither the trainers' selection seeds 10000.. nor the
 held-out test seeds 20000.. of the manifests). Cells run in parallel processes (--workers).
 --json prints {"returns": {METHOD: {TERRAIN: {"mean": x, "std": x, "n": n}}}}; otherwise a
-markdown table. (The evaluation issue extends this script with caves, speed and tactile.)
+markdown table. Returns are on the 0.5 s policy step (RJ's 0.1 s steps: r1 weighted by 0.2). (The evaluation issue extends this script with caves, speed and tactile.)
 """
 
 from __future__ import annotations
@@ -35,7 +35,6 @@ EPISODE = {"episode_time": 30.0}
 def cell(job: tuple) -> tuple:
     """(method, terrain, returns) of one method on one terrain."""
     method, terrain, seeds = job
-    import numpy as np
     import torch
     torch.set_num_threads(1)
     from cobra_local_nav.learning.evaluate import run_episodes, scripted
@@ -57,6 +56,10 @@ def cell(job: tuple) -> tuple:
         def policy(env, obs):
             return worker.env_action(worker.policy_action(flatten_obs(space, obs), deterministic=True))
         eps = run_episodes(worker.env, policy, seeds)
+        # r1 is paid every step: an env with shorter steps (RJ: 0.1 s) sums it more often. Its
+        # return is put on the 0.5 s step of the others: r1 x (step / 0.5 s) + r2.
+        scale = float(kwargs.get("policy_dt", 0.5)) / 0.5
+        return method, terrain, [e["r1"] * scale + e["r2"] for e in eps]
     return method, terrain, [e["return"] for e in eps]
 
 

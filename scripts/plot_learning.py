@@ -25,7 +25,8 @@ from _bootstrap import ROOT  # noqa: E402
 POLICIES = ROOT / "ros_ws" / "src" / "cobra_local_nav" / "policies"
 LEFT = [f"M{i}" for i in range(1, 7)]
 RIGHT = ["adaptive", "sac", "cpg", "dr", "tac", "rj", "adaptive_softmax"]
-LABEL = {"adaptive": "decSAC (ours)", "sac": "SAC (centralized)", "adaptive_softmax": "softmax mixture"}
+LABEL = {"adaptive": "decSAC (ours)", "sac": "SAC (centralized)", "adaptive_softmax": "softmax mixture",
+         "rj": "RJ (summed over 0.1 s steps: 5x the r1 terms)"}
 
 
 def curve(name: str):

@@ -15,18 +15,20 @@ from cobra_local_nav.policies import ScriptedSteering
 
 
 def run_episodes(env, policy, seeds) -> list[dict]:
-    """[{return, success, length}] of one episode per reset seed."""
+    """[{return, r1, r2, success, length}] of one episode per reset seed (r1, r2: the sums of
+    the two reward terms, for comparing envs whose steps differ in length)."""
     out = []
     for s in seeds:
         obs, _ = env.reset(seed=int(s))
         reset = getattr(policy, "reset", None)
         if reset is not None:
             reset()
-        total, n, done, info = 0.0, 0, False, {}
+        total, r1, r2, n, done, info = 0.0, 0.0, 0.0, 0, False, {}
         while not done:
             obs, r, terminated, truncated, info = env.step(policy(env, obs))
             total, n, done = total + float(r), n + 1, terminated or truncated
-        out.append({"return": total, "success": bool(info.get("success", False)), "length": n})
+            r1, r2 = r1 + float(info.get("r1", 0.0)), r2 + float(info.get("r2", 0.0))
+        out.append({"return": total, "r1": r1, "r2": r2, "success": bool(info.get("success", False)), "length": n})
     return out
 
 

@@ -1,0 +1,31 @@
+# Phase 2, the centralized SAC: one actor over the whole skin and the robot state chooses
+# for all joints through factorized heads; otherwise as train_adaptors_dec.yaml.
+# Keys: cobra_local_nav.learning.trainer.TrainConfig (an unknown key is an error).
+env:
+  id: CobraAdaptive-v0
+  kwargs:
+    terrain: [P1, P2, P3, P4, P5, P6]   # worlds.yaml adaptation_terrains: not T1-T8
+    terrain_seed: 0
+    episode_time: 30.0
+    mixing: onehot
+train:
+  algo: discrete_sac
+  adaptors: central
+  total_steps: 16000
+  start_steps: 2000             # uniform gait choices per joint
+  warmup: random
+  updates_per_step: 0.5           # the CNN critics cost ~40 ms an update on one core
+  buffer_size: 100000
+  chunk: 50
+  sync_every: 50
+  checkpoint_every: 2000
+  log_every: 500
+  eval_episodes: 5
+  eval_every: 2000
+  discrete:
+    lr: 0.0003
+    gamma: 0.95
+    tau: 0.005
+    batch_size: 128
+    init_alpha: 0.005              # at 0.05 the heads stayed near uniform (entropy 1.67 -> 0.84 of log 6 = 1.79 in 16k steps)
+    target_entropy_fraction: 0.3   # README "Learning": the sweep that chose it
