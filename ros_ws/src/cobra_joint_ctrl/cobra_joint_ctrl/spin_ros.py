@@ -31,6 +31,12 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 JOINT_NAMES = [f"joint_{i}" for i in range(1, 12)]
 # Tick topics: reliable (a lost message would stall lockstep), keep the last 10, volatile.
 TICK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE)
+# /waypoint: as TICK_QOS, but kept for a late-joining subscriber. The planner answers the /odom
+# of t = 0 once, before the lockstep can move on; a /local_nav whose subscription matched a
+# moment later would miss it, and the stack would wait at t = 0 for ever (seen once a node's
+# start-up got slower).
+WAYPOINT_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
 # /map and /plan: latched for late joiners.
 LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)

@@ -15,46 +15,13 @@ was the ground's height at the goal, a few centimetres off on the curriculum ter
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 import torch
 
 from cobra_local_nav.learning.policy_io import PolicyFileError, check_shapes, load_policy
 from cobra_local_nav.library import LIBRARY, GaitActor, load_library, policies_dir
+from cobra_local_nav.observation import N_TAXELS, NavObservation  # noqa: F401  (re-exported)
 from cobra_sim import mdp
-
-N_TAXELS = 207
-
-
-@dataclass
-class NavObservation:
-    x: float
-    y: float
-    z: float
-    yaw: float
-    goal_x: float
-    goal_y: float
-    goal_yaw: float
-    joint_pos: np.ndarray          # (11,) rad
-    imu_quat: np.ndarray           # (4,) w, x, y, z
-    tactile: np.ndarray            # (frames, 207) N at 50 Hz, oldest first (the last 1 s)
-
-    def state(self) -> np.ndarray:
-        return mdp.robot_state(np.asarray(self.joint_pos, float), np.asarray(self.imu_quat, float),
-                               np.array([self.x, self.y, self.z]), mdp.yaw_quat(self.yaw),
-                               np.array([self.goal_x, self.goal_y, self.z]), mdp.yaw_quat(self.goal_yaw))
-
-    def taxels(self, frames: int, every: int) -> np.ndarray:
-        """The last ``frames`` frames taken every ``every``-th of the 50 Hz history (the newest
-        last), padded at the front with the oldest when the history is shorter."""
-        tac = np.asarray(self.tactile, np.float32).reshape(-1, N_TAXELS)
-        if len(tac) == 0:
-            tac = np.zeros((1, N_TAXELS), np.float32)
-        picked = tac[::-1][::every][:frames][::-1]
-        if len(picked) < frames:
-            picked = np.concatenate([np.repeat(picked[:1], frames - len(picked), axis=0), picked])
-        return picked
 
 
 def _decision(parts, rows, selection):

@@ -27,12 +27,12 @@ from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState, PointCloud2
 from std_msgs.msg import UInt8MultiArray
 
-from cobra_joint_ctrl.spin_ros import JOINT_NAMES, TICK_QOS, run
+from cobra_joint_ctrl.spin_ros import JOINT_NAMES, TICK_QOS, WAYPOINT_QOS, run
 from cobra_joint_ctrl.tick_sync import StampBuffer, split_ns, stamp_ns
 from cobra_sim.ros_io import cloud_points
 from cobra_local_nav.cpg import CPGBank
 from cobra_local_nav.gaits import cpg_config
-from cobra_local_nav.learned import N_TAXELS, NavObservation
+from cobra_local_nav.observation import N_TAXELS, NavObservation
 from cobra_local_nav.policies import PolicyError, make_policy, policy_names
 
 N = 11
@@ -72,7 +72,7 @@ class LocalNavNode(Node):
         self.pub_gaits = self.create_publisher(UInt8MultiArray, "/local_nav/gait_selection", TICK_QOS)
         self.create_subscription(JointState, "/joint_states", self.on_states, TICK_QOS)
         self.create_subscription(Odometry, "/odom", self.on_odom, TICK_QOS)
-        self.create_subscription(PoseStamped, "/waypoint", self.on_waypoint, TICK_QOS)
+        self.create_subscription(PoseStamped, "/waypoint", self.on_waypoint, WAYPOINT_QOS)
         # Touch and IMU for the learned policies (the Adaptors read the last 1 s of taxels);
         # the scripted policies steer from /odom and /waypoint alone. Kept serialized (raw=True:
         # no deserialization at 100 Hz and 50 Hz) and parsed on use (rclpy.serialization).

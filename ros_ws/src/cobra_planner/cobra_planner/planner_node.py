@@ -20,7 +20,7 @@ from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 
-from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, run
+from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, WAYPOINT_QOS, run
 from cobra_joint_ctrl.tick_sync import stamp_ns
 from cobra_planner.costmap import Costmap
 from cobra_planner.navigator import ERROR, OK, NavConfig, Navigator
@@ -78,7 +78,7 @@ class PlannerNode(Node):
         self.nav = Navigator(NavConfig(**{n: self.get_parameter(n).value for n in PARAMETERS}))
         self.add_on_set_parameters_callback(self.on_set_parameters)
         self.pub_plan = self.create_publisher(Path, "/plan", LATCHED_QOS)
-        self.pub_waypoint = self.create_publisher(PoseStamped, "/waypoint", TICK_QOS)
+        self.pub_waypoint = self.create_publisher(PoseStamped, "/waypoint", WAYPOINT_QOS)
         self.pub_status = self.create_publisher(DiagnosticStatus, "/navigation/status", TICK_QOS)
         self.create_subscription(OccupancyGrid, "/map", self.on_map, LATCHED_QOS)
         self.create_subscription(Odometry, "/odom", self.on_odom, TICK_QOS)

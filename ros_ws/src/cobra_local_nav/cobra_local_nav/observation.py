@@ -1,0 +1,42 @@
+"""What a /local_nav policy decides on (ROS-free, light: no torch), built by the node from
+/odom, /waypoint, /joint_states, /imu/data and /tactile, and by the tests from the env."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cobra_sim import mdp
+
+N_TAXELS = 207
+
+
+@dataclass
+class NavObservation:
+    x: float
+    y: float
+    z: float
+    yaw: float
+    goal_x: float
+    goal_y: float
+    goal_yaw: float
+    joint_pos: np.ndarray          # (11,) rad
+    imu_quat: np.ndarray           # (4,) w, x, y, z
+    tactile: np.ndarray            # (frames, 207) N at 50 Hz, oldest first (the last 1 s)
+
+    def state(self) -> np.ndarray:
+        return mdp.robot_state(np.asarray(self.joint_pos, float), np.asarray(self.imu_quat, float),
+                               np.array([self.x, self.y, self.z]), mdp.yaw_quat(self.yaw),
+                               np.array([self.goal_x, self.goal_y, self.z]), mdp.yaw_quat(self.goal_yaw))
+
+    def taxels(self, frames: int, every: int) -> np.ndarray:
+        """The last ``frames`` frames taken every ``every``-th of the 50 Hz history (the newest
+        last), padded at the front with the oldest when the history is shorter."""
+        tac = np.asarray(self.tactile, np.float32).reshape(-1, N_TAXELS)
+        if len(tac) == 0:
+            tac = np.zeros((1, N_TAXELS), np.float32)
+        picked = tac[::-1][::every][:frames][::-1]
+        if len(picked) < frames:
+            picked = np.concatenate([np.repeat(picked[:1], frames - len(picked), axis=0), picked])
+        return picked
