@@ -120,11 +120,10 @@ def judge(env_spec: dict, actor_spec: dict, actor) -> dict:
     import numpy as np
     from cobra_local_nav.gaits import gait_names
     from cobra_local_nav.learning.evaluate import run_episodes, scripted
-    from cobra_local_nav.learning.rollout import RolloutWorker
+    from cobra_local_nav.learning.rollout import RolloutWorker, flatten_obs
     worker = RolloutWorker(env_spec, actor_spec, seed=0)
     worker.set_weights(actor.state_dict(), 0)
     env, space = worker.env, worker.env.observation_space
-    from cobra_local_nav.learning.rollout import flatten_obs
 
     def learned(e, obs):
         return worker.env_action(worker.policy_action(flatten_obs(space, obs), deterministic=True))

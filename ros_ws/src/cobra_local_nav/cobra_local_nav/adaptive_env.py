@@ -21,27 +21,11 @@ import numpy as np
 from gymnasium import spaces
 
 from cobra_local_nav.cpg import CPGBank
+from cobra_local_nav.cpg_env import TactileHistory
 from cobra_local_nav.gaits import cpg_config
 from cobra_local_nav.library import LIBRARY, load_library
 from cobra_sim import mdp
 from cobra_sim.env import CobraTerrainEnv
-
-
-class TactileHistory:
-    """The last ``frames`` taxel frames, oldest first (a ring, copied out on read)."""
-
-    def __init__(self, frames: int, n_taxels: int):
-        self.frames = np.zeros((frames, n_taxels), np.float32)
-
-    def fill(self, frame) -> None:
-        self.frames[:] = frame
-
-    def push(self, frame) -> None:
-        self.frames = np.roll(self.frames, -1, axis=0)
-        self.frames[-1] = frame
-
-    def read(self) -> np.ndarray:
-        return self.frames.copy()
 
 
 class CobraAdaptiveEnv(gym.Wrapper):
@@ -111,22 +95,13 @@ class CobraAdaptiveEnv(gym.Wrapper):
         if not self._started:              # first inputs of the episode: start at their equilibrium
             self.bank.reset()
             self._started = True
-        base, ok = self.base, True
-        for tick in range(self.ticks_per_step):
-            x = self.bank.step()
-            ok = base.advance((w * x).sum(axis=0))
+        def push(tick: int) -> None:
             if (tick + 1) % self.frame_ticks == 0:
-                self.tactile.push(base._tactile)
-            if not ok:
-                break
-            _, terminated, truncated, _ = base.episode_status(False)
-            if terminated or truncated:
-                break
-        d, terminated, truncated, info = base.episode_status(diverged=not ok)
-        r1, r2 = mdp.reward(self._d_prev, d)
-        self._d_prev = d
-        info.update(r1=r1, r2=r2, selection=self.last_selection.copy())
-        return self._obs(base.observe()), r1 + r2, terminated, truncated, info
+                self.tactile.push(self.base._tactile)
+        r, self._d_prev, terminated, truncated, info = self.base.run_ticks(
+            lambda: (w * self.bank.step()).sum(axis=0), self.ticks_per_step, self._d_prev, push)
+        info["selection"] = self.last_selection.copy()
+        return self._obs(self.base.observe()), r, terminated, truncated, info
 
 
 def make_adaptive_env(library_dir: str | None = None, library: tuple = LIBRARY, policy_dt: float = 0.5,

@@ -31,6 +31,23 @@ from cobra_sim import mdp
 from cobra_sim.env import CobraTerrainEnv
 
 
+class TactileHistory:
+    """The last ``frames`` taxel frames, oldest first (a ring, copied out on read)."""
+
+    def __init__(self, frames: int, n_taxels: int):
+        self.frames = np.zeros((frames, n_taxels), np.float32)
+
+    def fill(self, frame) -> None:
+        self.frames[:] = frame
+
+    def push(self, frame) -> None:
+        self.frames = np.roll(self.frames, -1, axis=0)
+        self.frames[-1] = frame
+
+    def read(self) -> np.ndarray:
+        return self.frames.copy()
+
+
 def action_bounds(n: int = 11) -> tuple[np.ndarray, np.ndarray]:
     low = np.concatenate([np.zeros(n), np.full(n, -5.0), np.full(n - 1, -np.pi), np.full(n, -0.1)])
     high = np.concatenate([np.full(n, 1.5), np.full(n, 5.0), np.full(n - 1, np.pi), np.full(n, 0.1)])
@@ -74,21 +91,21 @@ class CobraCPGEnv(gym.Wrapper):
             "state": state,
             "tactile": spaces.Box(0.0, np.inf, shape=(self.history, n_tax), dtype=np.float32),
         }) if tactile else state
-        self._frames = np.zeros((self.history, n_tax), dtype=np.float32)
+        self.tactile = TactileHistory(self.history, n_tax)
         self._started = False
 
     def _obs(self, inner: dict):
         if not self.with_tactile:
             return inner["state"]
-        return {"state": inner["state"], "tactile": self._frames.copy()}
+        return {"state": inner["state"], "tactile": self.tactile.read()}
 
-    def _push_frame(self):
-        self._frames = np.roll(self._frames, -1, axis=0)
-        self._frames[-1] = self.base._tactile
+    def _push_frame(self, tick: int) -> None:
+        if (tick + 1) % self.base.tactile_every == 0:
+            self.tactile.push(self.base._tactile)
 
     def reset(self, *, seed=None, options=None):
         inner, info = self.env.reset(seed=seed, options=options)
-        self._frames[:] = inner["tactile"]
+        self.tactile.fill(inner["tactile"])
         self._started = False
         self.cpg.reset()
         self._d_prev = info["distance"]
@@ -103,21 +120,9 @@ class CobraCPGEnv(gym.Wrapper):
         if not self._started:          # first inputs of the episode: start at their equilibrium
             self.cpg.reset()
             self._started = True
-        base, ok = self.base, True
-        for tick in range(self.ticks_per_step):
-            ok = base.advance(self.cpg.step())
-            if (tick + 1) % base.tactile_every == 0:
-                self._push_frame()
-            if not ok:
-                break
-            _, terminated, truncated, _ = base.episode_status(False)
-            if terminated or truncated:
-                break
-        d, terminated, truncated, info = base.episode_status(diverged=not ok)
-        r1, r2 = mdp.reward(self._d_prev, d)
-        self._d_prev = d
-        info.update(r1=r1, r2=r2)
-        return self._obs(base.observe()), r1 + r2, terminated, truncated, info
+        r, self._d_prev, terminated, truncated, info = self.base.run_ticks(
+            self.cpg.step, self.ticks_per_step, self._d_prev, self._push_frame)
+        return self._obs(self.base.observe()), r, terminated, truncated, info
 
 
 def make_cpg_env(policy_dt: float = 0.5, history_time: float = 1.0, tactile: bool = True,

@@ -138,6 +138,25 @@ class CobraTerrainEnv(gym.Env):
             self._tactile = sim.tactile()
         return True
 
+    def run_ticks(self, targets, ticks: int, d_prev: float, on_tick=None):
+        """One policy step of the wrappers: ``ticks`` control ticks with ``targets()`` as each
+        tick's joint targets, ``on_tick(k)`` after tick k; it stops early at a divergence or the
+        episode's end. Returns (r1 + r2 since ``d_prev``, d, terminated, truncated, info)."""
+        ok = True
+        for k in range(ticks):
+            ok = self.advance(targets())
+            if on_tick is not None:
+                on_tick(k)
+            if not ok:
+                break
+            _, terminated, truncated, _ = self.episode_status(False)
+            if terminated or truncated:
+                break
+        d, terminated, truncated, info = self.episode_status(diverged=not ok)
+        r1, r2 = mdp.reward(d_prev, d)
+        info.update(r1=r1, r2=r2)
+        return r1 + r2, d, terminated, truncated, info
+
     def distance(self) -> float:
         return mdp.goal_distance(self.sim.com(), self.goal_pos)
 
@@ -262,18 +281,10 @@ class JointTargetsEnv(gym.Wrapper):
         return obs["state"], info
 
     def step(self, action):
-        base, ok = self.base, True
         targets = np.asarray(action, dtype=float)
-        for _ in range(self.ticks_per_step):
-            ok = base.advance(targets)
-            _, terminated, truncated, _ = base.episode_status(not ok)
-            if not ok or terminated or truncated:
-                break
-        d, terminated, truncated, info = base.episode_status(diverged=not ok)
-        r1, r2 = mdp.reward(self._d_prev, d)
-        self._d_prev = d
-        info.update(r1=r1, r2=r2)
-        return base.observe()["state"], r1 + r2, terminated, truncated, info
+        r, self._d_prev, terminated, truncated, info = self.base.run_ticks(
+            lambda: targets, self.ticks_per_step, self._d_prev)
+        return self.base.observe()["state"], r, terminated, truncated, info
 
 
 def make_joint_env(policy_dt: float = 0.1, **terrain_kwargs) -> JointTargetsEnv:

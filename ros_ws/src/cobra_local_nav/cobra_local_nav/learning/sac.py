@@ -51,6 +51,13 @@ def mlp(sizes, out_act=None) -> nn.Sequential:
     return nn.Sequential(*layers)
 
 
+def squashed_log_prob(u, mu, log_std):
+    """log pi(tanh u) for u ~ N(mu, exp(log_std)), summed over the action (eq. 21, with the
+    stable form log(1 - tanh(u)^2) = 2 (log 2 - u - softplus(-2 u)))."""
+    log_prob = (-0.5 * ((u - mu) / log_std.exp()) ** 2 - log_std - 0.5 * math.log(2 * math.pi)).sum(-1)
+    return log_prob - (2 * (math.log(2) - u - F.softplus(-2 * u))).sum(-1)
+
+
 class SquashedGaussianActor(nn.Module):
     def __init__(self, obs_dim: int, act_dim: int, hidden=(256, 256)):
         super().__init__()
@@ -65,19 +72,14 @@ class SquashedGaussianActor(nn.Module):
         log_std = torch.clamp(self.log_std(h), LOG_STD_MIN, LOG_STD_MAX)
         std = log_std.exp()
         u = mu if deterministic else mu + std * torch.randn_like(mu)          # eq. 11
-        a = torch.tanh(u)
-        log_prob = (-0.5 * ((u - mu) / std) ** 2 - log_std - 0.5 * math.log(2 * math.pi)).sum(-1)
-        log_prob = log_prob - (2 * (math.log(2) - u - F.softplus(-2 * u))).sum(-1)   # eq. 21, stable form
-        return a, log_prob
+        return torch.tanh(u), squashed_log_prob(u, mu, log_std)
 
 
     def log_prob(self, obs: torch.Tensor, a: torch.Tensor) -> torch.Tensor:
         """log pi(a|obs) of given actions in (-1, 1) (eq. 21 at u = atanh a), for cloning."""
         h = self.body(obs)
         mu, log_std = self.mu(h), torch.clamp(self.log_std(h), LOG_STD_MIN, LOG_STD_MAX)
-        u = torch.atanh(torch.clamp(a, -0.995, 0.995))
-        log_prob = (-0.5 * ((u - mu) / log_std.exp()) ** 2 - log_std - 0.5 * math.log(2 * math.pi)).sum(-1)
-        return log_prob - (2 * (math.log(2) - u - F.softplus(-2 * u))).sum(-1)
+        return squashed_log_prob(torch.atanh(torch.clamp(a, -0.995, 0.995)), mu, log_std)
 
 
 class TwinQ(nn.Module):
