@@ -4,6 +4,7 @@
     python3 scripts/evaluate.py generalization                          # every method, T1..T8
     python3 scripts/evaluate.py generalization --methods M1 M2 --terrains T1 T2 --episodes 5
     python3 scripts/evaluate.py generalization --json > table.json
+    python3 scripts/evaluate.py generalization --methods adaptive M1 M5 --terrains P1 P2   # phase 2's terrains
 
 A method is a /local_nav policy name (scripted_<gait>, adaptive, sac, cpg, dr, tac, rj) or a
 library gait M1..M6. Each runs in the env it was trained in (its manifest's; CobraCPG-v0 for
@@ -26,6 +27,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _bootstrap import bootstrap  # noqa: E402
 
 TERRAINS = [f"T{i}" for i in range(1, 9)]
+ADAPTATION = [f"P{i}" for i in range(1, 7)]     # phase 2's training terrains (worlds.yaml), on request
 LIBRARY = [f"M{i}" for i in range(1, 7)]
 LEARNED = LIBRARY + ["cpg", "dr", "rj", "tac", "sac", "adaptive", "adaptive_softmax"]
 SCRIPTED = ["scripted_sidewinding", "scripted_lateral_rolling", "scripted_helical_rolling", "scripted_tumbling"]
@@ -87,9 +89,9 @@ def main(argv=None) -> int:
     bad = [m for m in args.methods if m not in SCRIPTED + LEARNED]
     if bad:
         p.error(f"--methods: unknown {bad}; choose from {SCRIPTED + LEARNED}")
-    bad = [t for t in args.terrains if t not in TERRAINS]
+    bad = [t for t in args.terrains if t not in TERRAINS + ADAPTATION]
     if bad:
-        p.error(f"--terrains: unknown {bad}; choose from {TERRAINS}")
+        p.error(f"--terrains: unknown {bad}; choose from {TERRAINS + ADAPTATION}")
     if not 1 <= args.episodes <= 1000 or not 1 <= args.workers <= 64 or args.seeds < 0:
         p.error("--episodes in 1..1000, --workers in 1..64, --seeds >= 0")
     bootstrap()

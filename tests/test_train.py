@@ -114,7 +114,7 @@ def fake_library(tmp_path):
 def test_adaptor_trainer_on_two_workers_loss_falls_and_its_checkpoint_reloads(tmp_path, fake_library, arch):
     cfg = yaml.safe_load((ROOT / "ros_ws" / "src" / "cobra_local_nav" / "config" / "train_adaptors_dec.yaml").read_text())
     cfg["env"]["kwargs"].update(library_dir=str(fake_library), terrain=["P1", "P3"], episode_time=3.0)
-    cfg["train"].update(adaptors=arch, start_steps=100, buffer_size=2000, chunk=25, sync_every=25,
+    cfg["train"].update(adaptors=arch, start_steps=100, critic_warmup=20, buffer_size=2000, chunk=25, sync_every=25,
                         checkpoint_every=100, log_every=50, eval_episodes=1, eval_every=100000,
                         updates_per_step=1.0, discrete={**cfg["train"]["discrete"], "batch_size": 32})
     path = tmp_path / "adaptors.yaml"

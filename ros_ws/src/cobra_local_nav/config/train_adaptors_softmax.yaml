@@ -12,15 +12,18 @@ env:
 train:
   algo: sac
   total_steps: 16000
-  start_steps: 2000             # uniform logits
-  warmup: random
+  start_steps: 6000             # the same warm start as the one-hot Adaptors (train_adaptors_dec.yaml)
+  warmup: library               # one gait for the whole body at a time, as +-5 logits
+  warmup_hold: 10
+  warmup_noise: 0.1
+  critic_warmup: 2000
   updates_per_step: 1.0
   buffer_size: 100000
   chunk: 50
   sync_every: 50
   checkpoint_every: 2000
   log_every: 500
-  eval_episodes: 5
+  eval_episodes: 10             # selection episodes (seeds 10000..): a return's std is 30-70 over episodes
   eval_every: 2000
   sac:
     hidden: [256, 256]

@@ -61,3 +61,29 @@ def test_decentralized_adaptor_sees_only_its_two_links(library):
     base = net(torch.cat([flat[1:, :21], torch.zeros(1, flat.shape[1] - 21)], 1))
     changed = (out[1] - base[0]).abs().sum(-1) > 1e-7
     assert changed.tolist() == [False] * 10 + [True]
+
+
+def test_library_warmup_holds_one_gait_for_the_whole_body(library):
+    """The Adaptors' warm-up: all joints on one gait for warmup_hold steps, then another draw;
+    with warmup_noise the joints deviate from it independently."""
+    from cobra_local_nav.learning.rollout import RolloutWorker
+    spec = {"id": "CobraAdaptive-v0", "kwargs": {"library_dir": library, "terrain": "T1", "episode_time": 20.0}}
+    worker = RolloutWorker(spec, {"kind": "adaptors", "arch": "dec"}, seed=0, warmup_noise=0.0, warmup_hold=4)
+    acts = worker.collect(12, "library")["batch"]["act"].astype(int)
+    assert acts.shape == (12, 11)
+    assert all(len(set(row)) == 1 for row in acts)                      # agreement in every step
+    gaits = acts[:, 0].reshape(3, 4)
+    assert (gaits == gaits[:, :1]).all()                                # held for 4 steps
+    noisy = RolloutWorker(spec, {"kind": "adaptors", "arch": "dec"}, seed=0, warmup_noise=0.5, warmup_hold=4)
+    acts = noisy.collect(12, "library")["batch"]["act"].astype(int)
+    assert any(len(set(row)) > 1 for row in acts) and acts.min() >= 0 and acts.max() <= 5
+
+
+def test_library_warmup_on_the_softmax_mixing_is_one_hot_logits(library):
+    from cobra_local_nav.learning.rollout import RolloutWorker
+    spec = {"id": "CobraAdaptive-v0", "kwargs": {"library_dir": library, "terrain": "T1", "episode_time": 20.0,
+                                                 "mixing": "softmax"}}
+    worker = RolloutWorker(spec, {"kind": "gaussian", "hidden": [8, 8]}, seed=0, warmup_noise=0.0, warmup_hold=4)
+    logits = worker.collect(4, "library")["batch"]["act"].reshape(4, 11, 6)
+    assert set(np.unique(logits)) == {-1.0, 1.0} and (logits.max(-1) == 1.0).all()
+    assert (logits.argmax(-1) == logits[0, 0].argmax()).all()          # one gait, whole body, held

@@ -60,3 +60,14 @@ def test_temperature_tracks_the_entropy_target(fraction, falls):
 def test_fraction_out_of_range_is_refused():
     with pytest.raises(ValueError, match="target_entropy_fraction"):
         DiscreteSAC(Heads(3), lambda: Heads(3), K, M, DiscreteSACConfig(target_entropy_fraction=1.0))
+
+
+def test_critic_only_update_holds_the_actor_and_the_temperature():
+    torch.manual_seed(2)
+    sac = DiscreteSAC(Heads(3), lambda: Heads(3), K, M, DiscreteSACConfig(lr=1e-2))
+    before = {k: v.clone() for k, v in sac.actor.state_dict().items()}
+    alpha = sac.alpha
+    for _ in range(5):
+        stats = sac.update(bandit_batch()[0], actor=False)
+    assert "actor_loss" not in stats and sac.alpha == alpha
+    assert all(torch.equal(before[k], v) for k, v in sac.actor.state_dict().items())

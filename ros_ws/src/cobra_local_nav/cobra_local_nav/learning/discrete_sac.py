@@ -74,10 +74,11 @@ class DiscreteSAC:
             probs, _ = self.policy(obs_actor)
             return probs.argmax(-1) if deterministic else torch.distributions.Categorical(probs=probs).sample()
 
-    def update(self, batch: dict) -> dict:
+    def update(self, batch: dict, actor: bool = True) -> dict:
         """batch: obs_actor, obs_critic, act (B, K) long, rew (B,), next_obs_actor,
         next_obs_critic, done (B,). Without the _actor/_critic keys, obs and next_obs serve
-        both (the actor module then picks its own part, as the Adaptors do)."""
+        both (the actor module then picks its own part, as the Adaptors do). ``actor=False``
+        updates the critics only (the warm start: they learn the warm-up data's values first)."""
         if "obs_actor" not in batch:
             batch = {**batch, "obs_actor": batch["obs"], "obs_critic": batch["obs"],
                      "next_obs_actor": batch["next_obs"], "next_obs_critic": batch["next_obs"]}
@@ -94,9 +95,20 @@ class DiscreteSAC:
         self.critic_opt.zero_grad()
         critic_loss.backward()
         self.critic_opt.step()
-        probs, logp = self.policy(batch["obs_actor"])                      # eq. 12
+        stats = {"critic_loss": critic_loss.item()}
+        if actor:
+            stats.update(self._actor_update(batch["obs_actor"], batch["obs_critic"], alpha))
         with torch.no_grad():
-            q = torch.min(self.q1(batch["obs_critic"]), self.q2(batch["obs_critic"]))
+            for net, tgt in ((self.q1, self.q1_t), (self.q2, self.q2_t)):
+                for p, pt in zip(net.parameters(), tgt.parameters()):
+                    pt.mul_(1.0 - self.config.tau).add_(self.config.tau * p)
+        self.updates += 1
+        return {**stats, "alpha": self.alpha}
+
+    def _actor_update(self, obs_actor, obs_critic, alpha) -> dict:
+        probs, logp = self.policy(obs_actor)                               # eq. 12
+        with torch.no_grad():
+            q = torch.min(self.q1(obs_critic), self.q2(obs_critic))
         actor_loss = (probs * (alpha * logp - q)).sum(-1).sum(-1).mean()
         self.actor_opt.zero_grad()
         actor_loss.backward()
@@ -106,13 +118,7 @@ class DiscreteSAC:
         self.alpha_opt.zero_grad()
         alpha_loss.backward()
         self.alpha_opt.step()
-        with torch.no_grad():
-            for net, tgt in ((self.q1, self.q1_t), (self.q2, self.q2_t)):
-                for p, pt in zip(net.parameters(), tgt.parameters()):
-                    pt.mul_(1.0 - self.config.tau).add_(self.config.tau * p)
-        self.updates += 1
-        return {"critic_loss": critic_loss.item(), "actor_loss": actor_loss.item(), "alpha": self.alpha,
-                "entropy": entropy.mean().item(), "alpha_loss": alpha_loss.item()}
+        return {"actor_loss": actor_loss.item(), "entropy": entropy.mean().item(), "alpha_loss": alpha_loss.item()}
 
     # ---------------------------------------------------------------- state
     def state_dict(self) -> dict:

@@ -51,7 +51,7 @@ def make_env(spec: dict):
 
 class RolloutWorker:
     def __init__(self, env_spec: dict, actor_spec: dict, seed: int, worker_id: int = 0,
-                 warmup_noise: float = 0.1):
+                 warmup_noise: float = 0.1, warmup_hold: int = 10):
         torch.set_num_threads(1)
         self.env = make_env(env_spec)
         self.discrete = actor_spec["kind"] == "adaptors"
@@ -68,6 +68,7 @@ class RolloutWorker:
         self.rng = np.random.default_rng([seed, worker_id])
         self.episode_seed = int(self.rng.integers(2**31))
         self.warmup_noise = float(warmup_noise)
+        self.warmup_hold = int(warmup_hold)
         self.teacher = None
         self._reset()
 
@@ -75,15 +76,34 @@ class RolloutWorker:
         self.obs = flatten_obs(self.env.observation_space, self.env.reset(seed=self.episode_seed)[0])
         self.ep_return, self.ep_len = 0.0, 0
         self.teacher = None                       # the scripted teacher starts afresh
+        self.hold_left, self.hold_gait = 0, 0     # the library warm-up starts a new segment
 
     def _warmup_action(self, warmup: str) -> np.ndarray:
-        """A warm-up action in [-1, 1]: uniform (``random``, SAC's usual start), or the
-        scripted gait ``scripted_<gait>`` steered toward the goal (evaluate.scripted, the
-        teacher of the behaviour-cloning start) plus Gaussian noise of std ``warmup_noise``."""
+        """A warm-up action: uniform (``random``, SAC's usual start); on CobraAdaptive-v0,
+        ``library``: the whole body on one gait of the library, drawn afresh every
+        ``warmup_hold`` steps, each joint switched to a uniform gait with probability
+        ``warmup_noise`` (coherent gaits, so the critics see what each gait is worth where,
+        and the deviations from agreement around them; for the softmax mixing, logits of +1
+        on the chosen gait and -1 elsewhere); for SAC, ``scripted_<gait>``: that
+        scripted gait steered toward the goal (evaluate.scripted, the teacher of the
+        behaviour-cloning start) plus Gaussian noise of std ``warmup_noise``, in [-1, 1]."""
         if warmup == "random":
             if self.discrete:
                 return self.rng.integers(0, self.nvec).astype(np.float64)
             return self.rng.uniform(-1.0, 1.0, self.act_dim)
+        if warmup == "library":
+            n, m = self.env.get_wrapper_attr("n"), self.env.get_wrapper_attr("m")
+            if self.hold_left <= 0:
+                self.hold_gait, self.hold_left = int(self.rng.integers(m)), self.warmup_hold
+            self.hold_left -= 1
+            sel = np.full(n, self.hold_gait, dtype=np.int64)
+            swap = self.rng.random(n) < self.warmup_noise
+            sel[swap] = self.rng.integers(0, m, int(swap.sum()))
+            if self.discrete:
+                return sel.astype(np.float64)
+            logits = -np.ones((n, m))                   # the softmax ablation: the same choices
+            logits[np.arange(n), sel] = 1.0             # as (nearly) one-hot logits, in [-1, 1]
+            return logits.reshape(-1)
         if self.teacher is None:
             from cobra_local_nav.learning.evaluate import scripted
             self.teacher = scripted(warmup.removeprefix("scripted_"))

@@ -43,9 +43,12 @@ CSV_FIELDS = ["env_steps", "updates", "wall_s", "episodes", "return_mean", "succ
 class TrainConfig:
     total_steps: int = 100_000
     start_steps: int = 2_000           # warm-up actions before the policy acts
-    warmup: str = "random"             # "random" (uniform), "scripted_<gait>" (a teacher, + noise), or
-                                       # "auto" (scripts/train.py: the best scripted gait on the terrain)
-    warmup_noise: float = 0.1          # std of the noise on the teacher's actions (in [-1, 1] units)
+    warmup: str = "random"             # "random" (uniform), "scripted_<gait>" (a teacher, + noise),
+                                       # "auto" (scripts/train.py: the best scripted gait on the terrain),
+                                       # or on CobraAdaptive-v0 "library" (the whole body on one gait at a time)
+    warmup_noise: float = 0.1          # std of the noise on the teacher's actions (in [-1, 1] units);
+                                       # "library": each joint's probability of a uniform gait instead
+    warmup_hold: int = 10              # "library": env steps each whole-body gait is held
     bc_updates: int = 0                # behaviour-cloning steps of the actor on the warm-up data
     critic_warmup: int = 0             # critic-only updates after them (the actor held)
     bc_weight: float = 0.0             # weight of the Q-filtered cloning of the warm-up data in the
@@ -77,9 +80,15 @@ class TrainConfig:
             raise ValueError(f"training config: algo must be sac or discrete_sac and adaptors dec or central, "
                              f"got {cfg.algo!r}, {cfg.adaptors!r}")
         from cobra_local_nav.gaits import gait_names
-        allowed = ["random", "auto"] + [f"scripted_{g}" for g in gait_names()]
+        allowed = (["random", "auto", "library"] + [f"scripted_{g}" for g in gait_names()] if cfg.algo == "sac"
+                   else ["random", "library"])
         if cfg.warmup not in allowed:
-            raise ValueError(f"training config: warmup must be one of {allowed}, got {cfg.warmup!r}")
+            raise ValueError(f"training config: warmup must be one of {allowed} for {cfg.algo}, got {cfg.warmup!r}")
+        if cfg.algo == "discrete_sac" and cfg.bc_updates:
+            raise ValueError("training config: bc_updates is for sac (discrete_sac's warm start is critic_warmup)")
+        if cfg.warmup_hold < 1 or not 0.0 <= cfg.warmup_noise <= (1.0 if cfg.algo == "discrete_sac" else 2.0):
+            raise ValueError(f"training config: warmup_hold must be >= 1 and warmup_noise a probability "
+                             f"(discrete_sac) or a std <= 2, got {cfg.warmup_hold!r}, {cfg.warmup_noise!r}")
         return cfg
 
 
@@ -87,10 +96,10 @@ class Workers:
     """N rollout workers behind one interface: in this process (n = 0) or Ray actors."""
 
     def __init__(self, env_spec, actor_spec: dict, seed, n: int, address: str | None = None,
-                 warmup_noise: float = 0.1):
+                 warmup_noise: float = 0.1, warmup_hold: int = 10):
         self.ray = None
         if n == 0:
-            self.local = RolloutWorker(env_spec, actor_spec, seed, 0, warmup_noise)
+            self.local = RolloutWorker(env_spec, actor_spec, seed, 0, warmup_noise, warmup_hold)
             return
         import ray
         if not ray.is_initialized():
@@ -101,7 +110,7 @@ class Workers:
                          configure_logging=False)
         self.ray = ray
         cls = ray_worker_class()
-        self.actors = [cls.remote(env_spec, actor_spec, seed, i, warmup_noise) for i in range(n)]
+        self.actors = [cls.remote(env_spec, actor_spec, seed, i, warmup_noise, warmup_hold) for i in range(n)]
         self.pending = {}
         self.restarts = 0
 
@@ -233,7 +242,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
     # Workers' episode seeds derive from the run seed and the step count, so a resumed run does
     # not replay the episodes it already collected.
     pool = Workers(env_spec, actor_spec(cfg), seed + 1000 * (counters["env_steps"] + 1), workers, address,
-                   cfg.warmup_noise)
+                   cfg.warmup_noise, cfg.warmup_hold)
     pool.push(actor_tensors(sac), counters["version"])
     from torch.utils.tensorboard import SummaryWriter
     tb = SummaryWriter(str(run / "tb"))
@@ -262,9 +271,9 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
             recent = (recent + out["episodes"])[-20:]
             if out["version"] >= 0:
                 stale.append(counters["version"] - out["version"])
-            if counters["env_steps"] >= cfg.start_steps and not counters.get("warm_started") and cfg.algo == "sac":
-                # The warm start, once, on the warm-up data: clone the teacher, then let the
-                # critics learn its values before the actor follows them.
+            if counters["env_steps"] >= cfg.start_steps and not counters.get("warm_started"):
+                # The warm start, once, on the warm-up data: clone the teacher (sac), then let
+                # the critics learn its values before the actor follows them.
                 for _ in range(cfg.bc_updates):
                     stats = {"bc_loss": sac.clone_update(buf.sample(batch_size))}
                 for _ in range(cfg.critic_warmup):
