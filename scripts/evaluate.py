@@ -5,6 +5,7 @@
     python3 scripts/evaluate.py generalization --methods M1 M2 --terrains T1 T2 --episodes 5
     python3 scripts/evaluate.py generalization --json > table.json
     python3 scripts/evaluate.py generalization --methods adaptive M1 M5 --terrains P1 P2   # phase 2's terrains
+    python3 scripts/evaluate.py mixing      # one-hot Adaptors against the softmax mixture (the ablation)
 
 A method is a /local_nav policy name (scripted_<gait>, adaptive, sac, cpg, dr, tac, rj) or a
 library gait M1..M6. Each runs in the env it was trained in (its manifest's; CobraCPG-v0 for
@@ -12,7 +13,9 @@ the scripted gaits) with the evaluation terrain swapped in, on episodes with fix
 seeds (--seeds, default 30000..: neither the trainers' selection seeds 10000.. nor the
 held-out test seeds 20000.. of the manifests). Cells run in parallel processes (--workers).
 --json prints {"returns": {METHOD: {TERRAIN: {"mean": x, "std": x, "n": n}}}}; otherwise a
-markdown table. Returns are on the 0.5 s policy step (RJ's 0.1 s steps: r1 weighted by 0.2). (The evaluation issue extends this script with caves, speed and tactile.)
+markdown table. ``mixing`` measures how far the Adaptors' gait weights are from one gait per
+joint (one-hot: entropy 0) toward the average gait (entropy log m), the paper's softmax
+ablation ({"mixing": {METHOD: {TERRAIN: {"entropy_over_log_m", "max_weight", "return", "n"}}}}). Returns are on the 0.5 s policy step (RJ's 0.1 s steps: r1 weighted by 0.2). (The evaluation issue extends this script with caves, speed and tactile.)
 """
 
 from __future__ import annotations
@@ -31,7 +34,21 @@ ADAPTATION = [f"P{i}" for i in range(1, 7)]     # phase 2's training terrains (w
 LIBRARY = [f"M{i}" for i in range(1, 7)]
 LEARNED = LIBRARY + ["cpg", "dr", "rj", "tac", "sac", "adaptive", "adaptive_softmax"]
 SCRIPTED = ["scripted_sidewinding", "scripted_lateral_rolling", "scripted_helical_rolling", "scripted_tumbling"]
+MIXING = ["adaptive", "sac", "adaptive_softmax"]
 EPISODE = {"episode_time": 30.0}
+
+
+def load_worker(method: str, terrain: str):
+    """A rollout worker with the shipped policy ``method`` in its training env on ``terrain``."""
+    from cobra_local_nav.learning.policy_io import load_policy
+    from cobra_local_nav.learning.rollout import RolloutWorker
+    from cobra_local_nav.library import policies_dir
+    tensors, manifest = load_policy(policies_dir() / method)
+    kwargs = {k: v for k, v in manifest["env"]["kwargs"].items() if k not in ("terrain", "randomize")}
+    spec = {"id": manifest["env"]["id"], "kwargs": {**kwargs, "terrain": terrain, "terrain_seed": 0, **EPISODE}}
+    worker = RolloutWorker(spec, manifest.get("actor", {"kind": "gaussian", "hidden": manifest["hidden"]}), seed=0)
+    worker.set_weights(tensors, 0)
+    return worker, kwargs
 
 
 def cell(job: tuple) -> tuple:
@@ -40,29 +57,48 @@ def cell(job: tuple) -> tuple:
     import torch
     torch.set_num_threads(1)
     from cobra_local_nav.learning.evaluate import run_episodes, scripted
-    from cobra_local_nav.learning.rollout import RolloutWorker, flatten_obs, make_env
+    from cobra_local_nav.learning.rollout import flatten_obs, make_env
     if method.startswith("scripted_"):
         env = make_env({"id": "CobraCPG-v0", "kwargs": {"tactile": False, "terrain": terrain, **EPISODE}})
         eps = run_episodes(env, scripted(method.removeprefix("scripted_")), seeds)
-    else:
-        from cobra_local_nav.learning.policy_io import load_policy
-        from cobra_local_nav.library import policies_dir
-        tensors, manifest = load_policy(policies_dir() / method)
-        kwargs = {k: v for k, v in manifest["env"]["kwargs"].items() if k not in ("terrain", "randomize")}
-        spec = {"id": manifest["env"]["id"], "kwargs": {**kwargs, "terrain": terrain, "terrain_seed": 0, **EPISODE}}
-        actor = manifest.get("actor", {"kind": "gaussian", "hidden": manifest["hidden"]})
-        worker = RolloutWorker(spec, actor, seed=0)
-        worker.set_weights(tensors, 0)
-        space = worker.env.observation_space
+        return method, terrain, [e["return"] for e in eps]
+    worker, kwargs = load_worker(method, terrain)
+    space = worker.env.observation_space
 
-        def policy(env, obs):
-            return worker.env_action(worker.policy_action(flatten_obs(space, obs), deterministic=True))
-        eps = run_episodes(worker.env, policy, seeds)
-        # r1 is paid every step: an env with shorter steps (RJ: 0.1 s) sums it more often. Its
-        # return is put on the 0.5 s step of the others: r1 x (step / 0.5 s) + r2.
-        scale = float(kwargs.get("policy_dt", 0.5)) / 0.5
-        return method, terrain, [e["r1"] * scale + e["r2"] for e in eps]
-    return method, terrain, [e["return"] for e in eps]
+    def policy(env, obs):
+        return worker.env_action(worker.policy_action(flatten_obs(space, obs), deterministic=True))
+    eps = run_episodes(worker.env, policy, seeds)
+    # r1 is paid every step: an env with shorter steps (RJ: 0.1 s) sums it more often. Its
+    # return is put on the 0.5 s step of the others: r1 x (step / 0.5 s) + r2.
+    scale = float(kwargs.get("policy_dt", 0.5)) / 0.5
+    return method, terrain, [e["r1"] * scale + e["r2"] for e in eps]
+
+
+def mixing_cell(job: tuple) -> tuple:
+    """(method, terrain, stats) of the Adaptors' gait weights: per step and joint, the
+    entropy of the weights over the m gaits (in units of log m: 0 is one gait, 1 the average
+    gait) and the largest weight, with the return."""
+    method, terrain, seeds = job
+    import numpy as np
+    import torch
+    torch.set_num_threads(1)
+    from cobra_local_nav.learning.rollout import flatten_obs
+    worker, _ = load_worker(method, terrain)
+    env, space = worker.env, worker.env.observation_space
+    weights_of = env.get_wrapper_attr("weights")
+    ent, top, returns = [], [], []
+    for s in seeds:
+        obs, total, done = flatten_obs(space, env.reset(seed=int(s))[0]), 0.0, False
+        while not done:
+            a = worker.env_action(worker.policy_action(obs, deterministic=True))
+            w = weights_of(a)                                   # (m, n)
+            ent.append(-(w * np.log(np.clip(w, 1e-12, 1.0))).sum(0) / np.log(w.shape[0]))
+            top.append(w.max(0))
+            obs, r, terminated, truncated, _ = env.step(a)
+            obs, total, done = flatten_obs(space, obs), total + float(r), terminated or truncated
+        returns.append(total)
+    return method, terrain, {"entropy_over_log_m": float(np.mean(ent)), "max_weight": float(np.mean(top)),
+                             "return": float(np.mean(returns)), "n": len(seeds)}
 
 
 def table(results: dict, methods, terrains) -> str:
@@ -76,16 +112,34 @@ def table(results: dict, methods, terrains) -> str:
     return "\n".join(lines)
 
 
+def mixing_table(results: dict, methods, terrains) -> str:
+    """Per method: the weights' entropy (log m units) and largest weight, over the terrains."""
+    lines = ["| method | weight entropy / log m | largest weight | return |", "|---|---|---|---|"]
+    for m in methods:
+        cells = [results[m][t] for t in terrains if t in results.get(m, {})]
+        if not cells:
+            lines.append(f"| {m} | missing | missing | missing |")
+            continue
+        mean = {k: sum(c[k] for c in cells) / len(cells) for k in ("entropy_over_log_m", "max_weight", "return")}
+        lines.append(f"| {m} | {mean['entropy_over_log_m']:.3f} | {mean['max_weight']:.3f} | {mean['return']:.1f} |")
+    return "\n".join(lines)
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["generalization"])
-    p.add_argument("--methods", nargs="+", default=SCRIPTED + LEARNED)
+    p.add_argument("what", choices=["generalization", "mixing"])
+    p.add_argument("--methods", nargs="+", help="default: every method (generalization); "
+                   "adaptive adaptive_softmax (mixing)")
     p.add_argument("--terrains", nargs="+", default=TERRAINS)
     p.add_argument("--episodes", type=int, default=10)
     p.add_argument("--seeds", type=int, default=30_000, help="first reset seed (episodes use seed, seed+1, ...)")
     p.add_argument("--workers", type=int, default=2, help="parallel processes")
     p.add_argument("--json", action="store_true")
     args = p.parse_args(argv)
+    if args.methods is None:
+        args.methods = SCRIPTED + LEARNED if args.what == "generalization" else ["adaptive", "adaptive_softmax"]
+    if args.what == "mixing" and not set(args.methods) <= set(MIXING):
+        p.error(f"mixing: --methods must be among {MIXING} (the Adaptors)")
     bad = [m for m in args.methods if m not in SCRIPTED + LEARNED]
     if bad:
         p.error(f"--methods: unknown {bad}; choose from {SCRIPTED + LEARNED}")
@@ -108,11 +162,22 @@ def main(argv=None) -> int:
           f"(about {len(jobs) * args.episodes * 0.6 / args.workers / 60:.0f} min at ~0.6 s an episode)", file=sys.stderr)
     results, t0 = {}, time.monotonic()
     with mp.get_context("spawn").Pool(args.workers) as pool:
-        for k, (m, t, returns) in enumerate(pool.imap_unordered(cell, jobs), 1):
-            results.setdefault(m, {})[t] = {"mean": float(np.mean(returns)), "std": float(np.std(returns)),
-                                            "n": len(returns)}
-            print(f"[{k}/{len(jobs)}] {m} on {t}: {np.mean(returns):.1f} ({time.monotonic() - t0:.0f} s)",
+        for k, (m, t, out) in enumerate(pool.imap_unordered(cell if args.what == "generalization" else mixing_cell,
+                                                             jobs), 1):
+            if args.what == "mixing":
+                results.setdefault(m, {})[t] = out
+                print(f"[{k}/{len(jobs)}] {m} on {t}: weight entropy {out['entropy_over_log_m']:.2f} log m "
+                      f"({time.monotonic() - t0:.0f} s)", file=sys.stderr, flush=True)
+                continue
+            results.setdefault(m, {})[t] = {"mean": float(np.mean(out)), "std": float(np.std(out)), "n": len(out)}
+            print(f"[{k}/{len(jobs)}] {m} on {t}: {np.mean(out):.1f} ({time.monotonic() - t0:.0f} s)",
                   file=sys.stderr, flush=True)
+    if args.what == "mixing":
+        if args.json:
+            print(json.dumps({"mixing": results, "seeds": [seeds[0], seeds[-1]]}, indent=1))
+        else:
+            print(mixing_table(results, methods, args.terrains))
+        return 0
     if args.json:
         print(json.dumps({"returns": results, "seeds": [seeds[0], seeds[-1]]}, indent=1))
     else:

@@ -128,3 +128,14 @@ def test_plot_learning_writes_the_figure(tmp_path):
     result = run_script("plot_learning.py", "--out", out)
     assert result.returncode == 0, result.stderr
     assert out.stat().st_size > 10_000
+
+
+def test_evaluate_mixing_reports_one_hot_adaptors():
+    """The ablation's measure: the shipped one-hot Adaptors put all weight on one gait per joint."""
+    out = run_script("evaluate.py", "mixing", "--methods", "adaptive", "--terrains", "P1", "--episodes", "1",
+                     "--workers", "1", "--json")
+    assert out.returncode == 0, out.stderr
+    cell = json.loads(out.stdout)["mixing"]["adaptive"]["P1"]
+    assert cell["entropy_over_log_m"] == 0.0 and cell["max_weight"] == 1.0 and cell["n"] == 1
+    bad = run_script("evaluate.py", "mixing", "--methods", "M1")
+    assert bad.returncode == 2 and "the Adaptors" in bad.stderr

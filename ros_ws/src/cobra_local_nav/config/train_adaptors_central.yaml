@@ -30,5 +30,5 @@ train:
     gamma: 0.95
     tau: 0.005
     batch_size: 128
-    init_alpha: 0.005              # at 0.05 the heads stayed near uniform (entropy 1.67 -> 0.84 of log 6 = 1.79 in 16k steps)
+    init_alpha: 0.001              # README "Learning": at 0.005 runs ended either collapsed on one gait (test 68) or with 0.5+ nats per head (24-34)
     target_entropy_fraction: 0.3   # README "Learning": the sweep that chose it

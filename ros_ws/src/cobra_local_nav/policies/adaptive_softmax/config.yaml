@@ -1,0 +1,34 @@
+# The softmax ablation of phase 2 (paper section 3.3): each joint's target is a softmax-
+# weighted mixture of the six gaits' channels, the 66 logits a continuous SAC action (the
+# state and taxels flattened into an MLP). The paper reports it drifts to the average gait.
+# Keys: cobra_local_nav.learning.trainer.TrainConfig (an unknown key is an error).
+env:
+  id: CobraAdaptive-v0
+  kwargs:
+    terrain: [P1, P2, P3, P4, P5, P6]   # worlds.yaml adaptation_terrains: not T1-T8
+    terrain_seed: 0
+    episode_time: 30.0
+    mixing: softmax
+train:
+  algo: sac
+  total_steps: 16000
+  start_steps: 6000             # the same warm start as the one-hot Adaptors (train_adaptors_dec.yaml)
+  warmup: library               # one gait for the whole body at a time, as +-5 logits
+  warmup_hold: 10
+  warmup_noise: 0.1
+  critic_warmup: 2000
+  updates_per_step: 1.0
+  buffer_size: 100000
+  chunk: 50
+  sync_every: 50
+  checkpoint_every: 2000
+  log_every: 500
+  eval_episodes: 10             # selection episodes (seeds 10000..): a return's std is 30-70 over episodes
+  eval_every: 2000
+  sac:
+    hidden: [256, 256]
+    lr: 0.0003
+    gamma: 0.95
+    tau: 0.005
+    batch_size: 256
+    init_alpha: 0.2
