@@ -8,8 +8,10 @@ Each point trains decSAC (config/train_adaptors_dec.yaml with the fraction repla
 config's warm-up (start_steps) plus ``--learn-steps`` env steps in its own run folder under
 --out, ``--jobs`` points at a time (each in one process), then the table
 ``results/adaptor_entropy_sweep.csv`` gets, per fraction and seed: the mean, best and last
-evaluation returns after the warm-up (the trainer's selection episodes, seeds 10000..), the last temperature and the last mean entropy per head (in units of
-log m). A fraction whose temperature ran away shows it in the alpha column.
+evaluation returns after the warm-up (the trainer's selection episodes, seeds 10000..), the
+last temperature and the last mean entropy per head (in units of log m). A fraction whose
+temperature ran away shows it in the alpha column. ``--init-alpha`` replaces the config's
+initial temperature, ``--config`` the config itself.
 """
 
 from __future__ import annotations
@@ -32,6 +34,8 @@ def main(argv=None) -> int:
     p.add_argument("--learn-steps", type=int, default=4000, help="env steps after the warm-up")
     p.add_argument("--jobs", type=int, default=1, help="points trained at a time (one core each)")
     p.add_argument("--seeds", type=int, nargs="+", default=[0])
+    p.add_argument("--init-alpha", type=float, help="initial temperature (default: the config's)")
+    p.add_argument("--config", type=Path, help="decSAC training YAML (default: config/train_adaptors_dec.yaml)")
     p.add_argument("--out", type=Path, default=ROOT / "out" / "sweep_entropy")
     p.add_argument("--table", type=Path, default=ROOT / "results" / "adaptor_entropy_sweep.csv")
     args = p.parse_args(argv)
@@ -41,10 +45,19 @@ def main(argv=None) -> int:
         p.error("--learn-steps must be >= 100")
     if args.jobs < 1:
         p.error("--jobs must be >= 1")
+    if args.init_alpha is not None and not args.init_alpha > 0.0:
+        p.error("--init-alpha must be > 0")
     bootstrap()
     import yaml
     from cobra_joint_ctrl.share import share_file
-    base = yaml.safe_load(Path(share_file("cobra_local_nav", "config", "train_adaptors_dec.yaml")).read_text())
+    path = args.config or Path(share_file("cobra_local_nav", "config", "train_adaptors_dec.yaml"))
+    try:
+        base = yaml.safe_load(path.read_text())
+        discrete = dict(base["train"]["discrete"])
+    except (OSError, yaml.YAMLError, KeyError, TypeError) as exc:
+        p.error(f"--config {path}: {exc}")
+    if args.init_alpha is not None:
+        discrete["init_alpha"] = args.init_alpha
     steps = int(base["train"]["start_steps"]) + args.learn_steps
     points = [(frac, seed) for frac in args.fractions for seed in args.seeds]
     running, rows = {}, []
@@ -77,7 +90,7 @@ def main(argv=None) -> int:
         run.mkdir(parents=True, exist_ok=True)
         cfg = {**base, "train": {**base["train"], "total_steps": steps,
                                  "eval_every": max(500, args.learn_steps // 4), "checkpoint_every": steps,
-                                 "discrete": {**base["train"]["discrete"], "target_entropy_fraction": frac}}}
+                                 "discrete": {**discrete, "target_entropy_fraction": frac}}}
         (run / "sweep.yaml").write_text(yaml.safe_dump(cfg))
         print(f"fraction {frac:g}, seed {seed}: training {steps} steps -> {run}", flush=True)
         with open(run / "train.log", "w") as log:

@@ -148,3 +148,26 @@ def test_every_training_config_is_valid_and_its_env_runs(name):
     env.reset(seed=0)
     _, r, *_ = env.step(env.action_space.sample())
     assert np.isfinite(r)
+
+
+def test_entropy_sweep_trains_each_fraction_and_writes_the_table(tmp_path, fake_library):
+    cfg = yaml.safe_load((ROOT / "ros_ws" / "src" / "cobra_local_nav" / "config" / "train_adaptors_dec.yaml").read_text())
+    cfg["env"]["kwargs"].update(library_dir=str(fake_library), terrain=["P1"], episode_time=3.0)
+    cfg["train"].update(start_steps=50, critic_warmup=5, buffer_size=2000, chunk=25, sync_every=25, log_every=25,
+                        eval_episodes=1, discrete={**cfg["train"]["discrete"], "batch_size": 32})
+    path = tmp_path / "dec.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    table = tmp_path / "sweep.csv"
+    out = subprocess.run([sys.executable, str(ROOT / "scripts" / "sweep_entropy.py"), "--config", str(path),
+                          "--fractions", "0.1", "0.9", "--learn-steps", "100", "--jobs", "2", "--init-alpha", "0.01",
+                          "--out", str(tmp_path / "runs"), "--table", str(table)],
+                         cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]
+    rows = list(csv.DictReader(open(table)))
+    assert [float(r["fraction"]) for r in rows] == [0.1, 0.9] and all(r["steps"] == "150" for r in rows)
+    assert all(r["last_eval_return"] != "" for r in rows)
+    ran = yaml.safe_load((tmp_path / "runs" / "f0.9_seed0" / "sweep.yaml").read_text())["train"]["discrete"]
+    assert ran["target_entropy_fraction"] == 0.9 and ran["init_alpha"] == 0.01
+    bad = subprocess.run([sys.executable, str(ROOT / "scripts" / "sweep_entropy.py"), "--fractions", "1.5"],
+                         cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert bad.returncode == 2 and "--fractions" in bad.stderr

@@ -92,7 +92,11 @@ class RolloutWorker:
                 return self.rng.integers(0, self.nvec).astype(np.float64)
             return self.rng.uniform(-1.0, 1.0, self.act_dim)
         if warmup == "library":
-            n, m = self.env.get_wrapper_attr("n"), self.env.get_wrapper_attr("m")
+            try:
+                n, m = self.env.get_wrapper_attr("n"), self.env.get_wrapper_attr("m")
+            except AttributeError:
+                raise ValueError("warmup 'library' needs CobraAdaptive-v0 (the gait library to "
+                                 f"choose from), not {self.env.spec.id if self.env.spec else self.env}") from None
             if self.hold_left <= 0:
                 self.hold_gait, self.hold_left = int(self.rng.integers(m)), self.warmup_hold
             self.hold_left -= 1
