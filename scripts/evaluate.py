@@ -29,8 +29,6 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _bootstrap import bootstrap  # noqa: E402
 
-TERRAINS = [f"T{i}" for i in range(1, 9)]
-ADAPTATION = [f"P{i}" for i in range(1, 7)]     # phase 2's training terrains (worlds.yaml), on request
 LIBRARY = [f"M{i}" for i in range(1, 7)]
 LEARNED = LIBRARY + ["cpg", "dr", "rj", "tac", "sac", "adaptive", "adaptive_softmax"]
 SCRIPTED = ["scripted_sidewinding", "scripted_lateral_rolling", "scripted_helical_rolling", "scripted_tumbling"]
@@ -51,23 +49,26 @@ def load_worker(method: str, terrain: str):
     return worker, kwargs
 
 
+def deterministic(worker):
+    """The worker's actor as a run_episodes policy: its most likely action, in env units."""
+    from cobra_local_nav.learning.rollout import flatten_obs
+    space = worker.env.observation_space
+    return lambda env, obs: worker.env_action(worker.policy_action(flatten_obs(space, obs), deterministic=True))
+
+
 def cell(job: tuple) -> tuple:
     """(method, terrain, returns) of one method on one terrain."""
     method, terrain, seeds = job
     import torch
     torch.set_num_threads(1)
     from cobra_local_nav.learning.evaluate import run_episodes, scripted
-    from cobra_local_nav.learning.rollout import flatten_obs, make_env
+    from cobra_local_nav.learning.rollout import make_env
     if method.startswith("scripted_"):
         env = make_env({"id": "CobraCPG-v0", "kwargs": {"tactile": False, "terrain": terrain, **EPISODE}})
         eps = run_episodes(env, scripted(method.removeprefix("scripted_")), seeds)
         return method, terrain, [e["return"] for e in eps]
     worker, kwargs = load_worker(method, terrain)
-    space = worker.env.observation_space
-
-    def policy(env, obs):
-        return worker.env_action(worker.policy_action(flatten_obs(space, obs), deterministic=True))
-    eps = run_episodes(worker.env, policy, seeds)
+    eps = run_episodes(worker.env, deterministic(worker), seeds)
     # r1 is paid every step: an env with shorter steps (RJ: 0.1 s) sums it more often. Its
     # return is put on the 0.5 s step of the others: r1 x (step / 0.5 s) + r2.
     scale = float(kwargs.get("policy_dt", 0.5)) / 0.5
@@ -82,23 +83,20 @@ def mixing_cell(job: tuple) -> tuple:
     import numpy as np
     import torch
     torch.set_num_threads(1)
-    from cobra_local_nav.learning.rollout import flatten_obs
+    from cobra_local_nav.learning.evaluate import run_episodes
     worker, _ = load_worker(method, terrain)
-    env, space = worker.env, worker.env.observation_space
-    weights_of = env.get_wrapper_attr("weights")
-    ent, top, returns = [], [], []
-    for s in seeds:
-        obs, total, done = flatten_obs(space, env.reset(seed=int(s))[0]), 0.0, False
-        while not done:
-            a = worker.env_action(worker.policy_action(obs, deterministic=True))
-            w = weights_of(a)                                   # (m, n)
-            ent.append(-(w * np.log(np.clip(w, 1e-12, 1.0))).sum(0) / np.log(w.shape[0]))
-            top.append(w.max(0))
-            obs, r, terminated, truncated, _ = env.step(a)
-            obs, total, done = flatten_obs(space, obs), total + float(r), terminated or truncated
-        returns.append(total)
-    return method, terrain, {"entropy_over_log_m": float(np.mean(ent)), "max_weight": float(np.mean(top)),
-                             "return": float(np.mean(returns)), "n": len(seeds)}
+    act, weights_of = deterministic(worker), worker.env.get_wrapper_attr("weights")
+    weights = []
+
+    def recorded(env, obs):
+        a = act(env, obs)
+        weights.append(weights_of(a))                           # (m, n) for this step
+        return a
+    eps = run_episodes(worker.env, recorded, seeds)
+    w = np.stack(weights)                                       # (steps, m, n)
+    entropy = -(w * np.log(np.clip(w, 1e-12, 1.0))).sum(1) / np.log(w.shape[1])
+    return method, terrain, {"entropy_over_log_m": float(entropy.mean()), "max_weight": float(w.max(1).mean()),
+                             "return": float(np.mean([e["return"] for e in eps])), "n": len(seeds)}
 
 
 def table(results: dict, methods, terrains) -> str:
@@ -129,28 +127,32 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("what", choices=["generalization", "mixing"])
     p.add_argument("--methods", nargs="+", help="default: every method (generalization); "
-                   "adaptive adaptive_softmax (mixing)")
-    p.add_argument("--terrains", nargs="+", default=TERRAINS)
+                   f"{' '.join(MIXING)} (mixing)")
+    p.add_argument("--terrains", nargs="+", help="default: T1..T8 (worlds.yaml terrains); the phase-2 "
+                   "terrains P1.. on request")
     p.add_argument("--episodes", type=int, default=10)
     p.add_argument("--seeds", type=int, default=30_000, help="first reset seed (episodes use seed, seed+1, ...)")
     p.add_argument("--workers", type=int, default=2, help="parallel processes")
     p.add_argument("--json", action="store_true")
     args = p.parse_args(argv)
     if args.methods is None:
-        args.methods = SCRIPTED + LEARNED if args.what == "generalization" else ["adaptive", "adaptive_softmax"]
+        args.methods = SCRIPTED + LEARNED if args.what == "generalization" else list(MIXING)
     if args.what == "mixing" and not set(args.methods) <= set(MIXING):
         p.error(f"mixing: --methods must be among {MIXING} (the Adaptors)")
     bad = [m for m in args.methods if m not in SCRIPTED + LEARNED]
     if bad:
         p.error(f"--methods: unknown {bad}; choose from {SCRIPTED + LEARNED}")
-    bad = [t for t in args.terrains if t not in TERRAINS + ADAPTATION]
-    if bad:
-        p.error(f"--terrains: unknown {bad}; choose from {TERRAINS + ADAPTATION}")
     if not 1 <= args.episodes <= 1000 or not 1 <= args.workers <= 64 or args.seeds < 0:
         p.error("--episodes in 1..1000, --workers in 1..64, --seeds >= 0")
     bootstrap()
     import multiprocessing as mp
     import numpy as np
+    from cobra_sim.worlds import adaptation_terrain_names, terrain_names
+    known = terrain_names() + adaptation_terrain_names()
+    args.terrains = args.terrains or terrain_names()
+    bad = [t for t in args.terrains if t not in known]
+    if bad:
+        p.error(f"--terrains: unknown {bad}; choose from {known}")
     from cobra_local_nav.library import policies_dir
     missing = [m for m in args.methods if m in LEARNED and not (policies_dir() / m / "manifest.json").is_file()]
     methods = [m for m in args.methods if m not in missing]
