@@ -152,7 +152,9 @@ class Workers:
     def close(self) -> None:
         if self.ray is not None:
             try:                                 # let the chunks in flight finish (< 1 s):
-                self.ray.get(list(self.pending), timeout=30)   # a killed task would be retried
+                outs = self.ray.get(list(self.pending), timeout=30)   # a killed task is retried
+                # A worker restarted near the end answers only now: count it as next_chunk does.
+                self.restarts += sum(out["version"] < 0 for out in outs)
             except Exception:   # noqa: BLE001  a dead or restarting worker: kill it anyway
                 pass
             for a in self.actors:
@@ -337,8 +339,8 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
             bar.close()
         csv_file.close()
         tb.close()
-        restarts = getattr(pool, "restarts", 0)
         pool.close()
+        restarts = getattr(pool, "restarts", 0)
     return {"sac": sac, "counters": counters, "worker_restarts": restarts,
             "final_eval_return": counters.get("last_eval_return", float("nan")),
             "obs_dim": obs_dim, "act_dim": act_dim}
