@@ -113,10 +113,10 @@ def plot_curves(run: Path, out_png: Path, title: str) -> None:
 TEST_SEEDS = [20_000 + i for i in range(10)]    # held out: not the selection episodes (10000+)
 
 
-def judge(env_spec: dict, actor_spec: dict, actor) -> dict:
+def judge(env_spec: dict, actor_spec: dict, actor, teacher: str | None = None) -> dict:
     """Mean return (and success rate) of the shipped actor on the held-out test episodes
-    (TEST_SEEDS), beside each scripted gait's where the env takes CPG inputs: the numbers that
-    say whether a policy beats the presets."""
+    (TEST_SEEDS), beside each scripted gait's where the env takes CPG inputs and the library
+    gait it started from (``teacher``): the numbers that say whether a policy beats them."""
     import numpy as np
     from cobra_local_nav.gaits import gait_names
     from cobra_local_nav.learning.evaluate import run_episodes, scripted
@@ -130,6 +130,10 @@ def judge(env_spec: dict, actor_spec: dict, actor) -> dict:
     policies = {"policy": learned}
     if env_spec["id"] == "CobraCPG-v0":
         policies.update({f"scripted_{g}": scripted(g) for g in gait_names()})
+    if teacher is not None:
+        from cobra_local_nav.learning.evaluate import actor_policy
+        from cobra_local_nav.library import load_teacher
+        policies[teacher] = actor_policy(load_teacher(teacher, env))
     out = {}
     for name, pol in policies.items():
         eps = run_episodes(env, pol, TEST_SEEDS)
@@ -164,20 +168,29 @@ def main(argv=None) -> int:
         env_spec["kwargs"]["terrain"] = args.terrain
     terrains = env_spec["kwargs"].get("terrain", "T1")
     terrains = [terrains] if isinstance(terrains, str) else list(terrains)
-    scripted_returns = {}
+    teacher_returns = {}
     if cfg.warmup == "auto":
-        # The teacher of the warm start: the scripted gait that scores best on this terrain,
-        # measured on the evaluation episodes (the same ones the trained Mi is judged on).
+        # The teacher of the warm start, i.e. the curriculum: the gait that scores best on this
+        # terrain among the scripted gaits and the library gaits shipped so far (the previous
+        # round), measured on the selection episodes that the trained Mi is chosen on.
         from cobra_local_nav.gaits import gait_names
-        from cobra_local_nav.learning.evaluate import run_episodes, scripted
+        from cobra_local_nav.learning.evaluate import actor_policy, run_episodes, scripted
+        from cobra_local_nav.learning.policy_io import PolicyFileError
         from cobra_local_nav.learning.rollout import make_env
+        from cobra_local_nav.library import LIBRARY, load_teacher
         env = make_env(env_spec)
+        candidates = {f"scripted_{g}": scripted(g) for g in gait_names()}
+        for m in LIBRARY:
+            try:
+                candidates[m] = actor_policy(load_teacher(m, env))
+            except PolicyFileError as exc:
+                print(f"teacher candidates: {m} left out ({exc})", flush=True)
         seeds = [10_000 + i for i in range(cfg.eval_episodes)]
-        for g in gait_names():
-            scripted_returns[g] = float(np.mean([e["return"] for e in run_episodes(env, scripted(g), seeds)]))
+        for c, policy in candidates.items():
+            teacher_returns[c] = float(np.mean([e["return"] for e in run_episodes(env, policy, seeds)]))
         env.close()
-        cfg.warmup = "scripted_" + max(scripted_returns, key=scripted_returns.get)
-        print(f"scripted gaits on {'+'.join(terrains)}: " + ", ".join(f"{g} {r:.1f}" for g, r in scripted_returns.items())
+        cfg.warmup = max(teacher_returns, key=teacher_returns.get)
+        print(f"teacher candidates on {'+'.join(terrains)}: " + ", ".join(f"{c} {r:.1f}" for c, r in teacher_returns.items())
               + f"; teacher {cfg.warmup}", flush=True)
     run = args.out or ROOT / "out" / "train" / f"{name}_seed{args.seed}"
     run.mkdir(parents=True, exist_ok=True)
@@ -198,7 +211,8 @@ def main(argv=None) -> int:
     if (run / "best_actor.safetensors").is_file():
         from safetensors.torch import load_file
         actor.load_state_dict(load_file(str(run / "best_actor.safetensors")))
-    test = judge(env_spec, actor_spec(cfg), actor)
+    from cobra_local_nav.library import LIBRARY
+    test = judge(env_spec, actor_spec(cfg), actor, cfg.warmup if cfg.warmup in LIBRARY else None)
     manifest = {"name": name, "kind": kind, "terrains": terrains, "steps": counters["env_steps"],
                 "seed": args.seed, "final_eval_return": result["final_eval_return"],
                 "best_eval_return": counters.get("best_eval_return"), "selected_step": counters.get("best_step"),
@@ -206,7 +220,11 @@ def main(argv=None) -> int:
                 "actor": actor_spec(cfg),
                 "env": env_spec, "wall_s": round(counters["wall_s"], 1), "workers": args.workers,
                 "worker_restarts": result["worker_restarts"], "teacher": cfg.warmup,
-                "scripted_returns": scripted_returns, "test": test}
+                "teacher_returns": teacher_returns, "test": test}
+    if kind == "adaptors":                          # the gaits its one-hot choices index
+        from cobra_local_nav.library import LIBRARY, library_sha256, load_library
+        kw = env_spec["kwargs"]
+        manifest["library_sha256"] = library_sha256(load_library(tuple(kw.get("library", LIBRARY)), kw.get("library_dir")))
     save_policy(run / "policy", actor.state_dict(), manifest)
     plot_curves(run, run / "curves.png", f"{name} on {'+'.join(terrains)}")
     print(json.dumps({k: manifest[k] for k in ("name", "steps", "best_eval_return", "selected_step", "test",

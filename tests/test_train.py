@@ -127,6 +127,8 @@ def test_adaptor_trainer_on_two_workers_loss_falls_and_its_checkpoint_reloads(tm
     assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]
     manifest = json.loads((run / "policy" / "manifest.json").read_text())
     assert manifest["kind"] == "adaptors" and manifest["actor"] == {"kind": "adaptors", "arch": arch}
+    assert manifest["library_sha256"] == {f"M{i}": json.loads((fake_library / f"M{i}" / "manifest.json").read_text())
+                                          ["sha256"] for i in range(1, 7)}     # the gaits it chooses among
     losses = [float(r["critic_loss"]) for r in rows(run) if r["critic_loss"] not in ("", "nan")]
     assert len(losses) >= 4 and min(losses[-2:]) < losses[0]
     more = subprocess.run([*base, "--steps", "500", "--resume"], cwd=ROOT, capture_output=True, text=True, timeout=900)

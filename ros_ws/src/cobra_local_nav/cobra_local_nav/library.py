@@ -83,3 +83,38 @@ def load_library(names=LIBRARY, folder: Path | None = None, n: int = 11) -> list
     """The gait actors ``names`` from the policies folder; PolicyFileError names what is missing."""
     root = Path(folder) if folder is not None else policies_dir()
     return [GaitActor(root / name, n) for name in names]
+
+
+def load_teacher(name: str, env, folder: Path | None = None) -> SquashedGaussianActor:
+    """The actor of the shipped library gait ``name`` as a warm-up teacher (and starting
+    actor) for another phase-1 run in ``env`` (CobraCPG-v0): PolicyFileError unless it was
+    trained on the same observation and action."""
+    if name not in LIBRARY:
+        raise PolicyFileError(f"teacher {name!r}: not a library gait ({', '.join(LIBRARY)})")
+    gait = GaitActor((Path(folder) if folder is not None else policies_dir()) / name)
+    from gymnasium import spaces
+    want_obs, want_act = int(spaces.flatdim(env.observation_space)), int(np.prod(env.action_space.shape))
+    kind = env.get_wrapper_attr("action_kind")
+    if (gait.obs_dim, gait.manifest["act_dim"], gait.kind) != (want_obs, want_act, kind):
+        raise PolicyFileError(f"teacher {name!r}: trained on {gait.obs_dim}-D observations and the {gait.kind!r} "
+                              f"action, this env has {want_obs}-D and {kind!r}")
+    return gait.actor
+
+
+def library_sha256(library: list[GaitActor]) -> dict:
+    """{name: sha256 of its weights} of these gaits: what an Adaptor policy was trained over."""
+    return {g.name: g.manifest["sha256"] for g in library}
+
+
+def check_library(manifest: dict, library: list[GaitActor]) -> None:
+    """PolicyFileError unless the Adaptors of ``manifest`` were trained over exactly these
+    gaits (their one-hot choices index the library: another M_i is another policy)."""
+    name, want = manifest.get("name"), manifest.get("library_sha256")
+    if not isinstance(want, dict):
+        raise PolicyFileError(f"policy {name!r}: its manifest does not say which gait library it was trained "
+                              "over (library_sha256): retrain it with scripts/train.py adaptors")
+    have = library_sha256(library)
+    if want != have:
+        changed = sorted(k for k in set(want) | set(have) if want.get(k) != have.get(k))
+        raise PolicyFileError(f"policy {name!r}: trained over another gait library ({', '.join(changed)} differ "
+                              "from the shipped ones): retrain it with scripts/train.py adaptors")

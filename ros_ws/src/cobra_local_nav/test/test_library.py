@@ -1,10 +1,11 @@
 import numpy as np
 import pytest
+import torch
 
 from cobra_local_nav.gaits import get_gait
 from cobra_local_nav.learning.policy_io import PolicyFileError, save_policy
 from cobra_local_nav.learning.sac import SquashedGaussianActor
-from cobra_local_nav.library import GaitActor, load_library
+from cobra_local_nav.library import GaitActor, check_library, library_sha256, load_library, load_teacher
 
 BASE = {"kind": "gait", "terrains": ["T1"], "steps": 10, "seed": 0, "final_eval_return": 1.0,
         "obs_dim": 21, "hidden": [8, 8]}
@@ -40,3 +41,55 @@ def test_scripted_wave_action_is_the_preset():
     from cobra_local_nav.gaits import wave_inputs
     full = np.concatenate(wave_inputs(g.R_yaw, g.R_pitch, g.kappa, g.psi, g.omega, g.delta))
     assert full == pytest.approx(g.action())
+
+
+def cpg_env(action):
+    import gymnasium as gym
+    import cobra_local_nav  # noqa: F401  (registers CobraCPG-v0)
+    return gym.make("CobraCPG-v0", tactile=False, action=action, terrain="T1", episode_time=2.0)
+
+
+def same_weights(a, b):
+    return all(torch.equal(x, y) for x, y in zip(a.state_dict().values(), b.state_dict().values()))
+
+
+def test_a_library_gait_teaches_only_an_env_of_its_own_observation_and_action(tmp_path):
+    actor = ship(tmp_path, "M4", 6, "wave")
+    assert same_weights(load_teacher("M4", cpg_env("wave"), tmp_path), actor)
+    with pytest.raises(PolicyFileError, match="'wave' action, this env has 21-D and 'full'"):
+        load_teacher("M4", cpg_env("full"), tmp_path)
+    with pytest.raises(PolicyFileError, match="not a library gait"):
+        load_teacher("cpg", cpg_env("wave"), tmp_path)
+
+
+def test_the_curriculum_starts_from_a_library_gait_and_its_warmup_follows_it(tmp_path, monkeypatch):
+    """warmup: M<i> (the curriculum's next round): the warm-up acts as that gait's
+    deterministic actor (no noise here), and the learner's actor starts as a copy of it."""
+    import cobra_local_nav.library as library
+    from cobra_local_nav.learning.rollout import RolloutWorker
+    from cobra_local_nav.learning.sac import act
+    from cobra_local_nav.learning.trainer import TrainConfig, train
+    actor = ship(tmp_path, "M4", 6, "wave")
+    monkeypatch.setattr(library, "policies_dir", lambda: tmp_path)
+    spec = {"id": "CobraCPG-v0", "kwargs": {"tactile": False, "action": "wave", "terrain": "T1", "episode_time": 2.0}}
+    worker = RolloutWorker(spec, {"kind": "gaussian", "hidden": [8, 8]}, seed=0, warmup_noise=0.0)
+    batch = worker.collect(5, "M4")["batch"]
+    assert batch["act"] == pytest.approx(np.stack([act(actor, o, deterministic=True) for o in batch["obs"]]), abs=1e-6)
+    cfg = TrainConfig.from_dict({"total_steps": 10, "start_steps": 20, "warmup": "M4", "chunk": 10,
+                                 "eval_episodes": 1, "sac": {"hidden": [8, 8]}})
+    result = train(tmp_path / "run", spec, cfg, progress=False)     # ends inside the warm-up: no update
+    assert same_weights(result["sac"].actor, actor)
+    assert result["counters"]["best_step"] == 0                     # the starting gait was a candidate
+
+
+def test_adaptors_refuse_a_gait_library_they_were_not_trained_over(tmp_path):
+    for name in ("M1", "M2"):
+        ship(tmp_path, name, 6, "wave")
+    lib = load_library(["M1", "M2"], tmp_path)
+    manifest = {"name": "adaptive", "library_sha256": library_sha256(lib)}
+    check_library(manifest, lib)                                        # the same gaits: fine
+    ship(tmp_path, "M2", 6, "wave")                                     # M2 retrained
+    with pytest.raises(PolicyFileError, match=r"another gait library \(M2 differ"):
+        check_library(manifest, load_library(["M1", "M2"], tmp_path))
+    with pytest.raises(PolicyFileError, match="library_sha256"):
+        check_library({"name": "adaptive"}, lib)

@@ -32,6 +32,18 @@ def run_episodes(env, policy, seeds) -> list[dict]:
     return out
 
 
+def actor_policy(actor):
+    """A SAC actor (cobra_local_nav.learning.sac) as a policy: its most likely action, in env units."""
+    from cobra_local_nav.learning.rollout import flatten_obs
+    from cobra_local_nav.learning.sac import act, scale_action
+
+    def policy(env, obs):
+        space = env.action_space
+        return scale_action(act(actor, flatten_obs(env.observation_space, obs), deterministic=True),
+                            space.low, space.high)
+    return policy
+
+
 class scripted:
     """ScriptedSteering of ``gait`` as a CobraCPG-v0 policy."""
 

@@ -70,6 +70,7 @@ class RolloutWorker:
         self.warmup_noise = float(warmup_noise)
         self.warmup_hold = int(warmup_hold)
         self.teacher = None
+        self.gait_teachers = {}
         self._reset()
 
     def _reset(self) -> None:
@@ -86,7 +87,8 @@ class RolloutWorker:
         and the deviations from agreement around them; for the softmax mixing, logits of +1
         on the chosen gait and -1 elsewhere); for SAC, ``scripted_<gait>``: that
         scripted gait steered toward the goal (evaluate.scripted, the teacher of the
-        behaviour-cloning start) plus Gaussian noise of std ``warmup_noise``, in [-1, 1]."""
+        behaviour-cloning start), or a shipped library gait ``M<i>`` (the curriculum's next
+        round), plus Gaussian noise of std ``warmup_noise``, in [-1, 1]."""
         if warmup == "random":
             if self.discrete:
                 return self.rng.integers(0, self.nvec).astype(np.float64)
@@ -109,10 +111,22 @@ class RolloutWorker:
             logits[np.arange(n), sel] = 1.0             # as (nearly) one-hot logits, in [-1, 1]
             return logits.reshape(-1)
         if self.teacher is None:
+            self.teacher = self._teacher(warmup)
+        return np.clip(self.teacher(self.obs) + self.rng.normal(0.0, self.warmup_noise, self.act_dim), -1.0, 1.0)
+
+    def _teacher(self, warmup: str):
+        """The warm-up teacher as obs -> action in [-1, 1]: ``scripted_<gait>`` steered toward
+        the goal (stateful: a fresh one per episode), or a shipped library gait ``M<i>`` (its
+        deterministic actor, loaded once: the curriculum's next round starts from it)."""
+        if warmup.startswith("scripted_"):
             from cobra_local_nav.learning.evaluate import scripted
-            self.teacher = scripted(warmup.removeprefix("scripted_"))
-        a = unscale_action(self.teacher(self.env, self.obs), self.low, self.high)
-        return np.clip(a + self.rng.normal(0.0, self.warmup_noise, self.act_dim), -1.0, 1.0)
+            gait = scripted(warmup.removeprefix("scripted_"))
+            return lambda obs: unscale_action(gait(self.env, obs), self.low, self.high)
+        if warmup not in self.gait_teachers:
+            from cobra_local_nav.library import load_teacher
+            self.gait_teachers[warmup] = load_teacher(warmup, self.env)
+        actor = self.gait_teachers[warmup]
+        return lambda obs: act(actor, obs, deterministic=True)
 
     def set_weights(self, tensors: dict, version: int) -> int:
         self.actor.load_state_dict(tensors)

@@ -31,6 +31,7 @@ import numpy as np
 import torch
 
 from cobra_local_nav.learning.replay import ReplayBuffer
+from cobra_local_nav.library import LIBRARY, load_teacher
 from cobra_local_nav.learning.discrete_sac import DiscreteSAC, DiscreteSACConfig
 from cobra_local_nav.learning.rollout import RolloutWorker, make_actor, make_env, ray_worker_class
 from cobra_local_nav.learning.sac import SAC, SACConfig
@@ -44,7 +45,8 @@ class TrainConfig:
     total_steps: int = 100_000
     start_steps: int = 2_000           # warm-up actions before the policy acts
     warmup: str = "random"             # "random" (uniform), "scripted_<gait>" (a teacher, + noise),
-                                       # "auto" (scripts/train.py: the best scripted gait on the terrain),
+                                       # a shipped library gait "M<i>" (the actor starts as it too),
+                                       # "auto" (scripts/train.py: the best of those on the terrain),
                                        # or on CobraAdaptive-v0 "library" (the whole body on one gait at a time)
     warmup_noise: float = 0.1          # std of the noise on the teacher's actions (in [-1, 1] units);
                                        # "library": each joint's probability of a uniform gait instead
@@ -80,8 +82,8 @@ class TrainConfig:
             raise ValueError(f"training config: algo must be sac or discrete_sac and adaptors dec or central, "
                              f"got {cfg.algo!r}, {cfg.adaptors!r}")
         from cobra_local_nav.gaits import gait_names
-        allowed = (["random", "auto", "library"] + [f"scripted_{g}" for g in gait_names()] if cfg.algo == "sac"
-                   else ["random", "library"])
+        allowed = (["random", "auto"] + [f"scripted_{g}" for g in gait_names()] + list(LIBRARY)
+                   if cfg.algo == "sac" else ["random", "library"])
         if cfg.warmup not in allowed:
             raise ValueError(f"training config: warmup must be one of {allowed} for {cfg.algo}, got {cfg.warmup!r}")
         if cfg.algo == "discrete_sac" and cfg.bc_updates:
@@ -233,6 +235,9 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
     obs_dim = int(spaces.flatdim(probe.observation_space))
     act_dim = int(np.prod(probe.action_space.shape))
     sac = make_learner(cfg, probe, seed)
+    if cfg.warmup in LIBRARY and not resume:
+        # The curriculum's next round: the actor starts as the library gait it continues.
+        sac.actor.load_state_dict(load_teacher(cfg.warmup, probe).state_dict())
     probe.close()
     batch_size = cfg.sac.batch_size if cfg.algo == "sac" else cfg.discrete.batch_size
     counters = {"env_steps": 0, "episodes": 0, "version": 0, "wall_s": 0.0}
@@ -263,7 +268,23 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
     since_sync, steps_at_log, time_at_log = 0, counters["env_steps"], time.monotonic()
     eval_seeds = [10_000 + i for i in range(cfg.eval_episodes)]
     eval_return = float("nan")
+
+    def evaluate(steps: int) -> float:
+        """The actor's mean return on the selection episodes; the best actor so far is kept
+        (seeds 10000+; the shipped policies are then judged on other seeds): what --ship installs."""
+        pool.push(actor_tensors(sac), counters["version"])
+        ret = float(np.mean(pool.evaluate(eval_seeds)))
+        counters["last_eval_return"] = ret
+        if ret > counters.get("best_eval_return", -np.inf):
+            counters["best_eval_return"], counters["best_step"] = ret, steps
+            from safetensors.torch import save_file
+            save_file(actor_tensors(sac), str(run / "best_actor.safetensors.tmp"))
+            os.replace(run / "best_actor.safetensors.tmp", run / "best_actor.safetensors")
+        return ret
+
     try:
+        if cfg.warmup in LIBRARY and counters["env_steps"] == 0:
+            evaluate(0)             # the library gait it starts from is a candidate too
         while counters["env_steps"] < cfg.total_steps:
             out = pool.next_chunk(cfg.chunk, cfg.warmup if counters["env_steps"] < cfg.start_steps else None)
             n = len(out["batch"]["rew"])
@@ -276,7 +297,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
             if counters["env_steps"] >= cfg.start_steps and not counters.get("warm_started"):
                 # The warm start, once, on the warm-up data: clone the teacher (sac), then let
                 # the critics learn its values before the actor follows them.
-                for _ in range(cfg.bc_updates):
+                for _ in range(0 if cfg.warmup in LIBRARY else cfg.bc_updates):   # a copy needs no cloning
                     stats = {"bc_loss": sac.clone_update(buf.sample(batch_size))}
                 for _ in range(cfg.critic_warmup):
                     stats = sac.update(buf.sample(batch_size), actor=False)
@@ -299,16 +320,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
             steps = counters["env_steps"]
             if steps - last_eval >= cfg.eval_every or steps >= cfg.total_steps:
                 last_eval = steps
-                pool.push(actor_tensors(sac), counters["version"])
-                eval_return = float(np.mean(pool.evaluate(eval_seeds)))
-                counters["last_eval_return"] = eval_return
-                if eval_return > counters.get("best_eval_return", -np.inf):
-                    # The best actor so far on the selection episodes (seeds 10000+; the
-                    # shipped policies are then judged on other seeds): what --ship installs.
-                    counters["best_eval_return"], counters["best_step"] = eval_return, steps
-                    from safetensors.torch import save_file
-                    save_file(actor_tensors(sac), str(run / "best_actor.safetensors.tmp"))
-                    os.replace(run / "best_actor.safetensors.tmp", run / "best_actor.safetensors")
+                eval_return = evaluate(steps)
             if steps - last_log >= cfg.log_every or steps >= cfg.total_steps:
                 now = time.monotonic()
                 row = {"env_steps": steps, "updates": sac.updates, "wall_s": round(wall0 + now - t0, 1),
