@@ -169,22 +169,23 @@ def main(argv=None) -> int:
     terrains = env_spec["kwargs"].get("terrain", "T1")
     terrains = [terrains] if isinstance(terrains, str) else list(terrains)
     teacher_returns = {}
-    if cfg.warmup == "auto":
-        # The teacher of the warm start, i.e. the curriculum: the gait that scores best on this
-        # terrain among the scripted gaits and the library gaits shipped so far (the previous
-        # round), measured on the selection episodes that the trained Mi is chosen on.
+    if cfg.warmup in ("auto", "auto_library"):
+        # The teacher of the warm start, i.e. the curriculum. Round 1 (auto): the scripted gait
+        # that scores best on this terrain. A next round (auto_library): the shipped library
+        # gait that scores best here (copied, and a selection candidate itself, so the round
+        # never ships worse than it started on the selection episodes). Measured on the
+        # selection episodes that the trained Mi is chosen on; every candidate's return is kept.
         from cobra_local_nav.gaits import gait_names
         from cobra_local_nav.learning.evaluate import actor_policy, run_episodes, scripted
-        from cobra_local_nav.learning.policy_io import PolicyFileError
         from cobra_local_nav.learning.rollout import make_env
         from cobra_local_nav.library import LIBRARY, load_teacher
         env = make_env(env_spec)
         candidates = {f"scripted_{g}": scripted(g) for g in gait_names()}
-        for m in LIBRARY:
+        if cfg.warmup == "auto_library":
             try:
-                candidates[m] = actor_policy(load_teacher(m, env))
-            except PolicyFileError as exc:
-                print(f"teacher candidates: {m} left out ({exc})", flush=True)
+                candidates = {m: actor_policy(load_teacher(m, env)) for m in LIBRARY}
+            except ValueError as exc:              # PolicyFileError: missing, corrupt, mismatched
+                parser.error(f"warmup auto_library: {exc}")
         seeds = [10_000 + i for i in range(cfg.eval_episodes)]
         for c, policy in candidates.items():
             teacher_returns[c] = float(np.mean([e["return"] for e in run_episodes(env, policy, seeds)]))
@@ -224,7 +225,8 @@ def main(argv=None) -> int:
     if kind == "adaptors":                          # the gaits its one-hot choices index
         from cobra_local_nav.library import LIBRARY, library_sha256, load_library
         kw = env_spec["kwargs"]
-        manifest["library_sha256"] = library_sha256(load_library(tuple(kw.get("library", LIBRARY)), kw.get("library_dir")))
+        lib = load_library(tuple(kw.get("library", LIBRARY)), kw.get("library_dir"))
+        manifest["library_sha256"] = library_sha256(lib)
     save_policy(run / "policy", actor.state_dict(), manifest)
     plot_curves(run, run / "curves.png", f"{name} on {'+'.join(terrains)}")
     print(json.dumps({k: manifest[k] for k in ("name", "steps", "best_eval_return", "selected_step", "test",

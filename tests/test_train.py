@@ -86,6 +86,24 @@ def test_killed_learner_resumes_from_its_checkpoint(tmp_path, tiny_config):
     assert final["replay"]["size"] == saved_steps + 200                        # the replay kept its data
 
 
+def test_the_curriculum_continues_from_the_shipped_library(tmp_path):
+    """warmup: auto_library (a next round of the curriculum): every shipped library gait is
+    measured on the selection episodes, the best is the teacher and the starting actor, and
+    the manifest keeps their returns and the teacher's test return beside the new gait's."""
+    cfg = tmp_path / "next.yaml"
+    cfg.write_text(yaml.safe_dump({"env": {"id": "CobraCPG-v0", "kwargs": {"tactile": False, "action": "wave",
+                                                                           "episode_time": 2.0}},
+                                   "train": {**TINY, "warmup": "auto_library",
+                                             "sac": {**TINY["sac"], "hidden": [256, 256]}}}))
+    run = tmp_path / "run"
+    out, _ = train("--steps", 150, "--config", cfg, "--out", run).communicate(timeout=600)
+    manifest = json.loads((run / "policy" / "manifest.json").read_text())
+    returns = manifest["teacher_returns"]
+    assert set(returns) == {f"M{i}" for i in range(1, 7)}, out[-2000:]
+    assert manifest["teacher"] == max(returns, key=returns.get)
+    assert manifest["teacher"] in manifest["test"] and manifest["selected_step"] is not None
+
+
 def test_bad_arguments_are_refused(tmp_path):
     bad = subprocess.run([sys.executable, str(ROOT / "scripts" / "train.py"), "gaits", "--terrain", "T7"],
                          cwd=ROOT, capture_output=True, text=True)

@@ -2,11 +2,9 @@
 # on CobraCPG-v0 with the 21-D robot state (no touch) and reward r1 + r2, a random goal
 # 2-4 m away each episode. The action is the 6 parameters of a travelling wave, expanded into
 # the 43 CPG inputs (cpg_env.py; README "Learning" says why not the 43 inputs themselves:
-# config/train_gaits_full.yaml is that variant). The curriculum: SAC starts from the gait that
-# scores best on the terrain so far (warmup: auto), among the scripted gaits and the library
-# gaits of the previous round; its steered episodes fill the warm-up, the actor clones them
-# (a library gait: the actor starts as a copy), the critics learn their values, and a
-# Q-filtered cloning term stays in the actor loss.
+# config/train_gaits_full.yaml is that variant). SAC starts from the scripted gait that scores
+# best on the terrain (warmup: auto): its steered episodes fill the warm-up, the actor clones
+# them, the critics learn their values, and a Q-filtered cloning term stays in the actor loss.
 # Keys: cobra_local_nav.learning.trainer.TrainConfig (an unknown key is an error).
 env:
   id: CobraCPG-v0
@@ -15,9 +13,9 @@ env:
     action: wave
     episode_time: 30.0          # s of sim time: 60 policy steps
 train:
-  total_steps: 12000            # env (policy) steps; 0.5 s of sim time each
-  start_steps: 2000             # the teacher's steps
-  warmup: auto                  # the best gait on the terrain so far (scripts/train.py measures it)
+  total_steps: 16000            # env (policy) steps; 0.5 s of sim time each
+  start_steps: 3000             # the teacher's steps
+  warmup: auto                  # the best scripted gait on the terrain (scripts/train.py measures it)
   warmup_noise: 0.1
   bc_updates: 2000
   critic_warmup: 2000
@@ -29,9 +27,7 @@ train:
   sync_every: 50
   checkpoint_every: 2000
   log_every: 500
-  eval_episodes: 20             # selection episodes (seeds 10000+) of the teacher and of the
-                                # actor; the best actor ships (at 5 the choice was noise: the
-                                # per-episode std is ~60 % of the mean)
+  eval_episodes: 5              # selection episodes (seeds 10000+); the best actor ships
   eval_every: 2000
   sac:
     hidden: [256, 256]

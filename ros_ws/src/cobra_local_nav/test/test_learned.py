@@ -25,11 +25,13 @@ def shipped(tmp_path, monkeypatch):
                     {**GAIT, "name": f"M{i}", "terrains": [f"T{i}"]})
     from cobra_sim.params import load_robot_params
     from cobra_sim.tactile import TaxelLayout
+    from cobra_local_nav.library import library_sha256, load_library
     link = TaxelLayout.from_params(load_robot_params()).link
+    gaits = library_sha256(load_library(folder=tmp_path))              # what the Adaptors choose among
     save_policy(tmp_path / "adaptive", DecentralizedAdaptors(joint_taxels(link, 11), 10, 207, 6).state_dict(),
                 {"name": "adaptive", "kind": "adaptors", "terrains": ["P1"], "steps": 1, "seed": 0,
                  "final_eval_return": 0.0, "obs_dim": 2091, "act_dim": 11, "hidden": [],
-                 "actor": {"kind": "adaptors", "arch": "dec"}, "env": {"kwargs": {}}})
+                 "actor": {"kind": "adaptors", "arch": "dec"}, "env": {"kwargs": {}}, "library_sha256": gaits})
     monkeypatch.setattr(learned, "policies_dir", lambda: tmp_path)
     import cobra_local_nav.library as library
     monkeypatch.setattr(library, "policies_dir", lambda: tmp_path)
@@ -78,4 +80,11 @@ def test_missing_corrupt_and_unrunnable_policies_are_refused(shipped):
     with pytest.raises(PolicyError, match="checksum"):
         make_policy("M1")
     with pytest.raises(PolicyError, match="M1"):          # the Adaptors need the whole library
+        make_policy("adaptive")
+
+
+def test_adaptors_over_a_retrained_library_are_refused(shipped):
+    save_policy(shipped / "M2", SquashedGaussianActor(21, 6, (8, 8)).state_dict(),
+                {**GAIT, "name": "M2", "terrains": ["T2"]})          # M2 retrained after the Adaptors
+    with pytest.raises(PolicyError, match=r"another gait library \(M2 differ"):
         make_policy("adaptive")

@@ -46,7 +46,8 @@ class TrainConfig:
     start_steps: int = 2_000           # warm-up actions before the policy acts
     warmup: str = "random"             # "random" (uniform), "scripted_<gait>" (a teacher, + noise),
                                        # a shipped library gait "M<i>" (the actor starts as it too),
-                                       # "auto" (scripts/train.py: the best of those on the terrain),
+                                       # "auto" (scripts/train.py: the best scripted gait on the terrain),
+                                       # "auto_library" (... the best shipped library gait: the next round),
                                        # or on CobraAdaptive-v0 "library" (the whole body on one gait at a time)
     warmup_noise: float = 0.1          # std of the noise on the teacher's actions (in [-1, 1] units);
                                        # "library": each joint's probability of a uniform gait instead
@@ -82,8 +83,8 @@ class TrainConfig:
             raise ValueError(f"training config: algo must be sac or discrete_sac and adaptors dec or central, "
                              f"got {cfg.algo!r}, {cfg.adaptors!r}")
         from cobra_local_nav.gaits import gait_names
-        allowed = (["random", "auto"] + [f"scripted_{g}" for g in gait_names()] + list(LIBRARY)
-                   if cfg.algo == "sac" else ["random", "library"])
+        allowed = (["random", "auto", "auto_library", "library"] + [f"scripted_{g}" for g in gait_names()]
+                   + list(LIBRARY) if cfg.algo == "sac" else ["random", "library"])
         if cfg.warmup not in allowed:
             raise ValueError(f"training config: warmup must be one of {allowed} for {cfg.algo}, got {cfg.warmup!r}")
         if cfg.algo == "discrete_sac" and cfg.bc_updates:
