@@ -240,6 +240,16 @@ class StackRun:
             while time.monotonic() < deadline and any(p.poll() is None for p in alive):
                 time.sleep(0.05)
 
+    def drain_recorder(self, quiet_s: float = 0.3, limit_s: float = 3.0) -> None:
+        """Take what the recorder's subscriptions still hold once the nodes have stopped (on a
+        loaded machine it lags behind them), until nothing arrives for ``quiet_s``."""
+        deadline, last, quiet_since = time.monotonic() + limit_s, -1, time.monotonic()
+        while time.monotonic() < deadline and time.monotonic() - quiet_since < quiet_s:
+            self.executor.spin_once(timeout_sec=0.05)
+            n = sum(self.recorder.count.values())
+            if n != last:
+                last, quiet_since = n, time.monotonic()
+
     def request_stop(self, why: str) -> None:
         self.stop_reason = self.stop_reason or why
 
@@ -322,6 +332,7 @@ class StackRun:
         success = reason == "goal reached"
         if hasattr(self, "obs"):
             if getattr(self, "recorder", None) is not None:
+                self.drain_recorder()
                 self.recorder.close()
                 print(f"recorded {sum(self.recorder.count.values())} messages on "
                       f"{len(self.recorder.count)} topics to {self.out / 'bag'}", flush=True)

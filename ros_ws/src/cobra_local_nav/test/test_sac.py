@@ -82,14 +82,15 @@ def test_scale_action_maps_the_box():
     assert np.allclose(scale_action([0, 0], low, high), [0.75, 0.0])
 
 
-def test_cloning_fits_the_teacher_and_the_q_filter_gates_it():
-    """clone_update moves the mean and spread onto the teacher's actions; in an update with
-    a demo batch, the cloning term acts only where the critics rate the teacher higher."""
+@pytest.mark.parametrize("bc_loss", ["log_prob", "mse"])
+def test_cloning_fits_the_teacher_and_the_q_filter_gates_it(bc_loss):
+    """clone_update moves the mean (log_prob: and spread) onto the teacher's actions; in an
+    update with a demo batch, the cloning term acts only where the critics rate the teacher higher."""
     rng = np.random.default_rng(0)
     obs = rng.normal(size=(512, 2)).astype(np.float32)
     teacher = np.tanh(obs[:, :1] * 2).astype(np.float32)               # a = tanh(2 s_0)
     demo = {"obs": torch.from_numpy(obs), "act": torch.from_numpy(teacher + rng.normal(0, 0.05, teacher.shape).astype(np.float32))}
-    sac = SAC(2, 1, SACConfig(hidden=(32, 32), lr=3e-3), seed=0)
+    sac = SAC(2, 1, SACConfig(hidden=(32, 32), lr=3e-3, bc_loss=bc_loss), seed=0)
     for _ in range(400):
         idx = rng.integers(0, 512, 128)
         sac.clone_update({k: v[idx] for k, v in demo.items()})

@@ -37,6 +37,8 @@ class SACConfig:
     batch_size: int = 256
     init_alpha: float = 0.2
     target_entropy: float | None = None    # None: -dim(A)
+    bc_loss: str = "log_prob"              # cloning loss: "log_prob" (-log pi(a|s)) or "mse"
+                                           # (|tanh(mu(s)) - a|^2: the deterministic action's error)
     autotune: bool = True
 
 
@@ -116,10 +118,18 @@ class SAC:
     def alpha(self) -> float:
         return float(self.log_alpha.detach().exp())
 
+    def clone_loss(self, obs: torch.Tensor, act: torch.Tensor) -> torch.Tensor:
+        """Per-sample cloning loss of the teacher's actions ``act`` (config.bc_loss):
+        -log pi(a|s), whose noise sets the actor's spread, or the squared error of the
+        deterministic action tanh(mu(s)), the regression onto the teacher's mean action."""
+        if self.config.bc_loss == "mse":
+            a_pi, _ = self.actor(obs, deterministic=True)
+            return ((a_pi - act) ** 2).sum(-1)
+        return -self.actor.log_prob(obs, act)
+
     def clone_update(self, batch: dict) -> float:
-        """One behaviour-cloning step: maximize log pi(a|s) of the batch's actions (a warm
-        start from a teacher's data; its noise sets the actor's spread)."""
-        loss = -self.actor.log_prob(batch["obs"], batch["act"]).mean()
+        """One behaviour-cloning step on the batch's actions (a warm start from a teacher's data)."""
+        loss = self.clone_loss(batch["obs"], batch["act"]).mean()
         self.actor_opt.zero_grad()
         loss.backward()
         self.actor_opt.step()
@@ -162,7 +172,7 @@ class SAC:
                     a_pi, _ = self.actor(demo["obs"], deterministic=True)
                     better = (torch.min(*self.critic(demo["obs"], demo["act"]))
                               > torch.min(*self.critic(demo["obs"], a_pi))).float()
-            bc = -(better * self.actor.log_prob(demo["obs"], demo["act"])).mean()
+            bc = (better * self.clone_loss(demo["obs"], demo["act"])).mean()
             actor_loss = actor_loss + bc_weight * bc
             bc_frac = better.mean().item()
         self.actor_opt.zero_grad()

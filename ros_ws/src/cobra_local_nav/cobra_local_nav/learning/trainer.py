@@ -87,6 +87,8 @@ class TrainConfig:
                    + list(LIBRARY) if cfg.algo == "sac" else ["random", "library"])
         if cfg.warmup not in allowed:
             raise ValueError(f"training config: warmup must be one of {allowed} for {cfg.algo}, got {cfg.warmup!r}")
+        if cfg.sac.bc_loss not in ("log_prob", "mse"):
+            raise ValueError(f"training config: sac.bc_loss must be log_prob or mse, got {cfg.sac.bc_loss!r}")
         if cfg.algo == "discrete_sac" and cfg.bc_updates:
             raise ValueError("training config: bc_updates is for sac (discrete_sac's warm start is critic_warmup)")
         if cfg.warmup_hold < 1 or not 0.0 <= cfg.warmup_noise <= (1.0 if cfg.algo == "discrete_sac" else 2.0):
