@@ -42,9 +42,9 @@ def load_worker(method: str, terrain: str):
     from cobra_local_nav.learning.rollout import RolloutWorker
     from cobra_local_nav.library import policies_dir
     tensors, manifest = load_policy(policies_dir() / method)
-    if manifest["kind"] == "adaptors":
-        from cobra_local_nav.library import LIBRARY, check_library, load_library
-        check_library(manifest, load_library(tuple(manifest.get("library_sha256") or LIBRARY)))
+    if manifest["kind"] == "adaptors":             # refused over another library
+        from cobra_local_nav.library import adaptor_library
+        adaptor_library(manifest)
     kwargs = {k: v for k, v in manifest["env"]["kwargs"].items() if k not in ("terrain", "randomize")}
     spec = {"id": manifest["env"]["id"], "kwargs": {**kwargs, "terrain": terrain, "terrain_seed": 0, **EPISODE}}
     worker = RolloutWorker(spec, manifest.get("actor", {"kind": "gaussian", "hidden": manifest["hidden"]}), seed=0)

@@ -19,7 +19,7 @@ import numpy as np
 import torch
 
 from cobra_local_nav.learning.policy_io import PolicyFileError, check_shapes, load_policy
-from cobra_local_nav.library import LIBRARY, GaitActor, check_library, load_library, policies_dir
+from cobra_local_nav.library import LIBRARY, GaitActor, adaptor_library, policies_dir
 from cobra_local_nav.observation import N_TAXELS, NavObservation  # noqa: F401  (re-exported)
 from cobra_sim import mdp
 
@@ -59,8 +59,7 @@ class AdaptivePolicy:
         from cobra_sim.tactile import TaxelLayout
         folder = policies_dir() / name
         tensors, manifest = load_policy(folder, {"kind": "adaptors"})
-        self.library = load_library(tuple(manifest.get("library_sha256") or LIBRARY), n=n)
-        check_library(manifest, self.library)
+        self.library = adaptor_library(manifest, n)
         kwargs = manifest.get("env", {}).get("kwargs", {})
         rate, seconds = float(kwargs.get("history_rate", 10.0)), float(kwargs.get("history_time", 1.0))
         self.frames, self.every = int(round(seconds * rate)), int(round(50.0 / rate))

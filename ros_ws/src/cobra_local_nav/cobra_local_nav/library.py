@@ -106,6 +106,14 @@ def library_sha256(library: list[GaitActor]) -> dict:
     return {g.name: g.manifest["sha256"] for g in library}
 
 
+def adaptor_library(manifest: dict, n: int = 11) -> list[GaitActor]:
+    """The library gaits an Adaptor policy's ``manifest`` chooses among, checked to be the
+    ones it was trained over (check_library)."""
+    library = load_library(tuple(manifest.get("library_sha256") or LIBRARY), n=n)
+    check_library(manifest, library)
+    return library
+
+
 def check_library(manifest: dict, library: list[GaitActor]) -> None:
     """PolicyFileError unless the Adaptors of ``manifest`` were trained over exactly these
     gaits (their one-hot choices index the library: another M_i is another policy)."""

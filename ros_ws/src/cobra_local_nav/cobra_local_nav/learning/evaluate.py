@@ -38,9 +38,11 @@ def actor_policy(actor):
     from cobra_local_nav.learning.sac import act, scale_action
 
     def policy(env, obs):
-        space = env.action_space
-        return scale_action(act(actor, flatten_obs(env.observation_space, obs), deterministic=True),
-                            space.low, space.high)
+        # The bounds in float64, as RolloutWorker scales them: in this chaotic simulation a
+        # 1e-7 difference in the action gives another episode, and the trainer's evaluation of
+        # the same actor on the same seeds should be the same.
+        low, high = env.action_space.low.astype(np.float64), env.action_space.high.astype(np.float64)
+        return scale_action(act(actor, flatten_obs(env.observation_space, obs), deterministic=True), low, high)
     return policy
 
 
