@@ -84,19 +84,25 @@ def test_scale_action_maps_the_box():
 
 @pytest.mark.parametrize("bc_loss", ["log_prob", "mse"])
 def test_cloning_fits_the_teacher_and_the_q_filter_gates_it(bc_loss):
-    """clone_update moves the mean (log_prob: and spread) onto the teacher's actions; in an
+    """clone_update moves the mean and the spread onto the teacher's actions; in an
     update with a demo batch, the cloning term acts only where the critics rate the teacher higher."""
     rng = np.random.default_rng(0)
     obs = rng.normal(size=(512, 2)).astype(np.float32)
     teacher = np.tanh(obs[:, :1] * 2).astype(np.float32)               # a = tanh(2 s_0)
     demo = {"obs": torch.from_numpy(obs), "act": torch.from_numpy(teacher + rng.normal(0, 0.05, teacher.shape).astype(np.float32))}
     sac = SAC(2, 1, SACConfig(hidden=(32, 32), lr=3e-3, bc_loss=bc_loss), seed=0)
+
+    def spread():                                                       # of the sampled actions
+        with torch.no_grad():
+            mean, _ = sac.actor(demo["obs"], deterministic=True)
+            return mean, float(torch.stack([sac.actor(demo["obs"])[0] - mean for _ in range(20)]).std())
+    _, spread0 = spread()
     for _ in range(400):
         idx = rng.integers(0, 512, 128)
         sac.clone_update({k: v[idx] for k, v in demo.items()})
-    with torch.no_grad():
-        mean, _ = sac.actor(demo["obs"], deterministic=True)
+    mean, spread1 = spread()
     assert float((mean - torch.from_numpy(teacher)).abs().mean()) < 0.1
+    assert spread1 < 0.5 * spread0                  # toward the teacher's noise, from the initial std ~1
     batch = {"obs": demo["obs"][:64], "act": demo["act"][:64], "rew": torch.zeros(64),
              "next_obs": demo["obs"][:64], "done": torch.ones(64)}
     stats = sac.update(batch, demo={k: v[:64] for k, v in demo.items()}, bc_weight=1.0)

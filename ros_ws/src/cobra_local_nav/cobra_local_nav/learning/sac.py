@@ -77,10 +77,12 @@ class SquashedGaussianActor(nn.Module):
         return torch.tanh(u), squashed_log_prob(u, mu, log_std)
 
 
-    def log_prob(self, obs: torch.Tensor, a: torch.Tensor) -> torch.Tensor:
-        """log pi(a|obs) of given actions in (-1, 1) (eq. 21 at u = atanh a), for cloning."""
+    def log_prob(self, obs: torch.Tensor, a: torch.Tensor, spread_only: bool = False) -> torch.Tensor:
+        """log pi(a|obs) of given actions in (-1, 1) (eq. 21 at u = atanh a), for cloning;
+        ``spread_only``: its gradient reaches only the log-std head (mean and body held)."""
         h = self.body(obs)
-        mu, log_std = self.mu(h), torch.clamp(self.log_std(h), LOG_STD_MIN, LOG_STD_MAX)
+        mu, h_std = (self.mu(h).detach(), h.detach()) if spread_only else (self.mu(h), h)
+        log_std = torch.clamp(self.log_std(h_std), LOG_STD_MIN, LOG_STD_MAX)
         return squashed_log_prob(torch.atanh(torch.clamp(a, -0.995, 0.995)), mu, log_std)
 
 
@@ -121,10 +123,12 @@ class SAC:
     def clone_loss(self, obs: torch.Tensor, act: torch.Tensor) -> torch.Tensor:
         """Per-sample cloning loss of the teacher's actions ``act`` (config.bc_loss):
         -log pi(a|s), whose noise sets the actor's spread, or the squared error of the
-        deterministic action tanh(mu(s)), the regression onto the teacher's mean action."""
+        deterministic action tanh(mu(s)), the regression onto the teacher's mean action,
+        plus -log pi(a|s) for the log-std head alone (the spread fits the teacher's noise,
+        so that the actor explores as the warm-up did, not with its initial std of ~1)."""
         if self.config.bc_loss == "mse":
             a_pi, _ = self.actor(obs, deterministic=True)
-            return ((a_pi - act) ** 2).sum(-1)
+            return ((a_pi - act) ** 2).sum(-1) - self.actor.log_prob(obs, act, spread_only=True)
         return -self.actor.log_prob(obs, act)
 
     def clone_update(self, batch: dict) -> float:

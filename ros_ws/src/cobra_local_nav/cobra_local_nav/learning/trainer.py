@@ -56,7 +56,8 @@ class TrainConfig:
     critic_warmup: int = 0             # critic-only updates after them (the actor held)
     bc_weight: float = 0.0             # weight of the Q-filtered cloning of the warm-up data in the
                                        # actor loss (sac.SAC.update), while the replay keeps that data
-    bc_filter: bool = True             # clone only where the critics rate the teacher higher (Q-filter)
+    bc_filter: bool = True             # clone only where the critics rate the teacher higher (Q-filter;
+                                       # with noisy teacher actions it switches the cloning off: README)
     updates_per_step: float = 1.0
     buffer_size: int = 300_000
     chunk: int = 50                    # transitions per worker call
@@ -306,6 +307,8 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
                     stats = sac.update(buf.sample(batch_size), actor=False)
                 counters["warm_started"] = True
                 since_sync = cfg.sync_every
+                if cfg.algo == "sac" and cfg.bc_updates and cfg.warmup not in LIBRARY:
+                    evaluate(counters["env_steps"])     # the clone of the teacher is a candidate
             if buf.size >= batch_size and counters["env_steps"] >= cfg.start_steps:
                 clone = cfg.bc_weight > 0 and cfg.warmup != "random" and not buf.wrapped
                 for _ in range(int(round(n * cfg.updates_per_step))):
@@ -321,7 +324,8 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
             if bar is not None:
                 bar.update(n)
             steps = counters["env_steps"]
-            if steps - last_eval >= cfg.eval_every or steps >= cfg.total_steps:
+            # Periodic evaluations start with the learner's actor (not the warm-up's actor).
+            if (steps - last_eval >= cfg.eval_every and steps >= cfg.start_steps) or steps >= cfg.total_steps:
                 last_eval = steps
                 eval_return = evaluate(steps)
             if steps - last_log >= cfg.log_every or steps >= cfg.total_steps:
