@@ -42,3 +42,21 @@ def test_no_evaluation_of_the_warmup_actor(tmp_path, monkeypatch, warmup):
     been trained (random) or not acted (a teacher without cloning)."""
     calls = evaluations(tmp_path, monkeypatch, warmup=warmup, eval_every=10)
     assert calls == [10, 20]                # at 20 (after its 10 updates) and 30, not at 10
+
+
+def test_the_target_entropy_can_keep_the_warm_starts_noise(tmp_path):
+    """warmup_entropy: SAC's target entropy becomes the clone's entropy on the warm-up states
+    (measured after cloning), and a checkpoint carries it to a resumed run."""
+    from cobra_local_nav.learning.sac import SAC
+    cfg = TrainConfig.from_dict({"total_steps": 30, "start_steps": 20, "chunk": 10, "eval_episodes": 1,
+                                 "eval_every": 100_000, "checkpoint_every": 10, "warmup": "scripted_sidewinding",
+                                 "warmup_noise": 0.05, "bc_updates": 50, "warmup_entropy": True,
+                                 "sac": {"hidden": [8, 8], "batch_size": 8}})
+    result = train(tmp_path / "run", SPEC, cfg, progress=False)
+    sac = result["sac"]
+    assert sac.target_entropy == result["counters"]["target_entropy"] != -6.0
+    resumed = SAC(21, 6, cfg.sac)
+    resumed.load_state_dict(sac.state_dict())
+    assert resumed.target_entropy == pytest.approx(sac.target_entropy)
+    with pytest.raises(ValueError, match="warmup_entropy"):
+        TrainConfig.from_dict({"algo": "discrete_sac", "warmup_entropy": True})

@@ -207,7 +207,8 @@ class SAC:
         return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
                 "critic_target": self.critic_target.state_dict(), "log_alpha": self.log_alpha.detach().clone(),
                 "actor_opt": self.actor_opt.state_dict(), "critic_opt": self.critic_opt.state_dict(),
-                "alpha_opt": self.alpha_opt.state_dict(), "updates": self.updates}
+                "alpha_opt": self.alpha_opt.state_dict(), "updates": self.updates,
+                "target_entropy": torch.tensor(self.target_entropy)}
 
     def load_state_dict(self, state: dict) -> None:
         self.actor.load_state_dict(state["actor"])
@@ -219,6 +220,8 @@ class SAC:
         self.critic_opt.load_state_dict(state["critic_opt"])
         self.alpha_opt.load_state_dict(state["alpha_opt"])
         self.updates = int(state["updates"])
+        if "target_entropy" in state:                    # set by the trainer's warm start
+            self.target_entropy = float(state["target_entropy"])
 
 
 def act(actor: SquashedGaussianActor, obs: np.ndarray, deterministic: bool = False) -> np.ndarray:

@@ -58,6 +58,8 @@ class TrainConfig:
                                        # actor loss (sac.SAC.update), while the replay keeps that data
     bc_filter: bool = True             # clone only where the critics rate the teacher higher (Q-filter;
                                        # with noisy teacher actions it switches the cloning off: README)
+    warmup_entropy: bool = False       # sac: after the warm start, SAC's target entropy is the clone's
+                                       # entropy on the warm-up states (the teacher's noise), not -dim(A)
     updates_per_step: float = 1.0
     buffer_size: int = 300_000
     chunk: int = 50                    # transitions per worker call
@@ -90,8 +92,9 @@ class TrainConfig:
             raise ValueError(f"training config: warmup must be one of {allowed} for {cfg.algo}, got {cfg.warmup!r}")
         if cfg.sac.bc_loss not in ("log_prob", "mse"):
             raise ValueError(f"training config: sac.bc_loss must be log_prob or mse, got {cfg.sac.bc_loss!r}")
-        if cfg.algo == "discrete_sac" and cfg.bc_updates:
-            raise ValueError("training config: bc_updates is for sac (discrete_sac's warm start is critic_warmup)")
+        if cfg.algo == "discrete_sac" and (cfg.bc_updates or cfg.warmup_entropy):
+            raise ValueError("training config: bc_updates and warmup_entropy are for sac (discrete_sac's warm "
+                             "start is critic_warmup, its target entropy discrete.target_entropy_fraction)")
         if cfg.warmup_hold < 1 or not 0.0 <= cfg.warmup_noise <= (1.0 if cfg.algo == "discrete_sac" else 2.0):
             raise ValueError(f"training config: warmup_hold must be >= 1 and warmup_noise a probability "
                              f"(discrete_sac) or a std <= 2, got {cfg.warmup_hold!r}, {cfg.warmup_noise!r}")
@@ -305,6 +308,10 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
                     stats = {"bc_loss": sac.clone_update(buf.sample(batch_size))}
                 for _ in range(cfg.critic_warmup):
                     stats = sac.update(buf.sample(batch_size), actor=False)
+                if cfg.warmup_entropy:
+                    with torch.no_grad():
+                        _, logp = sac.actor(buf.sample(4096, first=cfg.start_steps)["obs"])
+                    sac.target_entropy = counters["target_entropy"] = -float(logp.mean())
                 counters["warm_started"] = True
                 since_sync = cfg.sync_every
                 if cfg.algo == "sac" and cfg.bc_updates and cfg.warmup not in LIBRARY:
