@@ -107,10 +107,15 @@ def workspace_env(base: dict | None = None) -> dict:
 
 
 def bootstrap(build: bool = True) -> None:
-    """Make sure the venv and workspace are ready, then run this script inside them."""
-    ensure_venv()
-    if build:
-        ensure_build()
+    """Make sure the venv and workspace are ready, then run this script inside them. One
+    process at a time sets up (a lock file): two scripts started together would otherwise
+    both run pip or colcon on the same folders."""
+    import fcntl
+    with open(ROOT / ".bootstrap.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)          # released when the file closes
+        ensure_venv()
+        if build:
+            ensure_build()
     if os.environ.get("COBRA_BOOTSTRAPPED") == "1" and Path(sys.prefix).resolve() == VENV.resolve():
         os.environ.update(NETWORK_ENV)
         return

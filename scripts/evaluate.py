@@ -27,108 +27,58 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _bootstrap import bootstrap  # noqa: E402
+from _bootstrap import ROOT, bootstrap  # noqa: E402
+from evaluation.generalization import cell, mixing_cell, mixing_table, table  # noqa: E402
 
 LIBRARY = [f"M{i}" for i in range(1, 7)]
 LEARNED = LIBRARY + ["cpg", "dr", "rj", "tac", "sac", "adaptive", "adaptive_softmax"]
 SCRIPTED = ["scripted_sidewinding", "scripted_lateral_rolling", "scripted_helical_rolling", "scripted_tumbling"]
 MIXING = ["adaptive", "sac", "adaptive_softmax"]
-EPISODE = {"episode_time": 30.0}
+CAVES = ["rj", "cpg", "dr", "sac", "adaptive", "scripted_sidewinding"]   # Fig. 10's, and the stack's default
 
 
-def load_worker(method: str, terrain: str):
-    """A rollout worker with the shipped policy ``method`` in its training env on ``terrain``."""
-    from cobra_local_nav.learning.policy_io import load_policy
-    from cobra_local_nav.learning.rollout import RolloutWorker
-    from cobra_local_nav.library import policies_dir
-    tensors, manifest = load_policy(policies_dir() / method)
-    if manifest["kind"] == "adaptors":             # refused over another library
-        from cobra_local_nav.library import adaptor_library
-        adaptor_library(manifest)
-    kwargs = {k: v for k, v in manifest["env"]["kwargs"].items() if k not in ("terrain", "randomize")}
-    spec = {"id": manifest["env"]["id"], "kwargs": {**kwargs, "terrain": terrain, "terrain_seed": 0, **EPISODE}}
-    worker = RolloutWorker(spec, manifest.get("actor", {"kind": "gaussian", "hidden": manifest["hidden"]}), seed=0)
-    worker.set_weights(tensors, 0)
-    return worker, kwargs
-
-
-def deterministic(worker):
-    """The worker's actor as a run_episodes policy: its most likely action, in env units."""
-    from cobra_local_nav.learning.rollout import flatten_obs
-    space = worker.env.observation_space
-    return lambda env, obs: worker.env_action(worker.policy_action(flatten_obs(space, obs), deterministic=True))
-
-
-def cell(job: tuple) -> tuple:
-    """(method, terrain, returns) of one method on one terrain."""
-    method, terrain, seeds = job
-    import torch
-    torch.set_num_threads(1)
-    from cobra_local_nav.learning.evaluate import run_episodes, scripted
-    from cobra_local_nav.learning.rollout import make_env
-    if method.startswith("scripted_"):
-        env = make_env({"id": "CobraCPG-v0", "kwargs": {"tactile": False, "terrain": terrain, **EPISODE}})
-        eps = run_episodes(env, scripted(method.removeprefix("scripted_")), seeds)
-        return method, terrain, [e["return"] for e in eps]
-    worker, kwargs = load_worker(method, terrain)
-    eps = run_episodes(worker.env, deterministic(worker), seeds)
-    # r1 is paid every step: an env with shorter steps (RJ: 0.1 s) sums it more often. Its
-    # return is put on the 0.5 s step of the others: r1 x (step / 0.5 s) + r2.
-    scale = float(kwargs.get("policy_dt", 0.5)) / 0.5
-    return method, terrain, [e["r1"] * scale + e["r2"] for e in eps]
-
-
-def mixing_cell(job: tuple) -> tuple:
-    """(method, terrain, stats) of the Adaptors' gait weights: per step and joint, the
-    entropy of the weights over the m gaits (in units of log m: 0 is one gait, 1 the average
-    gait) and the largest weight, with the return."""
-    method, terrain, seeds = job
-    import numpy as np
-    import torch
-    torch.set_num_threads(1)
-    from cobra_local_nav.learning.evaluate import run_episodes
-    worker, _ = load_worker(method, terrain)
-    act, weights_of = deterministic(worker), worker.env.get_wrapper_attr("weights")
-    weights = []
-
-    def recorded(env, obs):
-        a = act(env, obs)
-        weights.append(weights_of(a))                           # (m, n) for this step
-        return a
-    eps = run_episodes(worker.env, recorded, seeds)
-    w = np.stack(weights)                                       # (steps, m, n)
-    entropy = -(w * np.log(np.clip(w, 1e-12, 1.0))).sum(1) / np.log(w.shape[1])
-    return method, terrain, {"entropy_over_log_m": float(entropy.mean()), "max_weight": float(w.max(1).mean()),
-                             "return": float(np.mean([e["return"] for e in eps])), "n": len(seeds)}
-
-
-def table(results: dict, methods, terrains) -> str:
-    lines = ["| method | " + " | ".join(terrains) + " |", "|---" * (len(terrains) + 1) + "|"]
-    for m in methods:
-        row = []
-        for t in terrains:
-            c = results.get(m, {}).get(t)
-            row.append("missing" if c is None else f"{c['mean']:.1f} ± {c['std']:.1f}")
-        lines.append(f"| {m} | " + " | ".join(row) + " |")
-    return "\n".join(lines)
-
-
-def mixing_table(results: dict, methods, terrains) -> str:
-    """Per method: the weights' entropy (log m units) and largest weight, over the terrains."""
-    lines = ["| method | weight entropy / log m | largest weight | return |", "|---|---|---|---|"]
-    for m in methods:
-        cells = [results[m][t] for t in terrains if t in results.get(m, {})]
-        if not cells:
-            lines.append(f"| {m} | missing | missing | missing |")
-            continue
-        mean = {k: sum(c[k] for c in cells) / len(cells) for k in ("entropy_over_log_m", "max_weight", "return")}
-        lines.append(f"| {m} | {mean['entropy_over_log_m']:.3f} | {mean['max_weight']:.3f} | {mean['return']:.1f} |")
-    return "\n".join(lines)
+def caves(p, args) -> int:
+    """Each method from one corner of each cave to the opposite one (evaluation/caves.py)."""
+    methods = args.methods or CAVES
+    bad = [m for m in methods if m not in SCRIPTED + LEARNED or m in LIBRARY + ["adaptive_softmax"]]
+    if bad:
+        p.error(f"--methods: {bad} are not cave methods; choose from {SCRIPTED + LEARNED[6:-1]}")
+    if not 1 <= args.workers <= 64 or not 1.0 <= args.time_limit <= 36_000 or min(args.cave_seeds) < 0:
+        p.error("--workers in 1..64, --time-limit in 1..36000 sim s, --cave-seeds >= 0")
+    bootstrap()
+    import multiprocessing as mp
+    from evaluation.caves import run_job, write_run
+    from cobra_local_nav.policies import PolicyError, make_policy
+    for m in methods:                          # refuse an unloadable policy before the runs
+        try:
+            make_policy(m)
+        except PolicyError as exc:
+            p.error(f"--methods {m}: {exc}")
+    jobs = [(s, m, args.time_limit) for s in args.cave_seeds for m in methods]
+    print(f"{len(jobs)} cave runs on {args.workers} processes (at most {args.time_limit:.0f} sim s each; "
+          f"about {len(jobs) * args.time_limit / 30 / args.workers / 60:.0f} min at most, at ~30x real time)",
+          file=sys.stderr)
+    args.out.mkdir(parents=True, exist_ok=True)
+    runs, t0 = [], time.monotonic()
+    with mp.get_context("spawn").Pool(args.workers) as pool:
+        for k, run in enumerate(pool.imap_unordered(run_job, jobs), 1):
+            write_run(args.out, run)
+            runs.append({key: run[key] for key in ("cave_seed", "method", "success", "time_s", "path_m", "falls")})
+            print(f"[{k}/{len(jobs)}] {run['method']} in cave {run['cave_seed']}: {run['reason']} after "
+                  f"{run['time_s']:.0f} s, {run['path_m']:.0f} m ({time.monotonic() - t0:.0f} s)",
+                  file=sys.stderr, flush=True)
+    runs.sort(key=lambda r: (r["cave_seed"], methods.index(r["method"])))
+    if args.json:
+        print(json.dumps({"runs": runs, "time_limit_s": args.time_limit}, indent=1))
+    else:
+        from evaluation.caves import cave_table
+        print(cave_table(runs, methods))
+    return 0
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["generalization", "mixing"])
+    p.add_argument("what", choices=["generalization", "mixing", "caves"])
     p.add_argument("--methods", nargs="+", help="default: every method (generalization); "
                    f"{' '.join(MIXING)} (mixing)")
     p.add_argument("--terrains", nargs="+", help="default: T1..T8 (worlds.yaml terrains); the phase-2 "
@@ -136,8 +86,15 @@ def main(argv=None) -> int:
     p.add_argument("--episodes", type=int, default=10)
     p.add_argument("--seeds", type=int, default=30_000, help="first reset seed (episodes use seed, seed+1, ...)")
     p.add_argument("--workers", type=int, default=2, help="parallel processes")
+    p.add_argument("--cave-seeds", nargs="+", type=int, default=list(range(5)), help="caves: the caves (0-4)")
+    p.add_argument("--time-limit", type=float, default=900.0,
+                   help="caves: sim seconds before a run counts as failed")
+    p.add_argument("--out", type=Path, default=ROOT / "results" / "caves",
+                   help="caves: folder for each run's trajectory (CSV) and gait selection")
     p.add_argument("--json", action="store_true")
     args = p.parse_args(argv)
+    if args.what == "caves":
+        return caves(p, args)
     if args.methods is None:
         args.methods = SCRIPTED + LEARNED if args.what == "generalization" else list(MIXING)
     if args.what == "mixing" and not set(args.methods) <= set(MIXING):

@@ -106,8 +106,6 @@ def test_policy_swap(stack):
     assert ok.returncode == 0 and "Set parameter successful" in ok.stdout
     bad = ros2(stack, "param", "set", "/local_nav", "policy", "moonwalk")
     assert bad.returncode == 1 and "unknown policy 'moonwalk'" in bad.stdout
-    refused = ros2(stack, "param", "set", "/local_nav", "policy", "rj")
-    assert refused.returncode == 1 and "every 0.1 s" in refused.stdout
     assert "scripted_lateral_rolling" in ros2(stack, "param", "get", "/local_nav", "policy").stdout
     time.sleep(3)                         # a policy step or more of sim time
     gaits = yaml.safe_load(ros2(stack, "topic", "echo", "/local_nav/gait_selection", "--once").stdout.split("---")[0])

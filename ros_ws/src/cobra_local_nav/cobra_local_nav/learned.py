@@ -4,7 +4,8 @@ shipped policies folder (cobra_local_nav.library.policies_dir):
 - ``M1``..``M6``, ``cpg``, ``dr``: a gait actor on the 21-D state (one CPG);
 - ``tac``: a gait actor on the state plus the last taxel frames;
 - ``adaptive`` (decSAC) and ``sac`` (centralized): the tactile Adaptors choosing, per joint,
-  one of the library's gaits M1..M6, whose CPGs all run (cpg.CPGBank).
+  one of the library's gaits M1..M6, whose CPGs all run (cpg.CPGBank);
+- ``rj``: the joint targets themselves, every 0.1 s (no CPG).
 
 Each is asked once per policy step with a ``NavObservation`` and answers a policies.Decision.
 The state is built exactly as in training (cobra_sim.mdp.robot_state): joint positions, the
@@ -88,11 +89,41 @@ class AdaptivePolicy:
         return _decision(stacked, choice, choice)
 
 
+class JointTargetsPolicy:
+    """rj: the 11 joint targets straight from the actor on the 21-D state (no CPG), every
+    ``period`` s (its training env's policy_dt, 0.1 s), scaled onto +/- the joint range."""
+
+    def __init__(self, name: str, n: int = 11):
+        from cobra_local_nav.learning.sac import SquashedGaussianActor, scale_action
+        from cobra_sim.params import load_robot_params
+        tensors, manifest = load_policy(policies_dir() / name, {"kind": "baseline"})
+        if manifest.get("env", {}).get("id") != "CobraJoint-v0" or manifest["act_dim"] != n \
+                or manifest["obs_dim"] != mdp.STATE_DIM:
+            raise PolicyFileError(f"policy {name!r}: not a joint-target actor ({mdp.STATE_DIM}-D state -> "
+                                  f"{n} targets on CobraJoint-v0); its manifest says {manifest.get('env', {}).get('id')!r}, "
+                                  f"{manifest['obs_dim']} -> {manifest['act_dim']}")
+        self.actor = SquashedGaussianActor(mdp.STATE_DIM, n, tuple(manifest["hidden"]))
+        check_shapes(self.actor, tensors, name)
+        self.actor.load_state_dict(tensors)
+        self.actor.eval()
+        self.period = float(manifest["env"].get("kwargs", {}).get("policy_dt", 0.1))
+        limit = float(load_robot_params().robot["joint_range"])
+        self.low, self.high, self.scale = np.full(n, -limit), np.full(n, limit), scale_action
+        self.n, self.touch = n, False
+
+    def decide(self, obs: NavObservation):
+        from cobra_local_nav.policies import Decision
+        with torch.no_grad():
+            a, _ = self.actor(torch.as_tensor(obs.state(), dtype=torch.float32)[None], deterministic=True)
+        zeros = np.zeros(self.n)
+        return Decision(zeros, zeros, np.zeros(self.n - 1), zeros, np.zeros(self.n, np.uint8),
+                        targets=self.scale(a[0].numpy().astype(float), self.low, self.high))
+
+
 def make_learned(name: str, n: int = 11):
     """The trained policy ``name``; PolicyFileError (a ValueError) says what is missing or wrong."""
     if name in ("adaptive", "sac"):
         return AdaptivePolicy(name, n)
     if name == "rj":
-        raise PolicyFileError("policy 'rj' acts on joint targets every 0.1 s, which /local_nav (a CPG at a "
-                              "0.5 s policy step) does not run; evaluate it in process (scripts/evaluate.py)")
+        return JointTargetsPolicy(name, n)
     return GaitPolicy(name, n)

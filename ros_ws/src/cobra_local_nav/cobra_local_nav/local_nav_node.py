@@ -30,10 +30,9 @@ from std_msgs.msg import UInt8MultiArray
 from cobra_joint_ctrl.spin_ros import JOINT_NAMES, TICK_QOS, WAYPOINT_QOS, run
 from cobra_joint_ctrl.tick_sync import StampBuffer, split_ns, stamp_ns
 from cobra_sim.ros_io import cloud_points
-from cobra_local_nav.cpg import CPGBank
-from cobra_local_nav.gaits import cpg_config
+from cobra_local_nav.local_nav import LocalNav
 from cobra_local_nav.observation import N_TAXELS, NavObservation
-from cobra_local_nav.policies import PolicyError, make_policy, policy_names
+from cobra_local_nav.policies import PolicyError, policy_names
 
 N = 11
 
@@ -57,15 +56,9 @@ class LocalNavNode(Node):
             description="wait for /odom and /waypoint stamped t at policy ticks", read_only=True))
         self.lockstep = self.get_parameter("lockstep").value
         self.period_ns = int(round(self.get_parameter("policy_period").value * 1e9))
-        self.limit = self.get_parameter("joint_range").value
-        self.policy_name = self.get_parameter("policy").value
-        self.policy = make_policy(self.policy_name)
-        self.pending = None
+        self.core = LocalNav(self.get_parameter("policy").value, self.get_parameter("joint_range").value,
+                             policy_period=self.get_parameter("policy_period").value)
         self.add_on_set_parameters_callback(self.on_set_parameters)
-        cfg = cpg_config()
-        self.cpg = None
-        self.rows = np.zeros(N, np.int64)
-        self.cpg_cfg = cfg
         self.buffer = StampBuffer(["states", "odom", "waypoint"])
         self.last_tick = -1
         self.pub_targets = self.create_publisher(JointState, "/joint_targets", TICK_QOS)
@@ -80,7 +73,7 @@ class LocalNavNode(Node):
         self.imu = None
         self.create_subscription(PointCloud2, "/tactile", lambda data: self.tactile.append(data), TICK_QOS, raw=True)
         self.create_subscription(Imu, "/imu/data", self.on_imu, TICK_QOS, raw=True)
-        self.get_logger().info(f"policy {self.policy_name}, policy step {self.period_ns / 1e9} s, "
+        self.get_logger().info(f"policy {self.core.policy_name}, policy step {self.period_ns / 1e9} s, "
                                f"{'lockstep' if self.lockstep else 'free running'}")
 
     # ---------------------------------------------------------------- parameters
@@ -88,11 +81,10 @@ class LocalNavNode(Node):
         for p in params:
             if p.name == "policy":
                 try:
-                    policy = make_policy(p.value)
+                    self.core.swap(p.value)
                 except PolicyError as exc:
                     self.get_logger().warn(f"policy swap to {p.value!r} rejected: {exc}")
                     return SetParametersResult(successful=False, reason=str(exc))
-                self.pending = (p.value, policy)
         return SetParametersResult(successful=True)
 
     # ---------------------------------------------------------------- messages
@@ -128,7 +120,7 @@ class LocalNavNode(Node):
                 return
 
     def tick(self, ns: int) -> bool:
-        policy_tick = self.cpg is None or ns % self.period_ns == 0
+        policy_tick = self.core.due(ns)
         if policy_tick:
             odom, waypoint = self.inputs_for(ns)
             if odom is None or waypoint is None:
@@ -140,8 +132,7 @@ class LocalNavNode(Node):
                 return False                     # wait for them
             self.policy_step(ns, odom, waypoint)
         # Integrate with the step the CPG is really advanced by: the stamps' difference.
-        dt = (ns - self.last_tick) / 1e9 if self.last_tick >= 0 else self.cpg.dt
-        x = np.clip(CPGBank.select(self.cpg.step(dt), self.rows), -self.limit, self.limit)
+        x = self.core.tick((ns - self.last_tick) / 1e9 if self.last_tick >= 0 else None)
         out = JointState()
         out.header.stamp.sec, out.header.stamp.nanosec = split_ns(ns)
         out.name = JOINT_NAMES
@@ -168,27 +159,16 @@ class LocalNavNode(Node):
             q = deserialize_message(self.imu, Imu).orientation
             imu = np.array([q.w, q.x, q.y, q.z])
         tactile = np.zeros((0, N_TAXELS), np.float32)
-        if getattr(self.policy, "touch", False):        # parsed only for the policies that read it
+        if self.core.touch:                              # parsed only for the policies that read it
             frames = [cloud_points(deserialize_message(raw, PointCloud2))["force"] for raw in self.tactile]
             tactile = np.array([f for f in frames if f.shape == (N_TAXELS,)], np.float32).reshape(-1, N_TAXELS)
         return NavObservation(p.position.x, p.position.y, p.position.z, yaw_of(p.orientation),
                               w.position.x, w.position.y, yaw_of(w.orientation), joints, imu, tactile)
 
     def policy_step(self, ns: int, odom: Odometry, waypoint: PoseStamped) -> None:
-        if self.pending is not None:
-            name, self.policy = self.pending
-            self.pending = None
-            self.get_logger().info(f"policy {self.policy_name} -> {name} at t={ns / 1e9:.2f} s")
-            self.policy_name = name
-        d = self.policy.decide(self.observation(ns, odom, waypoint))
-        R, omega, theta, delta = (np.atleast_2d(v) for v in (d.R, d.omega, d.theta, d.delta))
-        self.rows = np.zeros(N, np.int64) if d.rows is None else np.asarray(d.rows, np.int64)
-        if self.cpg is None or self.cpg.m != len(R):     # the first step, or a swap to another number of gaits
-            self.cpg = CPGBank(len(R), N, a=self.cpg_cfg["a"], mu=self.cpg_cfg["mu"], dt=0.01)
-            self.cpg.set_inputs(R, omega, theta, delta)
-            self.cpg.reset()
-        else:
-            self.cpg.set_inputs(R, omega, theta, delta)
+        if self.core.pending is not None:
+            self.get_logger().info(f"policy {self.core.policy_name} -> {self.core.pending[0]} at t={ns / 1e9:.2f} s")
+        d = self.core.policy_step(self.observation(ns, odom, waypoint))
         self.pub_gaits.publish(UInt8MultiArray(data=[int(v) for v in d.gait_selection]))
 
 

@@ -7,8 +7,8 @@ follows, given the robot's pose and the waypoint. Names (BRIEF §3):
 - ``adaptive`` (gait library + tactile Adaptors, the default), ``sac``, ``cpg``, ``dr``, ``tac``
   and the library's gaits ``M1``..``M6``: the trained policies (cobra_local_nav.learned), loaded
   from the shipped policies folder. A missing, corrupt or mismatched file is refused with the
-  reason (and /local_nav keeps its running policy). ``rj`` (joint targets every 0.1 s) is
-  refused by /local_nav with that reason; the evaluation runs it in process.
+  reason (and /local_nav keeps its running policy). ``rj`` answers joint targets (no CPG)
+  every 0.1 s, its own policy step (a policy's ``period``, where it has one).
 Every policy answers ``decide(NavObservation)``; the scripted ones read only the pose.
 """
 
@@ -42,6 +42,8 @@ class Decision:
     delta: np.ndarray
     gait_selection: np.ndarray     # (n,) uint8: the gait each joint follows (published as is)
     rows: np.ndarray | None = None
+    targets: np.ndarray | None = None   # (n,) rad: joint targets held until the next step, in
+                                        # place of the CPG (rj); the CPG inputs are then unused
 
 
 class ScriptedSteering:

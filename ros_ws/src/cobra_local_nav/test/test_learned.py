@@ -71,10 +71,25 @@ def test_gait_and_adaptive_policies_decide(shipped):
     assert d.rows.min() >= 0 and d.rows.max() <= 5 and d.gait_selection.tolist() == d.rows.tolist()
 
 
+def test_rj_answers_joint_targets_inside_the_range_every_0_1_s(shipped):
+    save_policy(shipped / "rj", SquashedGaussianActor(21, 11, (8, 8)).state_dict(),
+                {**GAIT, "name": "rj", "terrains": ["T1"], "kind": "baseline", "act_dim": 11,
+                 "env": {"id": "CobraJoint-v0", "kwargs": {"policy_dt": 0.1}}})
+    policy = make_policy("rj")
+    nav = learned.NavObservation(0, 0, 0.05, 0.3, 2.0, -1.0, 0.0, np.zeros(11), np.array([1.0, 0, 0, 0]),
+                                 np.zeros((0, 207)))
+    d = policy.decide(nav)
+    assert policy.period == 0.1 and d.targets.shape == (11,) and np.abs(d.targets).max() <= 1.5708
+
+
 def test_missing_corrupt_and_unrunnable_policies_are_refused(shipped):
     with pytest.raises(PolicyError, match="tac.*missing"):
         make_policy("tac")
-    with pytest.raises(PolicyError, match="0.1 s"):
+    with pytest.raises(PolicyError, match="rj.*missing"):
+        make_policy("rj")
+    save_policy(shipped / "rj", SquashedGaussianActor(21, 6, (8, 8)).state_dict(),    # a gait, not targets
+                {**GAIT, "name": "rj", "terrains": ["T1"], "kind": "baseline", "env": {"id": "CobraCPG-v0", "kwargs": {}}})
+    with pytest.raises(PolicyError, match="not a joint-target actor"):
         make_policy("rj")
     (shipped / "M1" / "weights.safetensors").write_bytes(b"garbage")
     with pytest.raises(PolicyError, match="checksum"):

@@ -1,0 +1,232 @@
+"""Cave navigation in one process, lockstep (paper Fig. 10 and 13): the ROS stack's cores
+(cobra_sim.core.CobraSim, cobra_joint_ctrl.pid.JointPID, cobra_local_nav.local_nav.LocalNav,
+cobra_planner.navigator.Navigator), with each node's parameters from its package's config/,
+stepped in the order the lockstep stack runs them. Tick k (t = k x 10 ms):
+
+1. /cobra_sim publishes the state at t: /joint_states and /imu/data every tick, /odom every
+   ``control_rate / odom_rate`` ticks, /tactile every ``control_rate / tactile_rate``;
+2. /planner answers each /odom with the waypoint stamped t (Navigator.update);
+3. /local_nav, at a policy tick, decides from the /odom and /waypoint stamped t, the joint
+   positions at t, the IMU and the last 50 /tactile frames; every tick it integrates the CPGs
+   into /joint_targets stamped t (LocalNav);
+4. /joint_ctrl answers with the PID effort toward /joint_targets(t - target_delay_ticks);
+5. /cobra_sim steps the physics with that effort to t + 10 ms.
+
+Orientations go through the same quaternions as the messages (yaw -> (z, w) -> yaw), and the
+taxel forces through the PointCloud2's float32, so the numbers the cores see are the ones the
+nodes see. What /local_nav's deque holds at a policy tick is the one race of the ROS run (the
+/tactile of tick t is published before the /waypoint it waits for, so it is there as a rule).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+import yaml
+
+FALL_SPEED = 1.0          # m/s: a CoM descending faster than this is falling (a gait moves < 0.6 m/s)
+
+
+def node_parameters(package: str, node: str, file: str) -> dict:
+    """The ``ros__parameters`` of ``node`` in ``package``'s installed config/``file``."""
+    from cobra_joint_ctrl.share import share_file
+    return yaml.safe_load(open(share_file(package, "config", file)))[node]["ros__parameters"]
+
+
+def msg_yaw(yaw: float) -> float:
+    """A yaw as it comes out of a message: (z, w) = (sin, cos)(yaw / 2), then atan2 (yaw_of)."""
+    z, w = float(np.sin(yaw / 2)), float(np.cos(yaw / 2))
+    return math.atan2(2 * (w * z), 1 - 2 * (z * z))
+
+
+def msg_yaw_math(yaw: float) -> float:
+    """As msg_yaw, for the planner's waypoint (planner_node.pose uses math.sin / math.cos)."""
+    z, w = math.sin(yaw / 2), math.cos(yaw / 2)
+    return math.atan2(2 * (w * z), 1 - 2 * (z * z))
+
+
+def corners(world) -> tuple[tuple[float, float], tuple[float, float]]:
+    """The start and the goal of an evaluation run: the centres of the free blocks nearest to
+    two opposite corners of the cave (lowest and highest row + column; the cave keeps only its
+    largest connected free region, so one reaches the other)."""
+    free = np.argwhere(world.blocks == 0)
+    s = free.sum(1)
+    return world.block_center(*free[np.argmin(s)]), world.block_center(*free[np.argmax(s)])
+
+
+@dataclass
+class CaveRun:
+    cave_seed: int
+    method: str
+    goal: tuple
+    success: bool = False
+    reason: str = ""
+    time_s: float = 0.0                     # sim s to the goal, or until the run stopped
+    path_m: float = 0.0                     # CoM path length (m), over the /odom samples
+    falls: int = 0                          # times the CoM fell (descended faster than FALL_SPEED)
+    diverged: int = 0                       # physics divergences (the sim node resets the PID hold)
+    replans: int = 0
+    trajectory: list = field(default_factory=list)    # (t, x, y, z, yaw) per /odom
+    selection: list = field(default_factory=list)     # (t, gait per joint) per policy step
+    plan: list = field(default_factory=list)          # the first route's path [(x, y)]
+
+    def summary(self) -> dict:
+        return {"cave_seed": self.cave_seed, "method": self.method, "success": self.success,
+                "time_s": round(self.time_s, 2), "path_m": round(self.path_m, 2), "falls": self.falls,
+                "reason": self.reason}
+
+
+class InProcessStack:
+    """The four nodes' cores on one cave, stepped in lockstep (module docstring)."""
+
+    def __init__(self, cave_seed: int, policy: str, start: tuple, goal: tuple):
+        from cobra_joint_ctrl.pid import JointPID, load_gains
+        from cobra_local_nav.local_nav import LocalNav
+        from cobra_planner.costmap import Costmap
+        from cobra_planner.navigator import NavConfig, Navigator
+        from cobra_sim.core import CobraSim
+        from cobra_sim.params import load_robot_params
+        from cobra_sim.worlds import make_world
+        sim_p = node_parameters("cobra_sim", "cobra_sim", "cobra_sim.yaml")
+        params = load_robot_params().with_overrides(simulation={
+            k: sim_p[k] for k in ("physics_dt", "control_rate", "tactile_rate")})
+        self.world = make_world("cave", "T1", cave_seed)
+        self.sim = CobraSim(self.world, params)
+        self.cave_seed, self.policy_name = cave_seed, policy
+        self.sim.reset(float(start[0]), float(start[1]), 0.0)
+        self.tick_ns = int(round(self.sim.control_dt * 1e9))
+        rate = params.simulation["control_rate"]
+        self.tactile_every = max(1, int(round(rate / params.simulation["tactile_rate"])))
+        self.odom_every = max(1, int(round(rate / sim_p["odom_rate"])))
+        nav_p = node_parameters("cobra_planner", "planner", "planner.yaml")
+        self.nav = Navigator(NavConfig(**nav_p))
+        grid = self.world.traversability_grid()
+        self.nav.set_map(Costmap.from_occupancy(grid["resolution"], grid["origin"], grid["width"],
+                                                grid["height"], np.asarray(grid["data"]).ravel()))
+        self.goal = goal
+        ln_p = node_parameters("cobra_local_nav", "local_nav", "local_nav.yaml")
+        self.core = LocalNav(policy, ln_p["joint_range"], self.sim.control_dt)
+        self.period_ns = int(round(ln_p["policy_period"] * 1e9))
+        n = self.sim.n_joints
+        pid_p = node_parameters("cobra_joint_ctrl", "joint_ctrl", "pid.yaml")
+        self.pid = JointPID(n, load_gains(n))
+        self.hold = JointPID(n, load_gains(n))
+        self.delay = int(pid_p.get("target_delay_ticks", 1))
+        self.k = 0
+        self.tactile = deque(maxlen=50)
+        self.targets = {}
+        self.waypoint = None
+        self.status = None
+
+    def run(self, time_limit: float, record: bool = True) -> CaveRun:
+        from cobra_local_nav.observation import NavObservation
+        from cobra_sim.core import SimulationDiverged
+        out = CaveRun(self.cave_seed, self.policy_name, tuple(self.goal))
+        sim, nav = self.sim, self.nav
+        nav.set_goal(self.goal[0], self.goal[1], 0.0)      # planned from the first /odom's pose
+        last_tick, last_ctrl, last_xyz, falling = -1, -1, None, False
+        limit_ticks = int(round(time_limit * 1e9 / self.tick_ns))
+        while self.k <= limit_ticks:
+            ns = self.k * self.tick_ns
+            q, qd = sim.joint_positions(), sim.joint_velocities()
+            if self.k % self.tactile_every == 0:
+                self.tactile.append(sim.tactile().astype(np.float32))
+            odom = None
+            if self.k % self.odom_every == 0:
+                pos, yaw = sim.robot_pose()
+                odom = (float(pos[0]), float(pos[1]), float(pos[2]), msg_yaw(yaw))
+                wp, st = nav.update(odom[0], odom[1], odom[3])
+                if nav.route is not None and not out.plan:
+                    out.plan = [tuple(map(float, p)) for p in nav.route.path]
+                if "replan" in st.message:
+                    out.replans += 1
+                if wp is not None:
+                    self.waypoint = (ns, float(wp[0]), float(wp[1]), msg_yaw_math(float(wp[2])))
+                if st.message == "goal reached":
+                    out.success, out.reason, out.time_s = True, "goal reached", ns / 1e9
+                    break
+                if st.level == "ERROR":
+                    out.reason, out.time_s = f"failed: {st.message}", ns / 1e9
+                    break
+                xyz = np.array(odom[:3])
+                if last_xyz is not None:
+                    out.path_m += float(np.hypot(*(xyz[:2] - last_xyz[:2])))
+                    vz = (xyz[2] - last_xyz[2]) / (self.odom_every * self.tick_ns / 1e9)
+                    if vz < -FALL_SPEED and not falling:
+                        out.falls += 1
+                    falling = vz < -FALL_SPEED
+                last_xyz = xyz
+                if record:
+                    out.trajectory.append((ns / 1e9, *odom))
+            # /local_nav
+            if not self.core.started or ns % self.period_ns == 0:
+                if odom is None or self.waypoint is None or self.waypoint[0] != ns:
+                    out.reason = "no /odom and /waypoint at a policy tick (odom_rate must divide the policy step)"
+                    break
+                wx, wy, wyaw = self.waypoint[1:]
+                obs = NavObservation(odom[0], odom[1], odom[2], odom[3], wx, wy, wyaw, q.copy(),
+                                     sim.imu()["orientation"].copy(), np.array(self.tactile, np.float32))
+                d = self.core.policy_step(obs)
+                if record:
+                    out.selection.append((ns / 1e9, [int(v) for v in d.gait_selection]))
+            self.targets[ns] = self.core.tick((ns - last_tick) / 1e9 if last_tick >= 0 else None)
+            last_tick = ns
+            # /joint_ctrl
+            key = ns if (self.delay == 0 or last_ctrl < 0) else last_ctrl
+            dt = (ns - last_ctrl) / 1e9 if last_ctrl >= 0 else 0.0
+            effort = self.pid.update(self.targets[key], q, qd, dt if dt > 0 else 0.01)
+            self.targets = {k: v for k, v in self.targets.items() if k >= ns}
+            last_ctrl = ns
+            # /cobra_sim
+            try:
+                sim.step(effort)
+            except SimulationDiverged:
+                out.diverged += 1
+                self.hold.reset(sim.joint_positions())
+            self.k += 1
+        else:
+            out.reason, out.time_s = "time limit", time_limit
+        return out
+
+
+def run_job(job: tuple) -> dict:
+    """One (cave_seed, method, time_limit) run in a worker process: its summary, trajectory,
+    gait selection and first plan (for the report's figures)."""
+    cave_seed, method, time_limit = job
+    import torch
+    torch.set_num_threads(1)
+    from cobra_sim.worlds import make_world
+    start, goal = corners(make_world("cave", "T1", cave_seed))
+    run = InProcessStack(cave_seed, method, start, goal).run(time_limit)
+    return {**run.summary(), "diverged": run.diverged, "replans": run.replans, "start": list(start),
+            "goal": list(goal), "trajectory": run.trajectory, "selection": run.selection, "plan": run.plan}
+
+
+def write_run(folder, run: dict) -> None:
+    """``<method>_cave<seed>.csv`` (t, x, y, z, yaw at 2 Hz; the gait of each joint per policy
+    step where the policy chooses per joint) and ``.json`` (the summary and the first plan)."""
+    from pathlib import Path
+    import json
+    stem = Path(folder) / f"{run['method']}_cave{run['cave_seed']}"
+    traj = np.asarray(run["trajectory"], float)[::10]
+    np.savetxt(stem.with_suffix(".csv"), traj, fmt="%.3f", delimiter=",", header="t,x,y,z,yaw", comments="")
+    meta = {k: v for k, v in run.items() if k not in ("trajectory", "selection")}
+    sel = run["selection"]
+    if sel and any(len(set(g)) > 1 for _, g in sel):      # per-joint choices (the Adaptors)
+        meta["selection"] = [[round(t, 2), g] for t, g in sel]
+    stem.with_suffix(".json").write_text(json.dumps(meta))
+
+
+def cave_table(runs: list[dict], methods) -> str:
+    """Per method: successes, mean time to goal and path of the successful runs, falls."""
+    lines = ["| method | success | time to goal (s) | path (m) | falls |", "|---|---|---|---|---|"]
+    for m in methods:
+        rs = [r for r in runs if r["method"] == m]
+        ok = [r for r in rs if r["success"]]
+        mean = lambda k: f"{np.mean([r[k] for r in ok]):.0f}" if ok else "-"  # noqa: E731
+        lines.append(f"| {m} | {len(ok)}/{len(rs)} | {mean('time_s')} | {mean('path_m')} | "
+                     f"{sum(r['falls'] for r in rs)} |")
+    return "\n".join(lines)

@@ -1,0 +1,96 @@
+"""Returns of the shipped policies on the terrains (paper Table 1) and the Adaptors' gait
+mixing (the softmax ablation): one cell (method x terrain) per job, run in a worker process."""
+
+from __future__ import annotations
+
+EPISODE = {"episode_time": 30.0}
+
+
+def load_worker(method: str, terrain: str):
+    """A rollout worker with the shipped policy ``method`` in its training env on ``terrain``."""
+    from cobra_local_nav.learning.policy_io import load_policy
+    from cobra_local_nav.learning.rollout import RolloutWorker
+    from cobra_local_nav.library import policies_dir
+    tensors, manifest = load_policy(policies_dir() / method)
+    if manifest["kind"] == "adaptors":             # refused over another library
+        from cobra_local_nav.library import adaptor_library
+        adaptor_library(manifest)
+    kwargs = {k: v for k, v in manifest["env"]["kwargs"].items() if k not in ("terrain", "randomize")}
+    spec = {"id": manifest["env"]["id"], "kwargs": {**kwargs, "terrain": terrain, "terrain_seed": 0, **EPISODE}}
+    worker = RolloutWorker(spec, manifest.get("actor", {"kind": "gaussian", "hidden": manifest["hidden"]}), seed=0)
+    worker.set_weights(tensors, 0)
+    return worker, kwargs
+
+
+def deterministic(worker):
+    """The worker's actor as a run_episodes policy: its most likely action, in env units."""
+    from cobra_local_nav.learning.rollout import flatten_obs
+    space = worker.env.observation_space
+    return lambda env, obs: worker.env_action(worker.policy_action(flatten_obs(space, obs), deterministic=True))
+
+
+def cell(job: tuple) -> tuple:
+    """(method, terrain, returns) of one method on one terrain."""
+    method, terrain, seeds = job
+    import torch
+    torch.set_num_threads(1)
+    from cobra_local_nav.learning.evaluate import run_episodes, scripted
+    from cobra_local_nav.learning.rollout import make_env
+    if method.startswith("scripted_"):
+        env = make_env({"id": "CobraCPG-v0", "kwargs": {"tactile": False, "terrain": terrain, **EPISODE}})
+        eps = run_episodes(env, scripted(method.removeprefix("scripted_")), seeds)
+        return method, terrain, [e["return"] for e in eps]
+    worker, kwargs = load_worker(method, terrain)
+    eps = run_episodes(worker.env, deterministic(worker), seeds)
+    # r1 is paid every step: an env with shorter steps (RJ: 0.1 s) sums it more often. Its
+    # return is put on the 0.5 s step of the others: r1 x (step / 0.5 s) + r2.
+    scale = float(kwargs.get("policy_dt", 0.5)) / 0.5
+    return method, terrain, [e["r1"] * scale + e["r2"] for e in eps]
+
+
+def mixing_cell(job: tuple) -> tuple:
+    """(method, terrain, stats) of the Adaptors' gait weights: per step and joint, the
+    entropy of the weights over the m gaits (in units of log m: 0 is one gait, 1 the average
+    gait) and the largest weight, with the return."""
+    method, terrain, seeds = job
+    import numpy as np
+    import torch
+    torch.set_num_threads(1)
+    from cobra_local_nav.learning.evaluate import run_episodes
+    worker, _ = load_worker(method, terrain)
+    act, weights_of = deterministic(worker), worker.env.get_wrapper_attr("weights")
+    weights = []
+
+    def recorded(env, obs):
+        a = act(env, obs)
+        weights.append(weights_of(a))                           # (m, n) for this step
+        return a
+    eps = run_episodes(worker.env, recorded, seeds)
+    w = np.stack(weights)                                       # (steps, m, n)
+    entropy = -(w * np.log(np.clip(w, 1e-12, 1.0))).sum(1) / np.log(w.shape[1])
+    return method, terrain, {"entropy_over_log_m": float(entropy.mean()), "max_weight": float(w.max(1).mean()),
+                             "return": float(np.mean([e["return"] for e in eps])), "n": len(seeds)}
+
+
+def table(results: dict, methods, terrains) -> str:
+    lines = ["| method | " + " | ".join(terrains) + " |", "|---" * (len(terrains) + 1) + "|"]
+    for m in methods:
+        row = []
+        for t in terrains:
+            c = results.get(m, {}).get(t)
+            row.append("missing" if c is None else f"{c['mean']:.1f} ± {c['std']:.1f}")
+        lines.append(f"| {m} | " + " | ".join(row) + " |")
+    return "\n".join(lines)
+
+
+def mixing_table(results: dict, methods, terrains) -> str:
+    """Per method: the weights' entropy (log m units) and largest weight, over the terrains."""
+    lines = ["| method | weight entropy / log m | largest weight | return |", "|---|---|---|---|"]
+    for m in methods:
+        cells = [results[m][t] for t in terrains if t in results.get(m, {})]
+        if not cells:
+            lines.append(f"| {m} | missing | missing | missing |")
+            continue
+        mean = {k: sum(c[k] for c in cells) / len(cells) for k in ("entropy_over_log_m", "max_weight", "return")}
+        lines.append(f"| {m} | {mean['entropy_over_log_m']:.3f} | {mean['max_weight']:.3f} | {mean['return']:.1f} |")
+    return "\n".join(lines)
