@@ -225,6 +225,9 @@ def cave_table(runs: list[dict], methods) -> str:
     lines = ["| method | success | time to goal (s) | path (m) | falls |", "|---|---|---|---|---|"]
     for m in methods:
         rs = [r for r in runs if r["method"] == m]
+        if not rs:
+            lines.append(f"| {m} | missing | missing | missing | missing |")
+            continue
         ok = [r for r in rs if r["success"]]
         mean = lambda k: f"{np.mean([r[k] for r in ok]):.0f}" if ok else "-"  # noqa: E731
         lines.append(f"| {m} | {len(ok)}/{len(rs)} | {mean('time_s')} | {mean('path_m')} | "

@@ -1,0 +1,58 @@
+"""The in-process cave evaluation (scripts/evaluation/caves.py, evaluate.py caves)."""
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from conftest import ROOT, run_script
+
+sys.path.insert(0, str(ROOT / "scripts"))
+from evaluation.caves import InProcessStack, cave_table, corners  # noqa: E402
+from cobra_sim.worlds import make_world  # noqa: E402
+
+
+def neighbour_goal(world, start):
+    """The centre of a free block next to the start's (4 m away): a goal a gait reaches."""
+    r, c = world.block_of(*start)
+    for dr, dc in ((0, 1), (1, 0), (0, -1), (-1, 0)):
+        if 0 <= r + dr < world.blocks.shape[0] and 0 <= c + dc < world.blocks.shape[1] \
+                and world.blocks[r + dr, c + dc] == 0:
+            return world.block_center(r + dr, c + dc)
+    raise AssertionError("no free neighbour block")
+
+
+def test_the_same_cave_and_policy_give_the_same_run_twice():
+    start, goal = corners(make_world("cave", "T1", 1))
+    a, b = (InProcessStack(1, "scripted_sidewinding", start, goal).run(4.0) for _ in range(2))
+    assert len(a.trajectory) == 81 and a.trajectory == b.trajectory and a.path_m == b.path_m > 0.5
+
+
+def test_a_run_that_does_not_arrive_in_time_counts_as_failed_and_one_that_does_succeeds():
+    world = make_world("cave", "T1", 0)
+    start, far = corners(world)
+    late = InProcessStack(0, "scripted_sidewinding", start, far).run(2.0)
+    assert not late.success and late.reason == "time limit" and late.time_s == 2.0
+    near = InProcessStack(0, "scripted_sidewinding", start, neighbour_goal(world, start)).run(120.0)
+    assert near.success and near.reason == "goal reached" and 0 < near.time_s < 120
+    assert np.hypot(near.trajectory[-1][1] - near.goal[0], near.trajectory[-1][2] - near.goal[1]) < 1.0
+    rows = [near.summary(), late.summary()]
+    table = cave_table(rows, ["scripted_sidewinding", "cpg"])
+    assert "| scripted_sidewinding | 1/2 |" in table and "| cpg | missing |" in table
+
+
+def test_evaluate_caves_json_and_bad_args(tmp_path):
+    out = run_script("evaluate.py", "caves", "--methods", "scripted_sidewinding", "--cave-seeds", "2",
+                     "--time-limit", "3", "--workers", "1", "--out", tmp_path, "--json")
+    assert out.returncode == 0, out.stderr
+    runs = json.loads(out.stdout)["runs"]
+    assert [(r["cave_seed"], r["method"], r["success"], r["time_s"]) for r in runs] == \
+        [(2, "scripted_sidewinding", False, 3.0)]
+    assert set(runs[0]) == {"cave_seed", "method", "success", "time_s", "path_m", "falls"}
+    traj = np.loadtxt(Path(tmp_path) / "scripted_sidewinding_cave2.csv", delimiter=",", skiprows=1)
+    assert traj.shape[1] == 5 and traj[0, 0] == 0.0
+    bad = run_script("evaluate.py", "caves", "--methods", "M1")
+    assert bad.returncode == 2 and "not cave methods" in bad.stderr
+    bad = run_script("evaluate.py", "caves", "--time-limit", "0")
+    assert bad.returncode == 2 and "--time-limit" in bad.stderr
