@@ -34,6 +34,8 @@ def parse_args(argv=None):
     p.add_argument("--cave-seed", type=int, default=0)
     p.add_argument("--goal", nargs="+", default=["near"], metavar="X Y | near | far",
                    help="goal position (m) in the cave, or 'near' (a few blocks away) or 'far' (across the cave)")
+    p.add_argument("--start", nargs=2, type=float, default=None, metavar=("X", "Y"),
+                   help="start CoM position (m) in the cave (default: the cave's start near its centre)")
     p.add_argument("--policy", default=None, help="local policy (default: local_nav.yaml's)")
     p.add_argument("--mode", choices=["lockstep", "realtime"], default="lockstep")
     p.add_argument("--rtf", type=float, default=1.0, help="realtime mode: real-time factor")

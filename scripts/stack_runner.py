@@ -44,12 +44,13 @@ def node_parameter_files(package: str) -> list[Path]:
     return files
 
 
-def choose_goal(world, which) -> tuple[float, float]:
-    """'near': the closest free block at least 4 blocks of path away; 'far': the farthest one."""
+def choose_goal(world, which, start_xy=None) -> tuple[float, float]:
+    """'near': the closest free block at least 4 blocks of path away from the start (default:
+    the world's); 'far': the farthest one."""
     from cobra_planner.grid_astar import astar
     if not isinstance(which, str):
         return which
-    start = world.block_of(*world.default_start())
+    start = world.block_of(*(start_xy or world.default_start()))
     free = world.blocks == 0
     # Breadth-first distances over the 4-connected free blocks (what the cave's flood fill keeps).
     dist = {start: 0}
@@ -162,7 +163,10 @@ class StackRun:
         from cobra_sim.worlds import make_cave
         self.args, self.out = args, Path(out)
         self.world = make_cave(args.cave_seed)
-        self.goal = choose_goal(self.world, args.goal)
+        start = getattr(args, "start", None)
+        if start is not None and (not self.world.contains(*start) or self.world.blocks[self.world.block_of(*start)] != 0):
+            raise ValueError(f"--start: {tuple(start)} is not in a free block of cave {args.cave_seed}")
+        self.goal = choose_goal(self.world, args.goal, start)
         if self.world.blocks[self.world.block_of(*self.goal)] != 0:
             raise ValueError(f"--goal: {self.goal} lies in a wall block of cave {args.cave_seed}")
         self.out.mkdir(parents=True, exist_ok=True)
@@ -182,6 +186,8 @@ class StackRun:
                      "planner": {"use_sim_time": True}}
         if a.policy:
             overrides["local_nav"]["policy"] = a.policy
+        if getattr(a, "start", None) is not None:
+            overrides["cobra_sim"].update(start_x=float(a.start[0]), start_y=float(a.start[1]))
         if getattr(a, "viewer", False):
             overrides["cobra_sim"]["viewer"] = True
         for name, (package, exe) in NODES.items():

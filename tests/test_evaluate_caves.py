@@ -56,3 +56,13 @@ def test_evaluate_caves_json_and_bad_args(tmp_path):
     assert bad.returncode == 2 and "not cave methods" in bad.stderr
     bad = run_script("evaluate.py", "caves", "--time-limit", "0")
     assert bad.returncode == 2 and "--time-limit" in bad.stderr
+
+
+def test_the_in_process_run_is_the_ros_stacks_run(tmp_path):
+    """The same cave, start, goal and policy through run_stack.py (lockstep) and in process:
+    the CoM positions agree to the trajectory file's 12 digits."""
+    from evaluation.caves import ros_check
+    check = ros_check(0, "scripted_sidewinding", 3.0, tmp_path / "ros")
+    assert check["rows"] >= 30 and check["times"][-1] >= 2.9, check["ros_output"]
+    assert check["max_gap_m"] < 1e-6 and check["apart_from_s"] is None
+    assert np.hypot(*np.subtract(check["ros_xy"][-1], check["ros_xy"][0])) > 0.2     # it moved

@@ -233,3 +233,35 @@ def cave_table(runs: list[dict], methods) -> str:
         lines.append(f"| {m} | {len(ok)}/{len(rs)} | {mean('time_s')} | {mean('path_m')} | "
                      f"{sum(r['falls'] for r in rs)} |")
     return "\n".join(lines)
+
+
+def ros_check(cave_seed: int, method: str, sim_time: float, out) -> dict:
+    """The same run through the real ROS stack (scripts/run_stack.py, lockstep) and in process:
+    the CoM positions at the ROS run's 10 Hz trajectory rows, and how far apart they are."""
+    import csv
+    import subprocess
+    import sys
+    from pathlib import Path
+    from cobra_sim.worlds import make_world
+    start, goal = corners(make_world("cave", "T1", cave_seed))
+    out = Path(out)
+    script = Path(__file__).resolve().parent.parent / "run_stack.py"
+    cmd = [sys.executable, str(script), "--cave-seed", str(cave_seed), "--policy", method, "--start", *map(str, start),
+           "--goal", *map(str, goal), "--sim-time", str(sim_time), "--timeout", str(max(120.0, 3 * sim_time)),
+           "--out", str(out), "--quiet"]
+    ros = subprocess.run(cmd, capture_output=True, text=True)
+    rows = list(csv.DictReader(open(out / "trajectory.csv"))) if (out / "trajectory.csv").exists() else []
+    if not rows:
+        raise RuntimeError(f"run_stack.py wrote no trajectory (exit {ros.returncode}):\n{ros.stdout[-2000:]}{ros.stderr[-2000:]}")
+    local = InProcessStack(cave_seed, method, start, goal).run(sim_time)
+    here = {round(t, 2): (x, y) for t, x, y, *_ in local.trajectory}
+    pairs = [(float(r["time"]), (float(r["com_x"]), float(r["com_y"])), here.get(round(float(r["time"]), 2)))
+             for r in rows]
+    pairs = [(t, a, b) for t, a, b in pairs if b is not None]
+    gaps = np.array([np.hypot(a[0] - b[0], a[1] - b[1]) for _, a, b in pairs])
+    apart = [t for (t, _, _), g in zip(pairs, gaps) if g > 0.01]
+    return {"cave_seed": cave_seed, "method": method, "sim_time_s": sim_time, "rows": len(pairs),
+            "max_gap_m": float(gaps.max()), "mean_gap_m": float(gaps.mean()),
+            "apart_from_s": apart[0] if apart else None, "ros_exit": ros.returncode,
+            "ros_output": (ros.stdout + ros.stderr)[-3000:],
+            "times": [t for t, _, _ in pairs], "ros_xy": [a for _, a, _ in pairs], "inproc_xy": [b for _, _, b in pairs]}
