@@ -78,7 +78,10 @@ def caves(p, args) -> int:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["generalization", "mixing", "caves"])
+    p.add_argument("what", choices=["generalization", "mixing", "caves", "all"])
+    p.add_argument("--quick", action="store_true", help="all: a small version of every step (a smoke test)")
+    p.add_argument("--report", type=Path, default=None,
+                   help="all: folder of REPORT.md and its figures (default results/; --quick: out/report_quick)")
     p.add_argument("--methods", nargs="+", help="default: every method (generalization); "
                    f"{' '.join(MIXING)} (mixing)")
     p.add_argument("--terrains", nargs="+", help="default: T1..T8 (worlds.yaml terrains); the phase-2 "
@@ -95,6 +98,13 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     if args.what == "caves":
         return caves(p, args)
+    if args.what == "all":
+        if not 1 <= args.episodes <= 1000 or not 1 <= args.workers <= 64 or args.methods or args.terrains:
+            p.error("all: --episodes in 1..1000, --workers in 1..64; --methods and --terrains are for the single steps")
+        args.report = args.report or (ROOT / "out" / "report_quick" if args.quick else ROOT / "results")
+        bootstrap()
+        from evaluation.run_all import run_all
+        return run_all(args, SCRIPTED + LEARNED, ROOT, "python3 scripts/evaluate.py " + " ".join(argv or sys.argv[1:]))
     if args.methods is None:
         args.methods = SCRIPTED + LEARNED if args.what == "generalization" else list(MIXING)
     if args.what == "mixing" and not set(args.methods) <= set(MIXING):

@@ -5,6 +5,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from conftest import ROOT, run_script
 
@@ -58,11 +59,31 @@ def test_evaluate_caves_json_and_bad_args(tmp_path):
     assert bad.returncode == 2 and "--time-limit" in bad.stderr
 
 
-def test_the_in_process_run_is_the_ros_stacks_run(tmp_path):
+@pytest.mark.parametrize("policy", ["scripted_sidewinding", "M4", "adaptive"])
+def test_the_in_process_run_is_the_ros_stacks_run(tmp_path, policy):
     """The same cave, start, goal and policy through run_stack.py (lockstep) and in process:
-    the CoM positions agree to the trajectory file's 12 digits."""
+    the CoM positions agree to the trajectory file's 12 digits. The learned policies read the
+    IMU (and the Adaptors the taxels) stamped t, whichever topic arrived first at /local_nav."""
     from evaluation.caves import ros_check
-    check = ros_check(0, "scripted_sidewinding", 3.0, tmp_path / "ros")
+    check = ros_check(0, policy, 3.0, tmp_path / "ros")
     assert check["rows"] >= 30 and check["times"][-1] >= 2.9, check["ros_output"]
     assert check["max_gap_m"] < 1e-6 and check["apart_from_s"] is None
     assert np.hypot(*np.subtract(check["ros_xy"][-1], check["ros_xy"][0])) > 0.2     # it moved
+
+
+def test_evaluate_all_quick_writes_a_well_formed_report(tmp_path):
+    """The whole evaluation, small: REPORT.md has every section, its header names the command
+    and the commit, each figure it links exists, and the results are kept as JSON."""
+    import re
+    out = run_script("evaluate.py", "all", "--quick", "--workers", "2", "--report", tmp_path)
+    assert out.returncode == 0, out.stderr[-3000:]
+    text = (tmp_path / "REPORT.md").read_text()
+    for section in ("Generalization", "Training curves", "Cave navigation", "CoM trajectory", "Tactile patterns",
+                    "Simulator speed"):
+        assert section in text
+    assert "python3 scripts/evaluate.py all --quick" in text and re.search(r"at commit [0-9a-f]{12}", text)
+    figures = re.findall(r"\]\((figures/[^)]+)\)", text)
+    assert len(figures) == 6 and all((tmp_path / f).stat().st_size > 5000 for f in figures)
+    assert "| scripted_sidewinding |" in text and "paper: MuJoCo (its Table 3)" in text
+    results = json.loads((tmp_path / "evaluation.json").read_text())
+    assert results["caves"]["runs"][0]["time_s"] == 20.0 and results["ros_check"]["max_gap_m"] < 1e-6

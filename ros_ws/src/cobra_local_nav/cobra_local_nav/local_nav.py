@@ -16,7 +16,7 @@ import numpy as np
 from cobra_local_nav.cpg import CPGBank
 from cobra_local_nav.gaits import cpg_config
 from cobra_local_nav.observation import NavObservation
-from cobra_local_nav.policies import Decision, make_policy
+from cobra_local_nav.policies import Decision, ScriptedSteering, make_policy
 
 N = 11
 
@@ -44,9 +44,19 @@ class LocalNav:
         return not self.started or ns % self.period_ns == 0
 
     @property
+    def next_policy(self):
+        """The policy that decides at the next policy step (a pending swap's, else the running one)."""
+        return self.pending[1] if self.pending is not None else self.policy
+
+    @property
     def touch(self) -> bool:
-        """Whether the running policy reads the taxels (the Adaptors)."""
-        return bool(getattr(self.policy, "touch", False))
+        """Whether the next policy step reads the taxels (the Adaptors, tac)."""
+        return bool(getattr(self.next_policy, "touch", False))
+
+    @property
+    def reads_state(self) -> bool:
+        """Whether the next policy step reads the robot state (joints, IMU): the learned ones."""
+        return not isinstance(self.next_policy, ScriptedSteering)
 
     def swap(self, name: str) -> None:
         """Swap to the policy ``name`` at the next policy step; PolicyError (and the running

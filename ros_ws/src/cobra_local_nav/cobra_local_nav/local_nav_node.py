@@ -2,10 +2,12 @@
 
 Every /joint_states tick t it answers with /joint_targets stamped t (the CPG output x of
 eq. 1, clipped to the joint range). Every ``policy_period`` of sim time it first asks the
-policy (cobra_local_nav.policies) for new CPG inputs, from /odom and /waypoint, and publishes
-/local_nav/gait_selection. In lockstep it waits at a policy tick until /odom and /waypoint
-stamped t are in, so the run is deterministic (the stack therefore rests at t = 0 until a
-goal gives the planner a waypoint to publish).
+policy (cobra_local_nav.policies, through cobra_local_nav.local_nav.LocalNav) for new CPG
+inputs, from /odom and /waypoint (the learned policies also read /joint_states, /imu/data and
+the last 1 s of /tactile), and publishes /local_nav/gait_selection. In lockstep it waits at a
+policy tick until the /odom, /waypoint and (for a learned policy) /imu/data and /tactile
+stamped t are in, so the run is deterministic whatever order the topics arrive in (the stack
+therefore rests at t = 0 until a goal gives the planner a waypoint to publish).
 
 ``ros2 param set /local_nav policy <name>`` swaps the policy at the next policy step; an
 unknown name, or a trained policy whose weights are missing, corrupt or mismatched, is
@@ -53,7 +55,8 @@ class LocalNavNode(Node):
             description="targets are clipped to +/- this (rad)", read_only=True,
             floating_point_range=[FloatingPointRange(from_value=0.1, to_value=math.pi, step=0.0)]))
         self.declare_parameter("lockstep", True, ParameterDescriptor(
-            description="wait for /odom and /waypoint stamped t at policy ticks", read_only=True))
+            description="wait for /odom and /waypoint stamped t at policy ticks (and the /imu/data and "
+                        "/tactile stamped t that a learned policy reads)", read_only=True))
         self.lockstep = self.get_parameter("lockstep").value
         self.period_ns = int(round(self.get_parameter("policy_period").value * 1e9))
         self.core = LocalNav(self.get_parameter("policy").value, self.get_parameter("joint_range").value,
@@ -68,11 +71,14 @@ class LocalNavNode(Node):
         self.create_subscription(PoseStamped, "/waypoint", self.on_waypoint, WAYPOINT_QOS)
         # Touch and IMU for the learned policies (the Adaptors read the last 1 s of taxels);
         # the scripted policies steer from /odom and /waypoint alone. Kept serialized (raw=True:
-        # no deserialization at 100 Hz and 50 Hz) and parsed on use (rclpy.serialization).
-        self.tactile = collections.deque(maxlen=50)
-        self.imu = None
-        self.create_subscription(PointCloud2, "/tactile", lambda data: self.tactile.append(data), TICK_QOS, raw=True)
-        self.create_subscription(Imu, "/imu/data", self.on_imu, TICK_QOS, raw=True)
+        # no deserialization at 100 Hz and 50 Hz while a scripted policy runs), parsed and keyed
+        # by stamp while a learned one does (rclpy.serialization), so that a policy step at t
+        # reads the IMU and the taxels stamped t, whichever topic's message came in first.
+        self.raw = {"imu": collections.deque(maxlen=20), "tactile": collections.deque(maxlen=80)}
+        self.imu, self.tactile = {}, {}          # stamp -> orientation (w, x, y, z) / 207 forces
+        self.create_subscription(PointCloud2, "/tactile", lambda data: self.on_sensor("tactile", data), TICK_QOS,
+                                 raw=True)
+        self.create_subscription(Imu, "/imu/data", lambda data: self.on_sensor("imu", data), TICK_QOS, raw=True)
         self.get_logger().info(f"policy {self.core.policy_name}, policy step {self.period_ns / 1e9} s, "
                                f"{'lockstep' if self.lockstep else 'free running'}")
 
@@ -88,8 +94,37 @@ class LocalNavNode(Node):
         return SetParametersResult(successful=True)
 
     # ---------------------------------------------------------------- messages
-    def on_imu(self, data: bytes) -> None:
-        self.imu = data
+    def on_sensor(self, topic: str, data: bytes) -> None:
+        self.raw[topic].append(data)
+        if self.core.reads_state:
+            self.parse_sensors()
+            self.try_tick()                      # a policy step may be waiting for it
+
+    def parse_sensors(self) -> None:
+        """Parse the serialized IMU and tactile messages into the stamp-keyed stores (the last
+        64 stamps each); a malformed one is dropped with a warning."""
+        from rclpy.serialization import deserialize_message
+        for topic, store, kind in (("imu", self.imu, Imu), ("tactile", self.tactile, PointCloud2)):
+            while self.raw[topic]:
+                try:
+                    msg = deserialize_message(self.raw[topic].popleft(), kind)
+                    if topic == "imu":
+                        q = msg.orientation
+                        value = np.array([q.w, q.x, q.y, q.z])
+                    else:
+                        value = np.asarray(cloud_points(msg)["force"], np.float32)
+                except Exception as exc:         # noqa: BLE001  a node never dies of a bad message
+                    self.get_logger().warn(f"/{'imu/data' if topic == 'imu' else topic}: unreadable ({exc}); dropped",
+                                           throttle_duration_sec=5.0)
+                    continue
+                if value.shape != ((4,) if topic == "imu" else (N_TAXELS,)) or not np.all(np.isfinite(value)):
+                    self.get_logger().warn(f"/{'imu/data' if topic == 'imu' else topic}: expected "
+                                           f"{'a finite orientation' if topic == 'imu' else f'{N_TAXELS} finite forces'};"
+                                           " dropped", throttle_duration_sec=5.0)
+                    continue
+                store[stamp_ns(msg.header.stamp)] = value
+                while len(store) > 64:
+                    del store[min(store)]
 
     def on_odom(self, msg: Odometry) -> None:
         self.buffer.put("odom", stamp_ns(msg.header.stamp), msg)
@@ -123,12 +158,17 @@ class LocalNavNode(Node):
         policy_tick = self.core.due(ns)
         if policy_tick:
             odom, waypoint = self.inputs_for(ns)
-            if odom is None or waypoint is None:
-                missing = [n for n, m in (("/odom", odom), ("/waypoint", waypoint)) if m is None]
+            missing = [n for n, m in (("/odom", odom), ("/waypoint", waypoint)) if m is None]
+            if self.core.reads_state:
+                self.parse_sensors()
+                if self.lockstep:
+                    missing += ["/imu/data"] if ns not in self.imu else []
+                    missing += ["/tactile"] if self.core.touch and ns not in self.tactile else []
+            if missing:
                 self.get_logger().info(
                     f"policy step at t={ns / 1e9:.2f} s waits for {' and '.join(missing)} stamped t "
-                    "(a goal must be set, and /cobra_sim's odom_rate must put an /odom on every "
-                    "policy step)", throttle_duration_sec=10.0)
+                    "(a goal must be set, and /cobra_sim's odom_rate and tactile_rate must put an /odom "
+                    "and a /tactile on every policy step)", throttle_duration_sec=10.0)
                 return False                     # wait for them
             self.policy_step(ns, odom, waypoint)
         # Integrate with the step the CPG is really advanced by: the stamps' difference.
@@ -149,19 +189,15 @@ class LocalNavNode(Node):
 
     def observation(self, ns: int, odom: Odometry, waypoint: PoseStamped) -> NavObservation:
         """What a policy decides on: the pose, the waypoint, and (for the learned policies)
-        the joint positions stamped t, the latest IMU orientation and the last 1 s of taxels."""
-        from rclpy.serialization import deserialize_message
+        the joint positions and the IMU orientation stamped t (free running: the newest) and the
+        last 50 /tactile frames stamped up to t (1 s at 50 Hz), oldest first."""
         p, w = odom.pose.pose, waypoint.pose
         states = self.buffer.get("states", ns)
         joints = np.asarray(states.position, float) if states is not None else np.zeros(N)
-        imu = np.array([1.0, 0.0, 0.0, 0.0])
-        if self.imu is not None:
-            q = deserialize_message(self.imu, Imu).orientation
-            imu = np.array([q.w, q.x, q.y, q.z])
-        tactile = np.zeros((0, N_TAXELS), np.float32)
-        if self.core.touch:                              # parsed only for the policies that read it
-            frames = [cloud_points(deserialize_message(raw, PointCloud2))["force"] for raw in self.tactile]
-            tactile = np.array([f for f in frames if f.shape == (N_TAXELS,)], np.float32).reshape(-1, N_TAXELS)
+        upto = [k for k in self.imu if k <= ns]
+        imu = self.imu[ns] if ns in self.imu else self.imu[max(upto)] if upto else np.array([1.0, 0.0, 0.0, 0.0])
+        frames = sorted(k for k in self.tactile if k <= ns)[-50:]
+        tactile = np.array([self.tactile[k] for k in frames], np.float32).reshape(-1, N_TAXELS)
         return NavObservation(p.position.x, p.position.y, p.position.z, yaw_of(p.orientation),
                               w.position.x, w.position.y, yaw_of(w.orientation), joints, imu, tactile)
 

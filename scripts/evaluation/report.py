@@ -1,0 +1,138 @@
+"""results/REPORT.md from the evaluation's results (evaluate.py all): the tables, the paper's
+claims with the numbers that decide them, and links to the figures."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from evaluation import paper
+from evaluation.caves import cave_table
+from evaluation.generalization import table
+
+LIBRARY = [f"M{i}" for i in range(1, 7)]
+
+
+def mean(returns, m, t):
+    c = returns.get(m, {}).get(t)
+    return None if c is None else c["mean"]
+
+
+def ratio(a, b):
+    return None if a is None or b is None or b <= 0 else a / b
+
+
+def fmt(x, digits=2):
+    return "missing" if x is None else f"{x:.{digits}f}"
+
+
+def claims(returns: dict, mixing: dict | None) -> list[str]:
+    """The paper's claims about Table 1, each with our numbers and whether they reproduce it."""
+    out = []
+    diag = []
+    for i, m in enumerate(LIBRARY, 1):
+        t = f"T{i}"
+        cells = {k: mean(returns, k, t) for k in LIBRARY}
+        if cells[m] is not None and all(v is not None for v in cells.values()):
+            diag.append(max(cells, key=cells.get) == m)
+    if len(diag) < 6:
+        out.append(f"- **Diagonal of M1-M6**: {6 - len(diag)} of T1-T6 lack a cell of M1-M6, not decided.")
+    else:
+        out.append(f"- **Diagonal of M1-M6** (each Mi best on its Ti): {sum(diag)} of 6 terrains (paper: 6 of 6; "
+                   f"the issue asks for 5) -> {'reproduced' if sum(diag) >= 5 else 'not reproduced'}.")
+    for t in ("T7", "T8"):
+        ours, dr = mean(returns, "adaptive", t), mean(returns, "dr", t)
+        mis = [mean(returns, m, t) for m in LIBRARY]
+        best_mi = max((v for v in mis if v is not None), default=None)
+        r_dr, r_mi = ratio(ours, dr), ratio(ours, best_mi)
+        ok = r_dr is not None and r_mi is not None and r_dr > 1 and r_mi > 1
+        if r_dr is None or r_mi is None:
+            out.append(f"- **{t}, Ours / DR and Ours / best Mi**: missing cells, not decided.")
+            continue
+        out.append(f"- **{t}, Ours / DR** {fmt(r_dr)} (paper {paper.OURS_OVER_DR[t]}) and **Ours / best Mi** "
+                   f"{fmt(r_mi)} (paper {paper.OURS_OVER_BEST_MI[t]}) -> "
+                   f"{'reproduced (Ours ahead of both)' if ok else 'not reproduced'}.")
+    terrains = sorted({t for m in returns.values() for t in m})
+    dec = [mean(returns, "adaptive", t) for t in terrains]
+    cen = [mean(returns, "sac", t) for t in terrains]
+    if all(v is not None for v in dec + cen) and dec:
+        r = np.mean(dec) / np.mean(cen)
+        out.append(f"- **decSAC within 10 % of SAC**: decSAC / SAC over {', '.join(terrains)} = {r:.2f} -> "
+                   f"{'reproduced' if r >= 0.9 else 'not reproduced'}.")
+    else:
+        out.append("- **decSAC within 10 % of SAC**: missing cells, not decided.")
+    tac = [mean(returns, "tac", t) for t in terrains]
+    cpg = [mean(returns, "cpg", t) for t in terrains]
+    if all(v is not None for v in tac + cpg) and tac:
+        r = np.mean(tac) / np.mean(cpg)
+        out.append(f"- **Tac (raw touch in the state) is ineffective**: Tac / CPG = {r:.2f} -> "
+                   f"{'reproduced (no better than CPG)' if r <= 1.0 else 'not reproduced (Tac beats CPG)'}.")
+    else:
+        out.append("- **Tac ineffective**: missing cells, not decided.")
+    if mixing:
+        one, soft = mixing.get("adaptive"), mixing.get("adaptive_softmax")
+        if one and soft:
+            e1 = np.mean([c["entropy_over_log_m"] for c in one.values()])
+            e2 = np.mean([c["entropy_over_log_m"] for c in soft.values()])
+            r1 = np.mean([c["return"] for c in one.values()])
+            r2 = np.mean([c["return"] for c in soft.values()])
+            out.append(f"- **One-hot against the softmax mixture**: weight entropy {e1:.2f} against {e2:.2f} log m "
+                       f"(1 = the average gait), return {r1:.1f} against {r2:.1f} -> "
+                       f"{'reproduced (the mixture drifts toward the average and scores less)' if e2 > 0.5 and r2 < r1 else 'not reproduced'}.")
+    return out
+
+
+def speed_table(speed: dict) -> str:
+    cols = [str(n) for n in paper.TABLE3_SENSORS] + ["207"]
+    lines = ["| simulator | " + " | ".join(f"{c} sensors" for c in cols) + " |", "|---" * (len(cols) + 1) + "|"]
+    for world, row in speed.get("rtf", {}).items():
+        lines.append(f"| ours, MuJoCo + tactile skin, {world} (this machine) | "
+                     + " | ".join(f"{row[c]:.1f}" if c in row else "" for c in cols) + " |")
+    for sim, vals in paper.TABLE3_RTF.items():
+        lines.append(f"| paper: {sim} (its Table 3) | " + " | ".join("NaN" if v is None else f"{v}" for v in vals) + " | |")
+    return "\n".join(lines)
+
+
+def write(folder, header: dict, res: dict) -> str:
+    """REPORT.md in ``folder`` (figures under figures/); returns its text."""
+    g = res.get("generalization", {})
+    lines = ["# Evaluation report", "",
+             f"Generated by `{header['command']}` at commit {header['commit']} on {header['date']}"
+             f" ({header['machine']}; {header['wall_min']:.0f} min).", ""]
+    if res.get("unavailable"):
+        lines += ["Not evaluated (shown as missing): " + "; ".join(f"`{m}`: {why}" for m, why in res["unavailable"].items()), ""]
+    lines += ["## 1. Generalization (paper Table 1)", "",
+              f"Mean ± std of the episode return, {g.get('episodes', '?')} episodes per cell (reset seeds "
+              f"{g.get('seeds', ['?', '?'])[0]}-{g.get('seeds', ['?', '?'])[-1]}), 30 s episodes with a random goal "
+              "2-4 m away.", "", table(g.get("returns", {}), g.get("methods", []), g.get("terrains", [])), "",
+              "![heatmap](figures/generalization.png)", "", "Claims of the paper:", ""]
+    lines += claims(g.get("returns", {}), res.get("mixing"))
+    lines += ["", "## 2. Training curves (paper Fig. 9)", "", "From each shipped policy's progress.csv "
+              "(one seed each: mean return of the last 20 training episodes).", "",
+              "![curves](figures/learning_curves.png)", ""]
+    c = res.get("caves", {})
+    lines += ["## 3. Cave navigation (paper Fig. 10 and 13)", "",
+              f"Caves {c.get('cave_seeds')}, from the free block nearest one corner to the one nearest the "
+              f"opposite corner, A* plan, waypoints and local policy as the stack runs them (in process, "
+              f"lockstep); a run that does not arrive within {c.get('time_limit_s', '?')} s of sim time failed. "
+              "Time and path: means over the successful runs. A fall: the CoM descending faster than 1 m/s.", "",
+              cave_table(c.get("runs", []), c.get("methods", [])), "", "![caves](figures/caves.png)", ""]
+    rc = res.get("ros_check")
+    if rc:
+        lines += [f"The same run through the ROS stack (`run_stack.py`, lockstep): {rc['method']} in cave "
+                  f"{rc['cave_seed']} for {rc['sim_time_s']:.0f} s of sim time, {rc['rows']} trajectory rows at 10 Hz; "
+                  f"largest distance between the two CoM trajectories {rc['max_gap_m']:.2g} m "
+                  f"({'identical to the file' if rc['max_gap_m'] < 1e-6 else 'they differ'}'s 12 digits).", ""]
+    lines += ["## 4. CoM trajectory (paper Fig. 12)", "", res.get("com_caption", ""), "",
+              "![com](figures/com_trajectory.png)", ""]
+    lines += ["## 5. Tactile patterns (paper Fig. 2)", "",
+              "Taxel forces over time, each scripted gait on flat ground (T1) and on the 12° slope (T3), "
+              f"{res.get('tactile_seconds', 6):.0f} s after 2 s of settling; and the gait per joint of "
+              f"{res.get('selection_of', 'Ours')} over its cave run.", "",
+              "![tactile](figures/tactile_patterns.png)", "", "![selection](figures/gait_selection.png)", ""]
+    lines += ["## 6. Simulator speed (paper Table 3)", "",
+              "Real-time factor of physics + PID + skin while sidewinding, from `scripts/bench.py sim` "
+              "(benchmarks/sim.py) on this machine; the paper's rows are quoted from its Table 3 "
+              "(its hardware and model).", "", speed_table(res.get("speed", {})), ""]
+    text = "\n".join(lines) + "\n"
+    (folder / "REPORT.md").write_text(text)
+    return text
