@@ -87,3 +87,15 @@ def test_evaluate_all_quick_writes_a_well_formed_report(tmp_path):
     assert "| scripted_sidewinding |" in text and "paper: MuJoCo (its Table 3)" in text
     results = json.loads((tmp_path / "evaluation.json").read_text())
     assert results["caves"]["runs"][0]["time_s"] == 20.0 and results["ros_check"]["max_gap_m"] < 1e-6
+
+
+def test_the_tables_and_claims_show_missing_cells_as_missing():
+    from evaluation.generalization import table
+    from evaluation.report import claims
+    returns = {"M1": {"T1": {"mean": 50.0, "std": 5.0, "n": 10}}, "adaptive": {"T7": {"mean": 30.0, "std": 1.0, "n": 10}}}
+    text = table(returns, ["M1", "adaptive", "dr"], ["T1", "T7"])
+    assert "| M1 | 50.0 ± 5.0 | missing |" in text and "| dr | missing | missing |" in text
+    said = "\n".join(claims(returns, None))
+    assert "Diagonal of M1-M6**: 6 of T1-T6 lack a cell" in said          # T1 has M1 alone
+    assert "T7, Ours / DR and Ours / best Mi**: missing cells, not decided" in said
+    assert "reproduced" not in said.replace("not reproduced", "")
