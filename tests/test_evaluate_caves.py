@@ -81,7 +81,7 @@ def test_evaluate_all_quick_writes_a_well_formed_report(tmp_path):
     for section in ("Generalization", "Training curves", "Cave navigation", "CoM trajectory", "Tactile patterns",
                     "Simulator speed"):
         assert section in text
-    assert "python3 scripts/evaluate.py all --quick" in text and re.search(r"at commit [0-9a-f]{12}", text)
+    assert "python3 scripts/evaluate.py all --quick" in text and re.search(r"at commit [0-9a-f]{12}[ ,]", text)
     figures = re.findall(r"\]\((figures/[^)]+)\)", text)
     assert len(figures) == 6 and all((tmp_path / f).stat().st_size > 5000 for f in figures)
     assert "| scripted_sidewinding |" in text and "paper: MuJoCo (its Table 3)" in text

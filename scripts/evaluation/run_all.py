@@ -9,6 +9,7 @@ the CoM and tactile figures, and the simulator speed. ``--quick``: the same step
 from __future__ import annotations
 
 import json
+import os
 import platform
 import subprocess
 import sys
@@ -144,8 +145,12 @@ def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
     from benchmarks.sim import bench_sim
     res["speed"] = bench_sim(SimpleNamespace(seconds=0.5 if q else 10.0, repeats=1 if q else 5, terrain="T2",
                                              json=True))
-    header = {"command": command, "commit": git_commit(root), "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
-              "machine": f"{platform.machine()}, {__import__('os').cpu_count()} cores",
+    changed = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root, capture_output=True,
+                             text=True).stdout.split("\n")
+    changed = [line[3:] for line in changed if line.strip() and not line[3:].startswith(("results/", "out/"))]
+    commit = git_commit(root) + (f" with uncommitted changes to {', '.join(changed[:5])}" if changed else "")
+    header = {"command": command, "commit": commit, "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+              "machine": f"{platform.machine()}, {os.cpu_count()} cores",
               "wall_min": (time.monotonic() - t_start) / 60}
     report.write(out, header, res)
     (out / "evaluation.json").write_text(json.dumps({"header": header, **{k: v for k, v in res.items()
