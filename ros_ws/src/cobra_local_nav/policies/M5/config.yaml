@@ -4,7 +4,11 @@
 # the 43 CPG inputs (cpg_env.py; README "Learning" says why not the 43 inputs themselves:
 # config/train_gaits_full.yaml is that variant). SAC starts from the scripted gait that scores
 # best on the terrain (warmup: auto): its steered episodes fill the warm-up, the actor clones
-# them, the critics learn their values, and a Q-filtered cloning term stays in the actor loss.
+# them (squared error of its deterministic action), the critics learn their values, and the
+# cloning term stays in the actor loss, unfiltered: with the teacher's noisy actions the
+# Q-filter rated the clone above them almost everywhere, switched the cloning off, and the
+# first 50 actor updates took T1's selection return from 85 to 21 (README "Learning").
+# The clone right after the warm start is a selection candidate.
 # Keys: cobra_local_nav.learning.trainer.TrainConfig (an unknown key is an error).
 env:
   id: CobraCPG-v0
@@ -20,14 +24,15 @@ train:
   bc_updates: 2000
   critic_warmup: 2000
   bc_weight: 10.0
-  bc_filter: true
+  bc_filter: false
   updates_per_step: 1.0
   buffer_size: 200000           # > total_steps: the warm-up data stay for the cloning term
   chunk: 50
   sync_every: 50
   checkpoint_every: 2000
   log_every: 500
-  eval_episodes: 5              # selection episodes (seeds 10000+); the best actor ships
+  eval_episodes: 20             # selection episodes (seeds 10000+); the best actor ships (at 5
+                                # the choice was noise: one episode's std is ~60 % of the mean)
   eval_every: 2000
   sac:
     hidden: [256, 256]
@@ -36,3 +41,4 @@ train:
     tau: 0.005
     batch_size: 256
     init_alpha: 0.01
+    bc_loss: mse
