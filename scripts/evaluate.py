@@ -1,11 +1,15 @@
 #!/usr/bin/env python3
-"""Evaluate the shipped policies (paper Table 1): returns of each method on each terrain.
+"""Evaluate the shipped policies: the paper's Table 1, caves, speed, tactile patterns, one report.
 
     python3 scripts/evaluate.py generalization                          # every method, T1..T8
     python3 scripts/evaluate.py generalization --methods M1 M2 --terrains T1 T2 --episodes 5
     python3 scripts/evaluate.py generalization --json > table.json
     python3 scripts/evaluate.py generalization --methods adaptive M1 M5 --terrains P1 P2   # phase 2's terrains
     python3 scripts/evaluate.py mixing      # one-hot Adaptors against the softmax mixture (the ablation)
+    python3 scripts/evaluate.py caves --cave-seeds 0 1 --methods adaptive scripted_sidewinding --json
+    python3 scripts/evaluate.py speed       # simulator speed beside the paper's Table 3
+    python3 scripts/evaluate.py tactile     # taxel-by-time images of the scripted gaits (Fig. 2)
+    python3 scripts/evaluate.py all         # everything, into results/REPORT.md (--quick: small)
 
 A method is a /local_nav policy name (scripted_<gait>, adaptive, sac, cpg, dr, tac, rj) or a
 library gait M1..M6. Each runs in the env it was trained in (its manifest's; CobraCPG-v0 for
@@ -15,7 +19,11 @@ held-out test seeds 20000.. of the manifests). Cells run in parallel processes (
 --json prints {"returns": {METHOD: {TERRAIN: {"mean": x, "std": x, "n": n}}}}; otherwise a
 markdown table. ``mixing`` measures how far the Adaptors' gait weights are from one gait per
 joint (one-hot: entropy 0) toward the average gait (entropy log m), the paper's softmax
-ablation ({"mixing": {METHOD: {TERRAIN: {"entropy_over_log_m", "max_weight", "return", "n"}}}}). Returns are on the 0.5 s policy step (RJ's 0.1 s steps: r1 weighted by 0.2). (The evaluation issue extends this script with caves, speed and tactile.)
+ablation ({"mixing": {METHOD: {TERRAIN: {"entropy_over_log_m", "max_weight", "return", "n"}}}}).
+Returns are on the 0.5 s policy step (RJ's 0.1 s steps: r1 weighted by 0.2). ``caves`` runs each
+method across each cave through the stack's cores in process (evaluation/caves.py; --json:
+{"runs": [{"cave_seed", "method", "success", "time_s", "path_m", "falls"}]}); ``all`` runs every
+step and writes REPORT.md (evaluation/run_all.py, README "Evaluation").
 """
 
 from __future__ import annotations
@@ -35,6 +43,32 @@ LEARNED = LIBRARY + ["cpg", "dr", "rj", "tac", "sac", "adaptive", "adaptive_soft
 SCRIPTED = ["scripted_sidewinding", "scripted_lateral_rolling", "scripted_helical_rolling", "scripted_tumbling"]
 MIXING = ["adaptive", "sac", "adaptive_softmax"]
 CAVES = ["rj", "cpg", "dr", "sac", "adaptive", "scripted_sidewinding"]   # Fig. 10's, and the stack's default
+
+
+def speed_or_tactile(args) -> int:
+    """speed: the simulator's real-time factor at 0-207 taxels beside the paper's Table 3
+    (benchmarks/sim.py, as bench.py sim); tactile: the taxel-by-time images of each scripted
+    gait on flat ground and on the slope (Fig. 2), into --report (default results/)/figures."""
+    bootstrap()
+    if args.what == "speed":
+        from types import SimpleNamespace
+        from benchmarks.sim import bench_sim
+        from evaluation.report import speed_table
+        seconds, repeats = (0.5, 1) if args.quick else (10.0, 5)
+        print(f"simulator speed: {seconds} s of sim time x {repeats} repeats per configuration "
+              f"(about {1 if args.quick else 4} min)", file=sys.stderr)
+        out = bench_sim(SimpleNamespace(seconds=seconds, repeats=repeats, terrain="T2", json=args.json))
+        print(json.dumps(out, indent=1) if args.json else speed_table(out))
+        return 0
+    from evaluation import figures
+    from evaluation.run_all import tactile_patterns
+    folder = (args.report or ROOT / "results") / "figures"
+    folder.mkdir(parents=True, exist_ok=True)
+    seconds = 1.0 if args.quick else 6.0
+    print(f"tactile patterns: 4 gaits x 2 grounds x {2 + seconds:.0f} s of sim time (under a minute)", file=sys.stderr)
+    figures.tactile_patterns(tactile_patterns(seconds), folder / "tactile_patterns.png")
+    print(f"wrote {folder / 'tactile_patterns.png'}")
+    return 0
 
 
 def caves(p, args) -> int:
@@ -78,8 +112,8 @@ def caves(p, args) -> int:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["generalization", "mixing", "caves", "all"])
-    p.add_argument("--quick", action="store_true", help="all: a small version of every step (a smoke test)")
+    p.add_argument("what", choices=["generalization", "mixing", "caves", "speed", "tactile", "all"])
+    p.add_argument("--quick", action="store_true", help="all, speed, tactile: a small version (a smoke test)")
     p.add_argument("--report", type=Path, default=None,
                    help="all: folder of REPORT.md and its figures (default results/; --quick: out/report_quick)")
     p.add_argument("--methods", nargs="+", help="default: every method (generalization); "
@@ -98,6 +132,8 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     if args.what == "caves":
         return caves(p, args)
+    if args.what in ("speed", "tactile"):
+        return speed_or_tactile(args)
     if args.what == "all":
         if not 1 <= args.episodes <= 1000 or not 1 <= args.workers <= 64 or args.methods or args.terrains:
             p.error("all: --episodes in 1..1000, --workers in 1..64; --methods and --terrains are for the single steps")

@@ -99,3 +99,14 @@ def test_the_tables_and_claims_show_missing_cells_as_missing():
     assert "Diagonal of M1-M6**: 6 of T1-T6 lack a cell" in said          # T1 has M1 alone
     assert "T7, Ours / DR and Ours / best Mi**: missing cells, not decided" in said
     assert "reproduced" not in said.replace("not reproduced", "")
+
+
+def test_evaluate_speed_and_tactile_steps(tmp_path):
+    speed = run_script("evaluate.py", "speed", "--quick", "--json")
+    assert speed.returncode == 0, speed.stderr
+    assert set(json.loads(speed.stdout)["rtf"]) == {"terrain", "cave"}
+    table = run_script("evaluate.py", "speed", "--quick")
+    assert "paper: MuJoCo (its Table 3) | 110.3" in table.stdout
+    tactile = run_script("evaluate.py", "tactile", "--quick", "--report", tmp_path)
+    assert tactile.returncode == 0, tactile.stderr
+    assert (tmp_path / "figures" / "tactile_patterns.png").stat().st_size > 5000
