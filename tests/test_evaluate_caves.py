@@ -59,11 +59,12 @@ def test_evaluate_caves_json_and_bad_args(tmp_path):
     assert bad.returncode == 2 and "--time-limit" in bad.stderr
 
 
-@pytest.mark.parametrize("policy", ["scripted_sidewinding", "M4", "adaptive"])
+@pytest.mark.parametrize("policy", ["scripted_sidewinding", "M4", "adaptive", "rj"])
 def test_the_in_process_run_is_the_ros_stacks_run(tmp_path, policy):
     """The same cave, start, goal and policy through run_stack.py (lockstep) and in process:
     the CoM positions agree to the trajectory file's 12 digits. The learned policies read the
-    IMU (and the Adaptors the taxels) stamped t, whichever topic arrived first at /local_nav."""
+    IMU (and the Adaptors the taxels) stamped t, whichever topic arrived first at /local_nav;
+    rj decides every 0.1 s, its own policy step."""
     from evaluation.caves import ros_check
     check = ros_check(0, policy, 3.0, tmp_path / "ros")
     assert check["rows"] >= 30 and check["times"][-1] >= 2.9, check["ros_output"]

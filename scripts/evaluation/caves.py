@@ -108,12 +108,10 @@ class InProcessStack:
                                                 grid["height"], np.asarray(grid["data"]).ravel()))
         self.goal = goal
         ln_p = node_parameters("cobra_local_nav", "local_nav", "local_nav.yaml")
-        self.core = LocalNav(policy, ln_p["joint_range"], self.sim.control_dt)
-        self.period_ns = int(round(ln_p["policy_period"] * 1e9))
+        self.core = LocalNav(policy, ln_p["joint_range"], self.sim.control_dt, ln_p["policy_period"])
         n = self.sim.n_joints
         pid_p = node_parameters("cobra_joint_ctrl", "joint_ctrl", "pid.yaml")
         self.pid = JointPID(n, load_gains(n))
-        self.hold = JointPID(n, load_gains(n))
         self.delay = int(pid_p.get("target_delay_ticks", 1))
         self.k = 0
         self.tactile = deque(maxlen=50)
@@ -162,7 +160,7 @@ class InProcessStack:
                 if record:
                     out.trajectory.append((ns / 1e9, *odom))
             # /local_nav
-            if not self.core.started or ns % self.period_ns == 0:
+            if self.core.due(ns):                # the policy's own step (rj: 0.1 s)
                 if odom is None or self.waypoint is None or self.waypoint[0] != ns:
                     out.reason = "no /odom and /waypoint at a policy tick (odom_rate must divide the policy step)"
                     break
@@ -183,9 +181,8 @@ class InProcessStack:
             # /cobra_sim
             try:
                 sim.step(effort)
-            except SimulationDiverged:
+            except SimulationDiverged:           # /cobra_sim logs it and goes on from the reset state
                 out.diverged += 1
-                self.hold.reset(sim.joint_positions())
             self.k += 1
         else:
             out.reason, out.time_s = "time limit", time_limit
