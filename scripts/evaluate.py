@@ -74,9 +74,9 @@ def speed_or_tactile(args) -> int:
 def caves(p, args) -> int:
     """Each method from one corner of each cave to the opposite one (evaluation/caves.py)."""
     methods = args.methods or CAVES
-    bad = [m for m in methods if m not in SCRIPTED + LEARNED or m in LIBRARY + ["adaptive_softmax"]]
-    if bad:
-        p.error(f"--methods: {bad} are not cave methods; choose from {SCRIPTED + LEARNED[6:-1]}")
+    bad = [m for m in methods if m not in SCRIPTED + LEARNED or m == "adaptive_softmax"]
+    if bad:        # a cave run is /local_nav's policy; the softmax ablation is not one of its names
+        p.error(f"--methods: {bad} are not cave methods (/local_nav policies); choose from {SCRIPTED + LEARNED[:-1]}")
     if not 1 <= args.workers <= 64 or not 1.0 <= args.time_limit <= 36_000 or min(args.cave_seeds) < 0:
         p.error("--workers in 1..64, --time-limit in 1..36000 sim s, --cave-seeds >= 0")
     bootstrap()

@@ -53,7 +53,7 @@ def test_evaluate_caves_json_and_bad_args(tmp_path):
     assert set(runs[0]) == {"cave_seed", "method", "success", "time_s", "path_m", "falls"}
     traj = np.loadtxt(Path(tmp_path) / "scripted_sidewinding_cave2.csv", delimiter=",", skiprows=1)
     assert traj.shape[1] == 5 and traj[0, 0] == 0.0
-    bad = run_script("evaluate.py", "caves", "--methods", "M1")
+    bad = run_script("evaluate.py", "caves", "--methods", "adaptive_softmax")
     assert bad.returncode == 2 and "not cave methods" in bad.stderr
     bad = run_script("evaluate.py", "caves", "--time-limit", "0")
     assert bad.returncode == 2 and "--time-limit" in bad.stderr

@@ -121,7 +121,8 @@ def write(folder, header: dict, res: dict) -> str:
         lines += [f"The same run through the ROS stack (`run_stack.py`, lockstep): {rc['method']} in cave "
                   f"{rc['cave_seed']} for {rc['sim_time_s']:.0f} s of sim time, {rc['rows']} trajectory rows at 10 Hz; "
                   f"largest distance between the two CoM trajectories {rc['max_gap_m']:.2g} m "
-                  f"({'identical to the file' if rc['max_gap_m'] < 1e-6 else 'they differ'}'s 12 digits).", ""]
+                  + ("(identical to the file's 12 digits)." if rc["max_gap_m"] < 1e-6 else
+                     f"(they part after {rc['apart_from_s']} s of sim time)."), ""]
     lines += ["## 4. CoM trajectory (paper Fig. 12)", "", res.get("com_caption", ""), "",
               "![com](figures/com_trajectory.png)", ""]
     lines += ["## 5. Tactile patterns (paper Fig. 2)", "",
