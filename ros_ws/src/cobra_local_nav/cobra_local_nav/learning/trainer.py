@@ -54,8 +54,8 @@ class TrainConfig:
     warmup_hold: int = 10              # "library": env steps each whole-body gait is held
     bc_updates: int = 0                # behaviour-cloning steps of the actor on the warm-up data
     critic_warmup: int = 0             # critic-only updates after them (the actor held)
-    bc_weight: float = 0.0             # weight of the Q-filtered cloning of the warm-up data in the
-                                       # actor loss (sac.SAC.update), while the replay keeps that data
+    bc_weight: float = 0.0             # weight of the cloning of the warm-up data in the actor loss
+                                       # (sac.SAC.update), while the replay keeps that data
     bc_filter: bool = True             # clone only where the critics rate the teacher higher (Q-filter;
                                        # with noisy teacher actions it switches the cloning off: README)
     warmup_entropy: bool = False       # sac: after the warm start, SAC's target entropy is the clone's
