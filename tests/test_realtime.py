@@ -18,9 +18,12 @@ def test_realtime_stack_moves_the_robot(tmp_path):
     out, _ = proc.communicate(timeout=120)
     assert "sim time limit" in out, out
     rows = list(csv.DictReader(open(tmp_path / "trajectory.csv")))
-    first, last = rows[0], rows[-1]
-    moved = math.hypot(float(last["com_x"]) - float(first["com_x"]), float(last["com_y"]) - float(first["com_y"]))
-    assert moved > 0.3
+    # The CoM's path, not its net displacement: in the first seconds the steered gait may go
+    # one way and turn back while it learns which sign of omega goes left (net 0.15-2.8 m over
+    # runs of this test, path 2.1-3.3 m; a held robot: ~0).
+    path = sum(math.hypot(float(b["com_x"]) - float(a["com_x"]), float(b["com_y"]) - float(a["com_y"]))
+               for a, b in zip(rows, rows[1:]))
+    assert path > 1.0
     sim_log = (tmp_path / "logs" / "cobra_sim.log").read_text()
     assert "mode realtime" in sim_log
 
