@@ -21,6 +21,14 @@ def ratio(a, b):
     return None if a is None or b is None or b <= 0 else a / b
 
 
+def mean_ratio(returns, a, b, terrains):
+    """Method a's mean return over ``terrains`` over method b's; None if a cell is missing."""
+    va, vb = ([mean(returns, m, t) for t in terrains] for m in (a, b))
+    if not terrains or any(v is None for v in va + vb):
+        return None
+    return float(np.mean(va) / np.mean(vb))
+
+
 def fmt(x, digits=2):
     return "missing" if x is None else f"{x:.{digits}f}"
 
@@ -52,22 +60,14 @@ def claims(returns: dict, mixing: dict | None) -> list[str]:
                    f"{fmt(r_mi)} (paper {paper.OURS_OVER_BEST_MI[t]}) -> "
                    f"{'reproduced (Ours ahead of both)' if ok else 'not reproduced'}.")
     terrains = sorted({t for m in returns.values() for t in m})
-    dec = [mean(returns, "adaptive", t) for t in terrains]
-    cen = [mean(returns, "sac", t) for t in terrains]
-    if all(v is not None for v in dec + cen) and dec:
-        r = np.mean(dec) / np.mean(cen)
-        out.append(f"- **decSAC within 10 % of SAC**: decSAC / SAC over {', '.join(terrains)} = {r:.2f} -> "
-                   f"{'reproduced' if r >= 0.9 else 'not reproduced'}.")
-    else:
-        out.append("- **decSAC within 10 % of SAC**: missing cells, not decided.")
-    tac = [mean(returns, "tac", t) for t in terrains]
-    cpg = [mean(returns, "cpg", t) for t in terrains]
-    if all(v is not None for v in tac + cpg) and tac:
-        r = np.mean(tac) / np.mean(cpg)
-        out.append(f"- **Tac (raw touch in the state) is ineffective**: Tac / CPG = {r:.2f} -> "
-                   f"{'reproduced (no better than CPG)' if r <= 1.0 else 'not reproduced (Tac beats CPG)'}.")
-    else:
-        out.append("- **Tac ineffective**: missing cells, not decided.")
+    r = mean_ratio(returns, "adaptive", "sac", terrains)
+    out.append("- **decSAC within 10 % of SAC**: missing cells, not decided." if r is None else
+               f"- **decSAC within 10 % of SAC**: decSAC / SAC over {', '.join(terrains)} = {r:.2f} -> "
+               f"{'reproduced' if r >= 0.9 else 'not reproduced'}.")
+    r = mean_ratio(returns, "tac", "cpg", terrains)
+    out.append("- **Tac ineffective**: missing cells, not decided." if r is None else
+               f"- **Tac (raw touch in the state) is ineffective**: Tac / CPG = {r:.2f} -> "
+               f"{'reproduced (no better than CPG)' if r <= 1.0 else 'not reproduced (Tac beats CPG)'}.")
     if mixing:
         one, soft = mixing.get("adaptive"), mixing.get("adaptive_softmax")
         if one and soft:
