@@ -55,8 +55,12 @@ def test_topic_list_has_the_contract(stack):
             break
     for topic, kind in CONTRACT.items():
         assert lines.get(topic) == f"[{kind}]", (topic, listed.stdout)
-    nodes = ros2(stack, "node", "list").stdout.split()
-    assert {"/cobra_sim", "/joint_ctrl", "/local_nav", "/planner"} <= set(nodes)
+    wanted = {"/cobra_sim", "/joint_ctrl", "/local_nav", "/planner"}
+    for _ in range(4):                       # the same discovery race as for the topics
+        nodes = set(ros2(stack, "node", "list").stdout.split())
+        if wanted <= nodes:
+            break
+    assert wanted <= nodes
 
 
 @pytest.mark.parametrize("topic", ["/clock", "/joint_states", "/imu/data", "/tactile", "/odom", "/map",
