@@ -154,10 +154,9 @@ def main(argv=None) -> int:
     name, kind, cfg_name = job(args)
     cfg_path = args.config or share_file("cobra_local_nav", "config", cfg_name)
     try:
-        raw = yaml.safe_load(Path(cfg_path).read_text())
-        unknown = set(raw) - {"env", "train"}
-        if unknown:
-            raise ValueError(f"unknown top-level keys {sorted(unknown)}")
+        from cobra_joint_ctrl.yaml_config import load, record
+        raw = load(cfg_path, record({"env": record({"id": {"type": "string"}}, {"kwargs": {"type": "object"}}),
+                                     "train": {"type": "object"}}))
         cfg = TrainConfig.from_dict(raw["train"])
     except (OSError, yaml.YAMLError, ValueError, TypeError, KeyError) as exc:
         parser.error(f"--config {cfg_path}: {exc}")

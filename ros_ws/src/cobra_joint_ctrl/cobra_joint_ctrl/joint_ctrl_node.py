@@ -7,19 +7,30 @@ For every /joint_states tick t it publishes /joint_commands (efforts, N·m) stam
   targets alongside (a one-tick, 10 ms, pipeline delay, the same in every run); with 0 it
   waits for /joint_targets(t);
 - realtime: it uses the newest targets it has.
-``command_timeout`` (sim s): when the targets are older than that, the joints hold the posture
-they had when the targets went stale, and the node says so once. Non-finite or wrong-size
-targets are dropped with a throttled warning. Gains are parameters, validated, and can change
-at run time.
+Watchdog (ros2_control's behaviour on timeout, README "Failure behaviour"):
+- realtime: targets older than ``command_timeout`` (sim s) are stale: the joints hold the
+  posture they had when the targets went stale (status WARN) until fresh targets come;
+- either mode: no /joint_states for ``state_timeout`` (wall s; the lockstep sim republishes a
+  waiting tick every 0.2 s, so a waiting stack is not a silent one) means the sensors are gone:
+  it commands zero effort at 10 Hz and reports ERROR, and goes back to OK by itself when they
+  return.
+The state is on /diagnostics (cobra_joint_ctrl.health). Messages are validated
+(cobra_joint_ctrl.msg_checks): joints are taken by name, and a non-finite or wrong-size field
+or a stamp that goes back or lies ahead of the clock drops the message with a throttled
+warning. Gains are parameters, validated, and can change at run time.
 """
 
 from __future__ import annotations
+
+import time
 
 import numpy as np
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
+from cobra_joint_ctrl.health import ERROR, OK, WARN, Health
+from cobra_joint_ctrl.msg_checks import StampGate, joint_array, joint_order
 from cobra_joint_ctrl.spin_ros import JOINT_NAMES, TICK_QOS, run
 from cobra_joint_ctrl.pid import GAIN_RANGES, JointPID, check_gain, load_gains
 from cobra_joint_ctrl.tick_sync import StampBuffer, split_ns, stamp_ns
@@ -41,6 +52,9 @@ class JointCtrlNode(Node):
         self.declare_parameter("command_timeout", 0.2, ParameterDescriptor(
             description="sim seconds after which targets are stale and the posture is held",
             floating_point_range=[FloatingPointRange(from_value=0.01, to_value=10.0, step=0.0)]))
+        self.declare_parameter("state_timeout", 1.0, ParameterDescriptor(
+            description="wall seconds without /joint_states after which it commands zero effort (ERROR)",
+            floating_point_range=[FloatingPointRange(from_value=0.3, to_value=60.0, step=0.0)]))
         self.declare_parameter("lockstep", True, ParameterDescriptor(
             description="answer each tick only with the targets it pairs with (see target_delay_ticks)",
             read_only=True))
@@ -58,9 +72,16 @@ class JointCtrlNode(Node):
         self.targets_ns = None
         self.targets = None
         self.holding = False
+        self.states_wall = None                  # monotonic time of the last /joint_states
+        self.stamps = StampGate()
+        self.health = Health(self)
         self.pub = self.create_publisher(JointState, "/joint_commands", TICK_QOS)
-        self.create_subscription(JointState, "/joint_states", self.on_states, TICK_QOS)
-        self.create_subscription(JointState, "/joint_targets", self.on_targets, TICK_QOS)
+        self.create_subscription(JointState, "/joint_states", self.health.guard("/joint_states", self.on_states),
+                                 TICK_QOS)
+        self.create_subscription(JointState, "/joint_targets", self.health.guard("/joint_targets", self.on_targets),
+                                 TICK_QOS)
+        self.health.wall_timer(0.1, self.watchdog)
+        self.health.set(WARN, "waiting for /joint_states")
 
     # ---------------------------------------------------------------- parameters
     def set_gains_from_parameters(self) -> None:
@@ -75,17 +96,15 @@ class JointCtrlNode(Node):
         return SetParametersResult(successful=True)
 
     # ---------------------------------------------------------------- messages
+    def clock_ns(self) -> int:
+        return self.get_clock().now().nanoseconds
+
     def on_targets(self, msg: JointState) -> None:
-        position = np.asarray(msg.position, dtype=float)
-        if position.shape != (N,) or (msg.name and list(msg.name) != JOINT_NAMES):
-            self.get_logger().warn(f"/joint_targets: expected {N} positions for joint_1..joint_11, got "
-                                   f"{position.size}; dropped", throttle_duration_sec=5.0)
-            return
-        if not np.all(np.isfinite(position)):
-            self.get_logger().warn("/joint_targets: non-finite positions; dropped", throttle_duration_sec=5.0)
-            return
-        ns = stamp_ns(msg.header.stamp)
-        velocity = np.asarray(msg.velocity, dtype=float) if len(msg.velocity) == N else None
+        topic = "/joint_targets"
+        order = joint_order(topic, msg.name, JOINT_NAMES)
+        position = joint_array(topic, "position", msg.position, order, N)
+        velocity = joint_array(topic, "velocity", msg.velocity, order, N, required=False)
+        ns = self.stamps.check(topic, stamp_ns(msg.header.stamp), self.clock_ns())
         self.buffer.put("targets", ns, (position, velocity))
         if self.targets_ns is None or ns >= self.targets_ns:
             self.targets_ns, self.targets = ns, (position, velocity)
@@ -93,15 +112,39 @@ class JointCtrlNode(Node):
             self.try_answer(pending)          # a tick that was waiting for these targets
 
     def on_states(self, msg: JointState) -> None:
-        q = np.asarray(msg.position, dtype=float)
-        qd = np.asarray(msg.velocity, dtype=float)
-        if q.shape != (N,) or qd.shape != (N,):
-            self.get_logger().warn("/joint_states: expected 11 positions and velocities; dropped",
-                                   throttle_duration_sec=5.0)
-            return
-        ns = stamp_ns(msg.header.stamp)
+        topic = "/joint_states"
+        order = joint_order(topic, msg.name, JOINT_NAMES)
+        q = joint_array(topic, "position", msg.position, order, N)
+        qd = joint_array(topic, "velocity", msg.velocity, order, N)
+        # The sim's own clock may trail its first /joint_states: the stamp is checked for order only.
+        ns = self.stamps.check(topic, stamp_ns(msg.header.stamp), None)
+        self.states_wall = time.monotonic()
+        if self.health.level == ERROR:
+            self.health.set(OK, "/joint_states back")
+        elif self.health.message == "waiting for /joint_states":
+            self.health.set(OK, "running")
         self.buffer.put("states", ns, (q, qd))
         self.try_answer(ns)
+
+    def watchdog(self) -> None:
+        """No /joint_states for state_timeout: zero effort, ERROR (see the module docstring)."""
+        if self.states_wall is None:
+            return
+        silent = time.monotonic() - self.states_wall
+        if silent < self.get_parameter("state_timeout").value:
+            return
+        self.health.set(ERROR, f"no /joint_states for {silent:.1f} s: commanding zero effort")
+        out = JointState()
+        if self.lockstep:
+            # Stamped with the last tick answered, which the lockstep sim has stepped past: a sim
+            # that was only stalled ignores it, and the run stays what it would have been.
+            out.header.stamp.sec, out.header.stamp.nanosec = split_ns(max(self.last_tick, 0))
+        else:
+            self.pid.reset()                     # no integral wound up while blind
+            out.header.stamp = self.get_clock().now().to_msg()
+        out.name = JOINT_NAMES
+        out.effort = [0.0] * N
+        self.pub.publish(out)
 
     def try_answer(self, ns: int) -> None:
         if ns <= self.last_tick or self.buffer.get("states", ns) is None:
@@ -133,13 +176,13 @@ class JointCtrlNode(Node):
         timeout_ns = self.get_parameter("command_timeout").value * 1e9
         if self.targets is not None and ns - self.targets_ns <= timeout_ns:
             if self.holding:
-                self.get_logger().info("/joint_targets fresh again")
+                self.health.set(OK, "/joint_targets fresh again")
                 self.holding = False
             return self.targets
         if not self.holding:
             self.holding = True
             self.hold_posture = q.copy()
-            self.get_logger().warn("/joint_targets stale: holding the measured posture")
+            self.health.set(WARN, "/joint_targets stale: holding the measured posture")
         return self.hold_posture, None
 
 

@@ -13,8 +13,9 @@ never fires timers, while ``spin_once(timeout)`` works; so the loop below drives
 ``spin_once``, which also lets SIGINT/SIGTERM end the loop. ``COBRA_EXECUTOR=single`` selects
 the SingleThreadedExecutor.
 
-A node that cannot start (a bad parameter) prints why and exits with status 2; Ctrl-C and
-SIGTERM end it with status 0.
+A node that cannot start (a bad parameter, or a parameter name it does not declare, from a
+params file or a ``-p`` override: a typo would otherwise be ignored) prints why and exits
+with status 2; Ctrl-C and SIGTERM end it with status 0.
 """
 
 from __future__ import annotations
@@ -81,6 +82,7 @@ def run(factory, name: str, startup_errors: tuple = (ValueError,)) -> None:
     rclpy.init(args=sys.argv)
     try:
         node = factory()
+        check_overrides(node)
     except startup_errors as exc:
         print(f"{name}: {exc}", file=sys.stderr, flush=True)
         rclpy.try_shutdown()
@@ -102,6 +104,16 @@ def run(factory, name: str, startup_errors: tuple = (ValueError,)) -> None:
         node.destroy_node()
         rclpy.try_shutdown()
         watchdog.cancel()
+
+
+def check_overrides(node) -> None:
+    """ValueError naming every parameter given to ``node`` (params file, -p) that it does not declare."""
+    unknown = sorted(set(node._parameter_overrides) - set(node._parameters))
+    if unknown:
+        known = sorted(n for n in node._parameters if n != "use_sim_time")
+        node.destroy_node()
+        raise ValueError(f"unknown parameter(s) {', '.join(unknown)} (in a params file or a -p override); "
+                         f"this node declares {', '.join(known)}")
 
 
 def _exit_now(name: str) -> None:

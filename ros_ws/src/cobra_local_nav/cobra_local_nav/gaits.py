@@ -7,7 +7,6 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-import yaml
 
 from cobra_local_nav.resources import config_path
 
@@ -45,9 +44,19 @@ class Gait:
         return np.concatenate(self.cpg_inputs(n))
 
 
+def _gaits_schema() -> dict:
+    from cobra_joint_ctrl.yaml_config import mapping_of, number, record
+    gait = record({"description": {"type": "string"}, "R_yaw": number(0.0, 1.5708), "R_pitch": number(0.0, 1.5708),
+                   "kappa": number(), "psi": number(), "omega": number(-50.0, 50.0), "delta": number(-1.5708, 1.5708)})
+    return record({"cpg": record({"a": number(0.0, exclusive_lo=True), "mu": number(0.0, exclusive_lo=True)}),
+                   "gaits": mapping_of(gait)})
+
+
 @lru_cache(maxsize=1)
 def _load() -> dict:
-    return yaml.safe_load(config_path("gaits.yaml").read_text())
+    """gaits.yaml, checked against its schema (unknown keys, types and ranges: ConfigError)."""
+    from cobra_joint_ctrl.yaml_config import load
+    return load(config_path("gaits.yaml"), _gaits_schema())
 
 
 def cpg_config() -> dict:

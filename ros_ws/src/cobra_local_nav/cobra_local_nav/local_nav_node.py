@@ -14,12 +14,24 @@ unknown name, or a trained policy whose weights are missing, corrupt or mismatch
 rejected with the reason, and the running policy stays. The CPGs run as a bank (one per gait
 the policy drives: six for the Adaptors, one otherwise), and joint j follows channel j of
 the gait the policy chose for it.
+
+Faults (README "Failure behaviour"), reported on /diagnostics (cobra_joint_ctrl.health):
+- every subscription is validated (cobra_joint_ctrl.msg_checks): a non-finite or wrong-size
+  field, unknown joint names, or a stamp that goes back or lies ahead of the clock drops the
+  message with a throttled warning; nothing raises out of a callback;
+- free running (realtime): when /odom or /waypoint (or, for a policy that reads them, /imu/data
+  and /tactile) are missing or older than ``input_timeout`` at a policy step, the gait stops
+  and the joints hold the posture measured then (status WARN, naming the inputs); the gait
+  resumes at the first policy step that has them all again. It never runs on with the last action;
+- lockstep: the stack waits at that tick (the sim does not step without this node's answer,
+  so the robot is held); after 2 s of wall time the wait is reported as WARN.
 """
 
 from __future__ import annotations
 
 import collections
 import math
+import time
 
 import numpy as np
 from geometry_msgs.msg import PoseStamped
@@ -29,6 +41,8 @@ from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState, PointCloud2
 from std_msgs.msg import UInt8MultiArray
 
+from cobra_joint_ctrl.health import OK, WARN, Health
+from cobra_joint_ctrl.msg_checks import BadMessage, StampGate, finite_values, joint_array, joint_order
 from cobra_joint_ctrl.spin_ros import JOINT_NAMES, TICK_QOS, WAYPOINT_QOS, run
 from cobra_joint_ctrl.tick_sync import StampBuffer, split_ns, stamp_ns
 from cobra_sim.ros_io import cloud_points
@@ -57,6 +71,9 @@ class LocalNavNode(Node):
         self.declare_parameter("lockstep", True, ParameterDescriptor(
             description="wait for /odom and /waypoint stamped t at policy ticks (and the /imu/data and "
                         "/tactile stamped t that a learned policy reads)", read_only=True))
+        self.declare_parameter("input_timeout", 1.0, ParameterDescriptor(
+            description="free running: hold the posture when an input is older than this (sim s)",
+            floating_point_range=[FloatingPointRange(from_value=0.05, to_value=60.0, step=0.0)]))
         self.lockstep = self.get_parameter("lockstep").value
         self.period_ns = int(round(self.get_parameter("policy_period").value * 1e9))
         self.core = LocalNav(self.get_parameter("policy").value, self.get_parameter("joint_range").value,
@@ -64,11 +81,16 @@ class LocalNavNode(Node):
         self.add_on_set_parameters_callback(self.on_set_parameters)
         self.buffer = StampBuffer(["states", "odom", "waypoint"])
         self.last_tick = -1
+        self.stamps = StampGate()
+        self.health = Health(self)
+        self.hold_posture = None                 # free running: the posture held while inputs are missing
+        self.waiting = None                      # lockstep: (wall time, what) a policy step waits for
+        guard = self.health.guard
         self.pub_targets = self.create_publisher(JointState, "/joint_targets", TICK_QOS)
         self.pub_gaits = self.create_publisher(UInt8MultiArray, "/local_nav/gait_selection", TICK_QOS)
-        self.create_subscription(JointState, "/joint_states", self.on_states, TICK_QOS)
-        self.create_subscription(Odometry, "/odom", self.on_odom, TICK_QOS)
-        self.create_subscription(PoseStamped, "/waypoint", self.on_waypoint, WAYPOINT_QOS)
+        self.create_subscription(JointState, "/joint_states", guard("/joint_states", self.on_states), TICK_QOS)
+        self.create_subscription(Odometry, "/odom", guard("/odom", self.on_odom), TICK_QOS)
+        self.create_subscription(PoseStamped, "/waypoint", guard("/waypoint", self.on_waypoint), WAYPOINT_QOS)
         # Touch and IMU for the learned policies (the Adaptors read the last 1 s of taxels);
         # the scripted policies steer from /odom and /waypoint alone. Kept serialized (raw=True:
         # no deserialization at 100 Hz and 50 Hz while a scripted policy runs), parsed and keyed
@@ -76,9 +98,11 @@ class LocalNavNode(Node):
         # reads the IMU and the taxels stamped t, whichever topic's message came in first.
         self.raw = {"imu": collections.deque(maxlen=20), "tactile": collections.deque(maxlen=80)}
         self.imu, self.tactile = {}, {}          # stamp -> orientation (w, x, y, z) / 207 forces
-        self.create_subscription(PointCloud2, "/tactile", lambda data: self.on_sensor("tactile", data), TICK_QOS,
-                                 raw=True)
-        self.create_subscription(Imu, "/imu/data", lambda data: self.on_sensor("imu", data), TICK_QOS, raw=True)
+        self.create_subscription(PointCloud2, "/tactile", guard("/tactile", lambda data: self.on_sensor("tactile", data)),
+                                 TICK_QOS, raw=True)
+        self.create_subscription(Imu, "/imu/data", guard("/imu/data", lambda data: self.on_sensor("imu", data)),
+                                 TICK_QOS, raw=True)
+        self.health.wall_timer(0.5, self.watchdog)
         self.get_logger().info(f"policy {self.core.policy_name}, policy step {self.period_ns / 1e9} s, "
                                f"{'lockstep' if self.lockstep else 'free running'}")
 
@@ -114,37 +138,50 @@ class LocalNavNode(Node):
                     else:
                         value = np.asarray(cloud_points(msg)["force"], np.float32)
                 except Exception as exc:         # noqa: BLE001  a node never dies of a bad message
-                    self.get_logger().warn(f"/{'imu/data' if topic == 'imu' else topic}: unreadable ({exc}); dropped",
-                                           throttle_duration_sec=5.0)
+                    self.health.drop(BadMessage("/imu/data" if topic == "imu" else "/tactile", "data",
+                                                f"unreadable ({exc})"))
                     continue
+                name = "/imu/data" if topic == "imu" else "/tactile"
                 if value.shape != ((4,) if topic == "imu" else (N_TAXELS,)) or not np.all(np.isfinite(value)):
-                    self.get_logger().warn(f"/{'imu/data' if topic == 'imu' else topic}: expected "
-                                           f"{'a finite orientation' if topic == 'imu' else f'{N_TAXELS} finite forces'};"
-                                           " dropped", throttle_duration_sec=5.0)
+                    self.health.drop(BadMessage(name, "orientation" if topic == "imu" else "force",
+                                                "expected a finite orientation" if topic == "imu"
+                                                else f"expected {N_TAXELS} finite forces"))
                     continue
-                store[stamp_ns(msg.header.stamp)] = value
+                try:
+                    ns = self.stamps.check(name, stamp_ns(msg.header.stamp), self.clock_ns())
+                except BadMessage as exc:
+                    self.health.drop(exc)
+                    continue
+                store[ns] = value
                 while len(store) > 64:
                     del store[min(store)]
 
+    def clock_ns(self) -> int:
+        return self.get_clock().now().nanoseconds
+
     def on_odom(self, msg: Odometry) -> None:
-        self.buffer.put("odom", stamp_ns(msg.header.stamp), msg)
+        p = msg.pose.pose
+        finite_values("/odom", **{"pose.position.x": p.position.x, "pose.position.y": p.position.y,
+                                  "pose.position.z": p.position.z, "pose.orientation.z": p.orientation.z,
+                                  "pose.orientation.w": p.orientation.w})
+        ns = self.stamps.check("/odom", stamp_ns(msg.header.stamp), self.clock_ns())
+        self.buffer.put("odom", ns, msg)
         self.try_tick()
 
     def on_waypoint(self, msg: PoseStamped) -> None:
-        p = msg.pose.position
-        if not all(math.isfinite(v) for v in (p.x, p.y)):
-            self.get_logger().warn("/waypoint: non-finite position; dropped", throttle_duration_sec=5.0)
-            return
-        self.buffer.put("waypoint", stamp_ns(msg.header.stamp), msg)
+        p, q = msg.pose.position, msg.pose.orientation
+        finite_values("/waypoint", **{"pose.position.x": p.x, "pose.position.y": p.y,
+                                      "pose.orientation.z": q.z, "pose.orientation.w": q.w})
+        ns = self.stamps.check("/waypoint", stamp_ns(msg.header.stamp), self.clock_ns())
+        self.buffer.put("waypoint", ns, msg)
         self.try_tick()
 
     def on_states(self, msg: JointState) -> None:
-        if len(msg.position) != N:
-            self.get_logger().warn("/joint_states: expected 11 positions; dropped", throttle_duration_sec=5.0)
-            return
-        ns = stamp_ns(msg.header.stamp)
+        order = joint_order("/joint_states", msg.name, JOINT_NAMES)
+        position = joint_array("/joint_states", "position", msg.position, order, N)
+        ns = self.stamps.check("/joint_states", stamp_ns(msg.header.stamp), None)   # the clock may trail it
         if ns > self.last_tick:
-            self.buffer.put("states", ns, msg)
+            self.buffer.put("states", ns, position)
         self.try_tick()
 
     def try_tick(self) -> None:
@@ -155,24 +192,34 @@ class LocalNavNode(Node):
                 return
 
     def tick(self, ns: int) -> bool:
-        policy_tick = self.core.due(ns)
-        if policy_tick:
+        if self.core.due(ns):
             odom, waypoint = self.inputs_for(ns)
-            missing = [n for n, m in (("/odom", odom), ("/waypoint", waypoint)) if m is None]
             if self.core.reads_state:
                 self.parse_sensors()
-                if self.lockstep:
-                    missing += ["/imu/data"] if ns not in self.imu else []
-                    missing += ["/tactile"] if self.core.touch and ns not in self.tactile else []
-            if missing:
+            missing = self.missing_inputs(ns, odom, waypoint)
+            if missing and self.lockstep:
+                if self.waiting is None or self.waiting[1] != missing:
+                    self.waiting = (time.monotonic(), missing)
                 self.get_logger().info(
                     f"policy step at t={ns / 1e9:.2f} s waits for {' and '.join(missing)} stamped t "
                     "(a goal must be set, and /cobra_sim's odom_rate and tactile_rate must put an /odom "
                     "and a /tactile on every policy step)", throttle_duration_sec=10.0)
                 return False                     # wait for them
-            self.policy_step(ns, odom, waypoint)
-        # Integrate with the step the CPG is really advanced by: the stamps' difference.
-        x = self.core.tick((ns - self.last_tick) / 1e9 if self.last_tick >= 0 else None)
+            self.waiting = None
+            if missing:                          # free running: stop the gait, hold the posture
+                if self.hold_posture is None:
+                    self.hold_posture = self.buffer.get("states", ns).copy()
+                self.health.set(WARN, f"holding the posture: no fresh {' and '.join(missing)}")
+            else:
+                if self.hold_posture is not None or self.health.level != OK:
+                    self.hold_posture = None
+                    self.health.set(OK, f"running {self.core.policy_name}")
+                self.policy_step(ns, odom, waypoint)
+        if self.hold_posture is not None:
+            x = self.hold_posture
+        else:
+            # Integrate with the step the CPG is really advanced by: the stamps' difference.
+            x = self.core.tick((ns - self.last_tick) / 1e9 if self.last_tick >= 0 else None)
         out = JointState()
         out.header.stamp.sec, out.header.stamp.nanosec = split_ns(ns)
         out.name = JOINT_NAMES
@@ -181,6 +228,28 @@ class LocalNavNode(Node):
         self.last_tick = ns
         self.buffer.drop_before(ns - self.period_ns)
         return True
+
+    def missing_inputs(self, ns: int, odom, waypoint) -> list[str]:
+        """The inputs a policy step at ``ns`` lacks: lockstep, those not stamped t; free running,
+        those absent or older than input_timeout."""
+        if self.lockstep:
+            missing = [n for n, m in (("/odom", odom), ("/waypoint", waypoint)) if m is None]
+            if self.core.reads_state:
+                missing += ["/imu/data"] if ns not in self.imu else []
+                missing += ["/tactile"] if self.core.touch and ns not in self.tactile else []
+            return missing
+        oldest = ns - int(self.get_parameter("input_timeout").value * 1e9)
+        newest = {"/odom": self.buffer.latest("odom")[0], "/waypoint": self.buffer.latest("waypoint")[0]}
+        if self.core.reads_state:
+            newest["/imu/data"] = max(self.imu, default=None)
+            if self.core.touch:
+                newest["/tactile"] = max(self.tactile, default=None)
+        return [topic for topic, t in newest.items() if t is None or t < oldest]
+
+    def watchdog(self) -> None:
+        """Lockstep: a policy step that has waited 2 s of wall time is reported (WARN)."""
+        if self.waiting is not None and time.monotonic() - self.waiting[0] > 2.0:
+            self.health.set(WARN, f"waiting for {' and '.join(self.waiting[1])} stamped t")
 
     def inputs_for(self, ns: int):
         if self.lockstep:
@@ -193,7 +262,7 @@ class LocalNavNode(Node):
         last 50 /tactile frames stamped up to t (1 s at 50 Hz), oldest first."""
         p, w = odom.pose.pose, waypoint.pose
         states = self.buffer.get("states", ns)
-        joints = np.asarray(states.position, float) if states is not None else np.zeros(N)
+        joints = states if states is not None else np.zeros(N)
         upto = [k for k in self.imu if k <= ns]
         imu = self.imu[ns] if ns in self.imu else self.imu[max(upto)] if upto else np.array([1.0, 0.0, 0.0, 0.0])
         frames = sorted(k for k in self.tactile if k <= ns)[-50:]

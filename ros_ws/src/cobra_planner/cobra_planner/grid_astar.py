@@ -47,6 +47,7 @@ class PlanError(IntEnum):
     NO_MAP = 211
     NO_ODOM = 212
     INVALID_GOAL = 213       # a goal pose that is not finite
+    LOCALIZATION_LOST = 214  # no /odom for odom_timeout while a goal is active
 
 
 class PlanningFailed(RuntimeError):

@@ -96,6 +96,14 @@ class Navigator:
             return self.status
         return self._plan(None)
 
+    def localization_lost(self, silent_s: float) -> Status:
+        """No pose for ``silent_s`` while a goal is active: ERROR until the next ``update``
+        (the node publishes no waypoint meanwhile, so /local_nav holds)."""
+        if self.goal is None or self.status.message == "goal reached":
+            return self.status
+        self.status = Status(ERROR, f"localization lost: no /odom for {silent_s:g} s", PlanError.LOCALIZATION_LOST)
+        return self.status
+
     def update(self, x: float, y: float, yaw: float = 0.0):
         """The waypoint (x, y, yaw) for the robot at (x, y), and the status; None before a goal."""
         self.pose = (float(x), float(y))

@@ -7,12 +7,20 @@ error_code, progress k/N, distance_left, replans). Once a goal is in, it answers
 stamped t with the /waypoint stamped t (what /local_nav waits for in lockstep). The status is
 published when it changes and once a second of sim time. Bad messages are dropped with a
 warning; a goal that cannot be reached gives ERROR and the robot holds; the node keeps running.
+
+Faults (README "Failure behaviour"): every subscription is validated
+(cobra_joint_ctrl.msg_checks; nothing raises out of a callback, and the drops are counted
+on /diagnostics); a goal in a wall or out of the map is ERROR with its PlanError code; no
+/odom for ``odom_timeout`` (wall s) while a goal is active is ERROR "localization lost"
+(code 214): no waypoint goes out meanwhile, so /local_nav holds, and the status recovers
+with the next /odom.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
+import time
 
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped
@@ -20,6 +28,8 @@ from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 
+from cobra_joint_ctrl.health import Health
+from cobra_joint_ctrl.msg_checks import StampGate, finite_values
 from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, WAYPOINT_QOS, run
 from cobra_joint_ctrl.tick_sync import stamp_ns
 from cobra_planner.costmap import Costmap
@@ -45,10 +55,14 @@ PARAMETERS = {
     "max_iterations": ("A*: give up after this many expansions", (1, 100_000_000), False),
     "max_planning_time": ("A*: give up after this long (wall s)", (0.001, 600.0), False),
 }
+NODE_PARAMETERS = {   # the node's own (not NavConfig's): name -> (default, description, range)
+    "odom_timeout": (2.0, "wall s without /odom, while a goal is active, that mean localization is lost",
+                     (0.3, 600.0)),
+}
 
 
 def _descriptor(name: str) -> ParameterDescriptor:
-    desc, rng, dynamic = PARAMETERS[name]
+    desc, rng, dynamic = PARAMETERS[name] if name in PARAMETERS else (*NODE_PARAMETERS[name][1:], True)
     d = ParameterDescriptor(description=desc, read_only=not dynamic)
     if isinstance(rng, tuple) and isinstance(rng[0], int):
         d.integer_range = [IntegerRange(from_value=rng[0], to_value=rng[1], step=1)]
@@ -76,13 +90,20 @@ class PlannerNode(Node):
         for name in PARAMETERS:
             self.declare_parameter(name, getattr(defaults, name), _descriptor(name))
         self.nav = Navigator(NavConfig(**{n: self.get_parameter(n).value for n in PARAMETERS}))
+        for name, (default, _, _) in NODE_PARAMETERS.items():
+            self.declare_parameter(name, default, _descriptor(name))
         self.add_on_set_parameters_callback(self.on_set_parameters)
+        self.health = Health(self)
+        self.stamps = StampGate()
         self.pub_plan = self.create_publisher(Path, "/plan", LATCHED_QOS)
         self.pub_waypoint = self.create_publisher(PoseStamped, "/waypoint", WAYPOINT_QOS)
         self.pub_status = self.create_publisher(DiagnosticStatus, "/navigation/status", TICK_QOS)
-        self.create_subscription(OccupancyGrid, "/map", self.on_map, LATCHED_QOS)
-        self.create_subscription(Odometry, "/odom", self.on_odom, TICK_QOS)
-        self.create_subscription(PoseStamped, "/goal_pose", self.on_goal, TICK_QOS)
+        guard = self.health.guard
+        self.create_subscription(OccupancyGrid, "/map", guard("/map", self.on_map), LATCHED_QOS)
+        self.create_subscription(Odometry, "/odom", guard("/odom", self.on_odom), TICK_QOS)
+        self.create_subscription(PoseStamped, "/goal_pose", guard("/goal_pose", self.on_goal), TICK_QOS)
+        self.health.wall_timer(0.5, self.watchdog)
+        self.odom_wall = None                 # monotonic time of the last /odom
         self.last_odom = None
         self.route = None                     # the route last published on /plan
         self.last_status = None
@@ -117,16 +138,25 @@ class PlannerNode(Node):
 
     def on_odom(self, msg: Odometry) -> None:
         p = msg.pose.pose
-        if not all(math.isfinite(v) for v in (p.position.x, p.position.y, p.orientation.z, p.orientation.w)):
-            self.get_logger().warn("/odom: non-finite pose; dropped", throttle_duration_sec=5.0)
-            return
-        self.last_odom = msg
+        finite_values("/odom", **{"pose.position.x": p.position.x, "pose.position.y": p.position.y,
+                                  "pose.orientation.z": p.orientation.z, "pose.orientation.w": p.orientation.w})
+        if msg is not self.last_odom:         # (on_goal answers the last one again)
+            self.stamps.check("/odom", stamp_ns(msg.header.stamp), self.get_clock().now().nanoseconds)
+        self.last_odom, self.odom_wall = msg, time.monotonic()
         waypoint, status = self.nav.update(p.position.x, p.position.y, yaw_of(p.orientation))
         if waypoint is None:
             return
         ns = stamp_ns(msg.header.stamp)
         self.after(status, ns)
         self.pub_waypoint.publish(pose(msg.header.stamp, *waypoint))
+
+    def watchdog(self) -> None:
+        """Localization lost: no /odom for odom_timeout (wall s) while a goal is active."""
+        if self.odom_wall is None or self.nav.goal is None:
+            return
+        timeout = self.get_parameter("odom_timeout").value
+        if time.monotonic() - self.odom_wall >= timeout:
+            self.after(self.nav.localization_lost(timeout), self.last_status_ns)
 
     # ---------------------------------------------------------------- outputs
     def after(self, status, ns: int) -> None:

@@ -71,6 +71,8 @@ class CobraSim:
         self._warning_counts = self.data.warning.number  # a view as well
         self.divergences = 0
         self._reset_state: tuple | None = None
+        self._safe: tuple | None = None      # (time, qpos, act) of the last healthy second
+        self._ticks_since_safe = 0
         self._prev_heading: float | None = None
         self._prev_heading_time = 0.0
         self.reset()
@@ -105,6 +107,12 @@ class CobraSim:
         d.qpos[2] = float(np.max(ground - pts[:, 2])) + rad + 0.02
         mujoco.mj_forward(m, d)
         self._prev_heading = None
+        self._save_safe()
+
+    def _save_safe(self) -> None:
+        d = self.data
+        self._safe = (d.time, d.qpos.copy(), d.act.copy())
+        self._ticks_since_safe = 0
 
     # ------------------------------------------------------------------ stepping
     def clamp_effort(self, effort: np.ndarray) -> np.ndarray:
@@ -116,8 +124,10 @@ class CobraSim:
     def step(self, effort: np.ndarray) -> None:
         """Advance one control tick (``substeps`` physics steps) with ``effort`` held (N·m).
 
-        A non-finite effort is applied as 0. Raises SimulationDiverged after resetting the
-        robot to its last reset pose.
+        A non-finite effort is applied as 0. On divergence (NaN, or |qacc| above
+        simulation.max_qacc) it puts the robot back in the last safe state, at rest, counts it
+        in ``divergences`` and raises SimulationDiverged; the clock goes on from where it was.
+        The safe state is the state at the end of the last whole second of healthy ticks.
         """
         effort = np.asarray(effort, float)
         if effort.shape != (self.n_joints,):
@@ -131,6 +141,9 @@ class CobraSim:
         # MuJoCo resets the data itself on NaN or huge qpos/qvel/qacc, and counts a warning.
         if self._bad_state_count() != before or not peak <= self.params.simulation["max_qacc"]:
             self._diverged(peak)                                     # (the <= also catches NaN)
+        self._ticks_since_safe += 1
+        if self._ticks_since_safe * self.control_dt >= 1.0:
+            self._save_safe()
 
     def _bad_state_count(self) -> int:
         w = self._warning_counts      # a view of MjData's warning counters
@@ -144,12 +157,22 @@ class CobraSim:
         counts = self.data.warning.number
         bad = {k.name.removeprefix("mjWARN_"): int(counts[k]) for k in self._BAD if counts[k]}
         reason = (f"simulation diverged near t={self._last_time:.3f} s (max |qacc| = {peak:.3g}, "
-                  f"MuJoCo bad-state warnings so far: {bad or 'none'}); robot reset to its "
-                  "start pose")
+                  f"MuJoCo bad-state warnings so far: {bad or 'none'}); robot put back at rest in its "
+                  f"state of t={self._safe[0]:.2f} s (divergence {self.divergences})")
         log.error(reason)
-        x, y, yaw, q = self._reset_state
-        self.reset(x, y, yaw, q)
+        self.restore_safe()
         raise SimulationDiverged(reason)
+
+    def restore_safe(self) -> None:
+        """The last safe state, at rest, with the clock where it was (it never runs back)."""
+        d, (_, qpos, act) = self.data, self._safe
+        now = max(d.time, self._last_time)
+        mujoco.mj_resetData(self.model, d)
+        d.qpos[:], d.act[:] = qpos, act
+        d.time = now
+        mujoco.mj_forward(self.model, d)
+        self._prev_heading = None
+        self._save_safe()
 
     # ------------------------------------------------------------------ readings
     @property

@@ -10,6 +10,16 @@ Modes (parameter ``mode``):
 - ``realtime``: a wall timer steps at ``real_time_factor`` x real time with the latest command
   held (zero-order hold). A command older than 50 ms of sim time is stale: the joints hold
   their position (a PID of cobra_joint_ctrl on the posture they had), and the node says so.
+
+Faults (README "Failure behaviour"), reported on /diagnostics (cobra_joint_ctrl.health):
+- a /joint_commands message with a wrong-size or infinite effort, unknown joint names, or a
+  stamp ahead of the sim's clock is dropped with a throttled warning (joints given by name in
+  another order are reordered; NaN means "no torque" on that joint); in lockstep the tick
+  keeps waiting for a valid command stamped t;
+- a diverging simulation (NaN, or |qacc| above robot.yaml's simulation.max_qacc) is put back
+  at rest in its last safe state (cobra_sim.core), counted (``divergences``), reported as
+  WARN, and the run goes on; sim time never runs back.
+Parameters that are fixed once the world is built are read-only; setting one is refused.
 """
 
 from __future__ import annotations
@@ -24,6 +34,8 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState, PointCloud2
 
+from cobra_joint_ctrl.health import OK, WARN, Health
+from cobra_joint_ctrl.msg_checks import BadMessage, joint_array, joint_order
 from cobra_joint_ctrl.spin_ros import TICK_QOS, LATCHED_QOS, run
 from cobra_joint_ctrl.pid import JointPID, load_gains
 from cobra_joint_ctrl.tick_sync import stamp_ns
@@ -36,13 +48,14 @@ STALE_NS = 50_000_000     # a command older than 50 ms of sim time is stale (rea
 
 
 
-def _float(desc, lo, hi):
-    return ParameterDescriptor(description=desc, floating_point_range=[FloatingPointRange(
+def _float(desc, lo, hi, read_only=True):
+    return ParameterDescriptor(description=desc, read_only=read_only, floating_point_range=[FloatingPointRange(
         from_value=float(lo), to_value=float(hi), step=0.0)])
 
 
 def _int(desc, lo, hi):
-    return ParameterDescriptor(description=desc, integer_range=[IntegerRange(from_value=lo, to_value=hi, step=1)])
+    return ParameterDescriptor(description=desc, read_only=True,
+                               integer_range=[IntegerRange(from_value=lo, to_value=hi, step=1)])
 
 
 class SimNode(Node):
@@ -67,8 +80,10 @@ class SimNode(Node):
         dp("cave_seed", 0, _int("cave layout seed", 0, 2**31 - 1))
         dp("terrain", "T1", ParameterDescriptor(description="terrain preset T1..T8", read_only=True))
         dp("terrain_seed", 0, _int("terrain seed", 0, 2**31 - 1))
-        dp("start_x", math.nan, ParameterDescriptor(description="start CoM x (m); NaN: world default"))
-        dp("start_y", math.nan, ParameterDescriptor(description="start CoM y (m); NaN: world default"))
+        dp("start_x", math.nan, ParameterDescriptor(description="start CoM x (m); NaN: world default",
+                                                        read_only=True))
+        dp("start_y", math.nan, ParameterDescriptor(description="start CoM y (m); NaN: world default",
+                                                        read_only=True))
         dp("start_yaw", 0.0, _float("start heading (rad)", -math.pi, math.pi))
         dp("mode", "lockstep", ParameterDescriptor(description="'lockstep' or 'realtime'", read_only=True))
         dp("real_time_factor", 1.0, _float("realtime mode: sim seconds per wall second", 0.01, 100.0))
@@ -78,7 +93,8 @@ class SimNode(Node):
         dp("odom_rate", 20.0, _float("/odom rate (Hz); must divide the control rate", 0.1, 1000.0))
         dp("viewer", False, ParameterDescriptor(description="open MuJoCo's passive viewer (needs a display)",
                                                 read_only=True))
-        dp("lockstep_warn_after", 2.0, _float("lockstep: warn after waiting this long (wall s)", 0.1, 600.0))
+        dp("lockstep_warn_after", 2.0, _float("lockstep: warn after waiting this long (wall s)", 0.1, 600.0,
+                                                 read_only=False))
         g = lambda name: self.get_parameter(name).value  # noqa: E731
 
         self.mode = g("mode")
@@ -105,7 +121,9 @@ class SimNode(Node):
         self.pub_odom = self.create_publisher(Odometry, "/odom", TICK_QOS)
         self.pub_tactile = self.create_publisher(PointCloud2, "/tactile", TICK_QOS)
         self.pub_map = self.create_publisher(OccupancyGrid, "/map", LATCHED_QOS)
-        self.create_subscription(JointState, "/joint_commands", self.on_command, TICK_QOS)
+        self.health = Health(self)
+        self.create_subscription(JointState, "/joint_commands", self.health.guard("/joint_commands", self.on_command),
+                                 TICK_QOS)
 
         self.ticks = 0
         self.effort = np.zeros(self.n)
@@ -175,6 +193,9 @@ class SimNode(Node):
         except SimulationDiverged as exc:
             self.get_logger().error(str(exc))
             self.hold.reset(self.sim.joint_positions())
+            self.health.counters["divergences"] = self.sim.divergences
+            self.health.set(WARN, f"simulation diverged {self.sim.divergences} time(s); the last at "
+                                  f"t={self.now_ns / 1e9:.2f} s, put back in its last safe state")
         self.ticks += 1
         if self.viewer is not None and time.monotonic() - self.viewer_synced > 1 / 30:
             if self.viewer.is_running():
@@ -182,34 +203,38 @@ class SimNode(Node):
             self.viewer_synced = time.monotonic()
 
     # ----------------------------------------------------------------- ROS -> sim
-    def parse_command(self, msg: JointState) -> np.ndarray | None:
-        effort = np.asarray(msg.effort, dtype=float)
-        if effort.shape != (self.n,):
+    def parse_command(self, msg: JointState) -> np.ndarray:
+        """The efforts in joint order (NaN: no torque), or BadMessage (counted in bad_commands)."""
+        topic = "/joint_commands"
+        try:
+            order = joint_order(topic, msg.name, ros_io.JOINT_NAMES)
+            effort = joint_array(topic, "effort", msg.effort, order, self.n, allow_nan=True)
+        except BadMessage:
             self.bad_commands += 1
-            self.get_logger().warn(f"/joint_commands: expected {self.n} efforts, got {effort.size}; "
-                                   "treating it as no command", throttle_duration_sec=5.0)
-            return None
-        if msg.name and list(msg.name) != ros_io.JOINT_NAMES:
-            self.bad_commands += 1
-            self.get_logger().warn(f"/joint_commands: joint names {list(msg.name)} are not joint_1..11 "
-                                   "in order; treating it as no command", throttle_duration_sec=5.0)
-            return None
-        return np.where(np.isfinite(effort), effort, 0.0)   # NaN means no data: no torque
+            raise
+        return np.where(np.isnan(effort), 0.0, effort)
 
     def on_command(self, msg: JointState) -> None:
         ns = stamp_ns(msg.header.stamp)
-        sent = self.published_at.pop(ns, None)
-        if sent is not None:
-            self.latencies_ms.append((time.monotonic() - sent) * 1e3)
         if self.mode == "lockstep":
             if ns != self.now_ns:
                 return            # an answer to an earlier tick (or a stray publisher)
-            effort = self.parse_command(msg)
-            self.advance(np.zeros(self.n) if effort is None else effort)
+            effort = self.parse_command(msg)   # a bad one is dropped: tick t waits on for a good one
+            sent = self.published_at.pop(ns, None)
+            if sent is not None:
+                self.latencies_ms.append((time.monotonic() - sent) * 1e3)
+            self.advance(effort)
             self.publish_state()
         else:
+            if ns > self.now_ns:
+                self.bad_commands += 1
+                raise BadMessage("/joint_commands", "header.stamp", f"t={ns / 1e9:.3f} s is ahead of the "
+                                 f"sim's t={self.now_ns / 1e9:.3f} s")
             effort = self.parse_command(msg)
-            if effort is not None and ns <= self.now_ns:
+            sent = self.published_at.pop(ns, None)
+            if sent is not None:
+                self.latencies_ms.append((time.monotonic() - sent) * 1e3)
+            if self.command_ns is None or ns >= self.command_ns:
                 self.effort, self.command_ns = effort, ns
 
     def watchdog(self) -> None:
@@ -235,11 +260,11 @@ class SimNode(Node):
         if fresh:
             effort = self.effort
             if self.stale_reported:
-                self.get_logger().info("commands fresh again")
+                self.health.set(OK, "commands fresh again")
                 self.stale_reported = False
         else:
             if not self.stale_reported:
-                self.get_logger().warn("no /joint_commands in the last 50 ms of sim time: holding position")
+                self.health.set(WARN, "no /joint_commands in the last 50 ms of sim time: holding position")
                 self.stale_reported = True
                 self.hold.reset(sim.joint_positions())
             effort = self.hold.update(self.hold.target, sim.joint_positions(), sim.joint_velocities(),

@@ -96,8 +96,39 @@ def _config_text() -> str:
     return config_path("worlds.yaml").read_text()
 
 
+def _worlds_schema() -> dict:
+    from cobra_joint_ctrl.yaml_config import integer, mapping_of, number, record
+    layer = record({"amplitude": number(0.0, 10.0), "wavelength": number(0.0, 1000.0, exclusive_lo=True),
+                    "octaves": integer(1, 10), "ridged": {"type": "boolean"}})
+    terrain = record({"description": {"type": "string"}, "friction": number(0.0, 5.0, exclusive_lo=True),
+                      "tilt_deg": number(-45.0, 45.0), "layers": {"type": "array", "items": layer}})
+    fraction = number(0.0, 1.0)
+    return record({
+        "cell": number(0.0, 10.0, exclusive_lo=True), "terrain_size": number(0.0, 1000.0, exclusive_lo=True),
+        "terrains": mapping_of(terrain),
+        "cave": record({"width": number(0.0, exclusive_lo=True), "height": number(0.0, exclusive_lo=True),
+                        "block": number(0.0, exclusive_lo=True), "wall_fill": fraction, "ca_iterations": integer(0, 100),
+                        "min_free_fraction": fraction, "wall_height": number(0.0, exclusive_lo=True),
+                        "friction": number(0.0, 5.0, exclusive_lo=True), "floor": {"type": "array", "items": layer}}),
+        "traversability": record({"resolution": number(0.0, exclusive_lo=True), "lethal_slope_deg": number(0.0, 90.0),
+                                  "lethal_roughness": number(0.0, exclusive_lo=True)})},
+        {"adaptation_terrains": mapping_of(terrain)})
+
+
+@lru_cache(maxsize=1)
+def _checked_config() -> str:
+    from cobra_joint_ctrl.yaml_config import ConfigError, check
+    try:
+        data = yaml.safe_load(_config_text())
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"worlds.yaml: not valid YAML ({exc})") from None
+    check(data, _worlds_schema(), "worlds.yaml")
+    return _config_text()
+
+
 def world_config() -> dict:
-    return yaml.safe_load(_config_text())
+    """worlds.yaml, checked against its schema (unknown keys, types and ranges: ConfigError)."""
+    return yaml.safe_load(_checked_config())
 
 
 def terrain_names() -> list[str]:

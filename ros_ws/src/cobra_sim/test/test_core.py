@@ -45,6 +45,26 @@ def test_divergence_is_detected_and_reset(flat_world, caplog):
     sim.step(np.zeros(11))                                        # it runs on after the reset
 
 
+def test_divergence_goes_back_to_the_last_safe_second_and_time_runs_on(flat_world):
+    sim = CobraSim(flat_world)
+    sim.reset(1.0, 1.0, 0.0)
+    wave = lambda k: 3.0 * np.sin(0.05 * k + np.arange(11))      # noqa: E731  a crawl that moves the CoM
+    for k in range(250):                                          # 2.5 s: the safe state is that of t = 2 s
+        sim.step(wave(k))
+        if k == 199:
+            safe_qpos = sim.data.qpos.copy()     # (xipos lag one physics step behind qpos)
+    t_before = sim.time
+    sim.data.qvel[sim.info.joint_dof_adr[3]] = 1e12
+    with pytest.raises(SimulationDiverged, match="state of t=2.00 s"):
+        sim.step(np.zeros(11))
+    assert sim.divergences == 1
+    assert sim.time >= t_before                                   # the clock never runs back
+    assert sim.data.qpos == pytest.approx(safe_qpos, abs=1e-12) and np.abs(sim.data.qvel).max() == 0
+    for k in range(10):
+        sim.step(wave(k))                                         # and it runs on
+    assert np.all(np.isfinite(sim.data.qpos))
+
+
 def test_nan_state_is_detected(flat_world):
     sim = CobraSim(flat_world)
     sim.data.qpos[0] = np.nan
