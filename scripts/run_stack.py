@@ -14,6 +14,9 @@ shows the waypoint, the distance to the goal, the sim time and the achieved real
 The run stops at the goal, at --timeout (wall s) or --sim-time (sim s), or on Ctrl-C, and
 writes to --out (default out/runs/<time>): summary.json, trajectory.csv, run.png (the cave,
 the plan and the CoM path), the nodes' logs and, with --record, bag/ (rosbag2, MCAP). Exit status 0 means the goal was reached.
+The trajectory is written as the run goes, and summary.json says "interrupted" until the run
+ends, so a killed run leaves both readable. The nodes die with run_stack.py, even on SIGKILL
+(scripts/stack_processes.py); --restart-policy restart starts a crashed /local_nav or /planner again.
 """
 
 from __future__ import annotations
@@ -46,6 +49,9 @@ def parse_args(argv=None):
     p.add_argument("--record", action="store_true",
                    help="write every contract topic to a rosbag2 bag (MCAP storage) in the run folder")
     p.add_argument("--viewer", action="store_true", help="open MuJoCo's passive viewer (when a display is present)")
+    p.add_argument("--restart-policy", choices=["fail", "restart"], default="fail",
+                   help="a /local_nav or /planner that dies: end the run (fail) or start it again with "
+                        "backoff while the robot holds (restart); a dead /cobra_sim or /joint_ctrl always ends it")
     p.add_argument("--quiet", action="store_true", help="no live progress line")
     args = p.parse_args(argv)
     if len(args.goal) == 1 and args.goal[0] in ("near", "far"):
@@ -59,8 +65,12 @@ def parse_args(argv=None):
         p.error(f"--goal: expected X Y in metres, 'near' or 'far', got {' '.join(args.goal)}")
     if args.domain_id is not None and not 0 <= args.domain_id <= 101:
         p.error("--domain-id: expected 0..101")
-    if args.rtf <= 0 or args.timeout <= 0:
+    if not (args.rtf > 0 and args.timeout > 0):           # (also refuses nan)
         p.error("--rtf and --timeout must be positive")
+    if args.sim_time is not None and not args.sim_time > 0:
+        p.error("--sim-time must be positive")
+    if args.cave_seed < 0:
+        p.error("--cave-seed: expected a non-negative integer")
     return p, args
 
 

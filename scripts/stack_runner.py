@@ -7,8 +7,6 @@ import csv
 import json
 import math
 import os
-import signal
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -25,6 +23,10 @@ from std_msgs.msg import UInt8MultiArray
 
 from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, executor_kind, make_executor
 from _bootstrap import WS
+from stack_processes import NodeProcesses
+
+LOCALIZATION_LOST = "214"        # cobra_planner's PlanError: not the end of a run (the sim is watched itself)
+TRAJECTORY_COLUMNS = ["time", "com_x", "com_y", "com_z", "yaw", "waypoint_x", "waypoint_y", "waypoint", "gait_selection"]
 
 
 # node name -> (package, executable)
@@ -67,10 +69,15 @@ def choose_goal(world, which, start_xy=None) -> tuple[float, float]:
     return world.block_center(*cell)
 
 
+def format_row(row: list) -> list:
+    return [row[0]] + [f"{v:.12g}" if isinstance(v, float) else v for v in row[1:]]
+
+
 class Observer(Node):
     def __init__(self):
         super().__init__("run_stack", parameter_overrides=[])
         self.rows, self.status, self.plan, self.waypoints = [], None, [], []
+        self.status_code = "0"
         self.waypoint, self.gaits, self.sim_time, self.k_of_n = None, "", 0.0, ""
         self.first_tick_wall = None
         self.create_subscription(Odometry, "/odom", self.on_odom, TICK_QOS)
@@ -80,6 +87,7 @@ class Observer(Node):
         self.create_subscription(UInt8MultiArray, "/local_nav/gait_selection", self.on_gaits, TICK_QOS)
         self.goal_pub = self.create_publisher(PoseStamped, "/goal_pose", TICK_QOS)
         self.last_row_ns = -1
+        self.trajectory = None                # a csv.writer: rows go to disk as they come
 
     def on_odom(self, msg):
         t = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
@@ -93,11 +101,14 @@ class Observer(Node):
             self.last_row_ns = ns
             w = self.waypoint or (math.nan, math.nan)
             self.rows.append([f"{t:.2f}", p.x, p.y, p.z, yaw, w[0], w[1], self.k_of_n, self.gaits])
+            if self.trajectory is not None:
+                self.trajectory.writerow(format_row(self.rows[-1]))
         self.pose = (p.x, p.y)
 
     def on_status(self, msg):
         self.status = msg
         values = {kv.key: kv.value for kv in msg.values}
+        self.status_code = values.get("error_code", "0")
         self.k_of_n = values.get("progress", self.k_of_n)
 
     def on_plan(self, msg):
@@ -171,8 +182,7 @@ class StackRun:
             raise ValueError(f"--goal: {self.goal} lies in a wall block of cave {args.cave_seed}")
         self.out.mkdir(parents=True, exist_ok=True)
         (self.out / "logs").mkdir(exist_ok=True)
-        self.children: dict[str, subprocess.Popen] = {}
-        self.started_at: dict[str, float] = {}
+        self.nodes: NodeProcesses | None = None
         self.stop_reason = None
         self.wall_start = time.monotonic()
 
@@ -190,61 +200,26 @@ class StackRun:
             overrides["cobra_sim"].update(start_x=float(a.start[0]), start_y=float(a.start[1]))
         if getattr(a, "viewer", False):
             overrides["cobra_sim"]["viewer"] = True
+        commands = {}
         for name, (package, exe) in NODES.items():
             cmd = [str(WS / "install" / package / "lib" / package / exe), "--ros-args"]
             for f in node_parameter_files(package):
                 cmd += ["--params-file", str(f)]
             for k, v in overrides[name].items():
                 cmd += ["-p", f"{k}:={str(v).lower() if isinstance(v, bool) else v}"]
-            log = open(self.out / "logs" / f"{name}.log", "w")
-            self.children[name] = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT,
-                                                   start_new_session=True, env=os.environ.copy())
-            self.started_at[name] = time.monotonic()
-            print(f"started /{name} (pid {self.children[name].pid})", flush=True)
-
-    def dead_child(self):
-        for name, proc in self.children.items():
-            if proc.poll() is not None:
-                return name, proc.returncode
-        return None
+            commands[name] = cmd
+        self.nodes = NodeProcesses(commands, self.out / "logs", getattr(a, "restart_policy", "fail"))
+        self.nodes.start_all()
 
     def last_log_lines(self, name: str, n: int = 15) -> str:
         lines = (self.out / "logs" / f"{name}.log").read_text(errors="replace").splitlines()
         return "\n".join("    " + line for line in lines[-n:])
-
-    def cpu_percent(self) -> dict:
-        """CPU time of each child (user + system) over its wall time, in % of one core."""
-        out = {}
-        tick = os.sysconf("SC_CLK_TCK")
-        for name, proc in self.children.items():
-            try:
-                fields = Path(f"/proc/{proc.pid}/stat").read_text().rsplit(")", 1)[1].split()
-            except OSError:
-                continue
-            cpu_s = (int(fields[11]) + int(fields[12])) / tick          # utime + stime
-            wall = time.monotonic() - self.started_at[name]
-            out[name] = round(100.0 * cpu_s / max(wall, 1e-9), 1)
-        return out
 
     def sim_stats(self) -> dict | None:
         for line in (self.out / "logs" / "cobra_sim.log").read_text(errors="replace").splitlines():
             if "STACK_STATS " in line:
                 return json.loads(line.split("STACK_STATS ", 1)[1])
         return None
-
-    def stop_children(self) -> None:
-        for sig, wait in ((signal.SIGINT, 5.0), (signal.SIGTERM, 3.0), (signal.SIGKILL, 2.0)):
-            alive = [p for p in self.children.values() if p.poll() is None]
-            if not alive:
-                return
-            for p in alive:
-                try:
-                    os.killpg(p.pid, sig)
-                except ProcessLookupError:
-                    pass
-            deadline = time.monotonic() + wait
-            while time.monotonic() < deadline and any(p.poll() is None for p in alive):
-                time.sleep(0.05)
 
     def drain_recorder(self, quiet_s: float = 0.3, limit_s: float = 3.0) -> None:
         """Take what the recorder's subscriptions still hold once the nodes have stopped (on a
@@ -272,6 +247,7 @@ class StackRun:
         self.executor.add_node(self.obs)
         print(f"run folder {self.out}; ROS_DOMAIN_ID={os.environ['ROS_DOMAIN_ID']}; cave {self.args.cave_seed}, "
               f"goal ({self.goal[0]:.1f}, {self.goal[1]:.1f})", flush=True)
+        self.open_outputs()
         try:
             self.start_nodes()
             self.follow()
@@ -284,7 +260,7 @@ class StackRun:
     def follow(self) -> None:
         self.wall_start = time.monotonic()
         self.ready_since = None
-        last_goal, last_print = 0.0, 0.0
+        last_goal, last_print, last_save = 0.0, 0.0, time.monotonic()
         while self.stop_reason is None:
             self.executor.spin_once(timeout_sec=0.05)
             now = time.monotonic()
@@ -299,17 +275,21 @@ class StackRun:
                     and now - last_goal > 1.0:
                 self.obs.send_goal(*self.goal)
                 last_goal = now
-            dead = self.dead_child()
+            dead = self.nodes.poll()
             if dead:
                 self.request_stop(f"/{dead[0]} died (exit {dead[1]})")
             elif status is not None and status.message == "goal reached":
                 self.request_stop("goal reached")
-            elif status is not None and status.level == DiagnosticStatus.ERROR:
+            elif status is not None and status.level == DiagnosticStatus.ERROR \
+                    and self.obs.status_code != LOCALIZATION_LOST:
                 self.request_stop(f"planner: {status.message}")
             elif now - self.wall_start > self.args.timeout:
                 self.request_stop(f"timeout after {self.args.timeout:.0f} s")
             elif self.args.sim_time is not None and self.obs.sim_time >= self.args.sim_time:
                 self.request_stop(f"sim time limit {self.args.sim_time:.0f} s")
+            if now - last_save > 2.0:            # what a killed run leaves behind
+                last_save = now
+                self.flush_outputs()
             if not self.args.quiet and now - last_print > 0.5:
                 last_print = now
                 print("\r" + self.progress_line(), end="", flush=True)
@@ -329,9 +309,10 @@ class StackRun:
     def finish(self) -> int:
         reason = self.stop_reason or "stopped"
         rtf = self.mean_rtf() if hasattr(self, "obs") else 0.0
-        dead = self.dead_child() if self.children else None
-        self.cpu = self.cpu_percent()
-        self.stop_children()
+        dead = self.nodes.dead() if self.nodes else None
+        self.cpu = self.nodes.cpu_percent() if self.nodes else {}
+        if self.nodes:
+            self.nodes.stop_all()
         print(f"\n{reason}", flush=True)
         if dead and reason.startswith(f"/{dead[0]}"):
             print(f"last lines of /{dead[0]}:\n{self.last_log_lines(dead[0])}", file=sys.stderr, flush=True)
@@ -349,22 +330,44 @@ class StackRun:
         rclpy.try_shutdown()
         return 0 if success else 1
 
-    def write_outputs(self, success: bool, reason: str, rtf: float) -> None:
+    # ---------------------------------------------------------------- the run folder
+    def open_outputs(self) -> None:
+        """trajectory.csv is written row by row (flushed every 2 s); summary.json says
+        "interrupted" until the run's end replaces it, so a killed run leaves both readable."""
+        self.trajectory_file = open(self.out / "trajectory.csv", "w", newline="")
+        writer = csv.writer(self.trajectory_file)
+        writer.writerow(TRAJECTORY_COLUMNS)
+        self.obs.trajectory = writer
+        self.flush_outputs()
+
+    def summary(self, success: bool, reason: str, rtf: float, interrupted: bool) -> dict:
         rows = self.obs.rows
         xy = np.array([[r[1], r[2]] for r in rows]) if rows else np.zeros((0, 2))
         path_m = float(np.linalg.norm(np.diff(xy, axis=0), axis=1).sum()) if len(xy) > 1 else 0.0
         a = self.args
-        summary = {"cave_seed": a.cave_seed, "goal": list(self.goal), "policy": a.policy or "default (local_nav.yaml)",
-                   "mode": a.mode, "success": success, "reason": reason, "sim_time_s": round(self.obs.sim_time, 3),
-                   "wall_time_s": round(time.monotonic() - self.wall_start, 1), "path_m": round(path_m, 2),
-                   "mean_rtf": round(rtf, 3), "ros_domain_id": int(os.environ["ROS_DOMAIN_ID"]),
-                   "cpu_percent": self.cpu, "sim_stats": self.sim_stats()}
-        (self.out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
-        with open(self.out / "trajectory.csv", "w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(["time", "com_x", "com_y", "com_z", "yaw", "waypoint_x", "waypoint_y", "waypoint", "gait_selection"])
-            w.writerows([[r[0]] + [f"{v:.12g}" if isinstance(v, float) else v for v in r[1:]] for r in rows])
-        self.draw(xy)
+        return {"cave_seed": a.cave_seed, "goal": list(self.goal), "policy": a.policy or "default (local_nav.yaml)",
+                "mode": a.mode, "success": success, "reason": reason, "interrupted": interrupted,
+                "sim_time_s": round(self.obs.sim_time, 3), "wall_time_s": round(time.monotonic() - self.wall_start, 1),
+                "path_m": round(path_m, 2), "mean_rtf": round(rtf, 3), "ros_domain_id": int(os.environ["ROS_DOMAIN_ID"]),
+                "restart_policy": getattr(a, "restart_policy", "fail"),
+                "node_exits": self.nodes.deaths if self.nodes else [],
+                "cpu_percent": getattr(self, "cpu", {}), "sim_stats": None if interrupted else self.sim_stats()}
+
+    def write_summary(self, summary: dict) -> None:
+        tmp = self.out / "summary.json.tmp"
+        tmp.write_text(json.dumps(summary, indent=2) + "\n")
+        os.replace(tmp, self.out / "summary.json")         # never a half-written summary
+
+    def flush_outputs(self) -> None:
+        self.trajectory_file.flush()
+        self.write_summary(self.summary(False, "interrupted: run_stack.py ended before the run did "
+                                               "(this summary was written while it ran)", self.mean_rtf(), True))
+
+    def write_outputs(self, success: bool, reason: str, rtf: float) -> None:
+        self.trajectory_file.close()
+        self.write_summary(self.summary(success, reason, rtf, False))
+        rows = self.obs.rows
+        self.draw(np.array([[r[1], r[2]] for r in rows]) if rows else np.zeros((0, 2)))
         print(f"wrote {self.out}/summary.json, trajectory.csv, run.png", flush=True)
 
     def draw(self, xy: np.ndarray) -> None:

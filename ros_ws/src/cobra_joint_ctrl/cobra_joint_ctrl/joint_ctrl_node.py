@@ -156,7 +156,13 @@ class JointCtrlNode(Node):
             key = ns if (self.delay == 0 or self.last_tick < 0) else self.last_tick
             paired = self.buffer.get("targets", key)
             if paired is None:
-                return                           # wait for /joint_targets stamped key
+                # /local_nav publishes its targets in stamp order, so targets newer than key (up to
+                # t) mean that those of key are lost for good (a /local_nav that crashed and was
+                # started again): go on with the newest. Otherwise wait for those stamped key.
+                newer = [k for k in self.buffer.store["targets"] if key < k <= ns]
+                if not newer:
+                    return
+                paired = self.buffer.get("targets", max(newer))
             target, target_velocity = paired
         else:
             target, target_velocity = self.current_targets(ns, q)

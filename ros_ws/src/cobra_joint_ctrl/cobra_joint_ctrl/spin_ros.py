@@ -110,7 +110,7 @@ def check_overrides(node) -> None:
     """ValueError naming every parameter given to ``node`` (params file, -p) that it does not declare."""
     unknown = sorted(set(node._parameter_overrides) - set(node._parameters))
     if unknown:
-        known = sorted(n for n in node._parameters if n != "use_sim_time")
+        known = sorted(n for n in node._parameters if n not in ("use_sim_time", "start_type_description_service"))
         node.destroy_node()
         raise ValueError(f"unknown parameter(s) {', '.join(unknown)} (in a params file or a -p override); "
                          f"this node declares {', '.join(known)}")

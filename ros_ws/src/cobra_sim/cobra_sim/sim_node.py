@@ -95,13 +95,17 @@ class SimNode(Node):
                                                 read_only=True))
         dp("lockstep_warn_after", 2.0, _float("lockstep: warn after waiting this long (wall s)", 0.1, 600.0,
                                                  read_only=False))
+        robot = load_robot_params()
+        dp("max_qacc", float(robot.simulation["max_qacc"]), _float(
+            "a tick with |qacc| above this (rad/s² or m/s²) counts as diverged (default: robot.yaml's)", 10.0, 1e9))
         g = lambda name: self.get_parameter(name).value  # noqa: E731
 
         self.mode = g("mode")
         if self.mode not in ("lockstep", "realtime"):
             raise ParamError(f"mode: expected 'lockstep' or 'realtime', got {self.mode!r}")
-        params = load_robot_params().with_overrides(simulation={
-            "physics_dt": g("physics_dt"), "control_rate": g("control_rate"), "tactile_rate": g("tactile_rate")})
+        params = robot.with_overrides(simulation={
+            "physics_dt": g("physics_dt"), "control_rate": g("control_rate"), "tactile_rate": g("tactile_rate"),
+            "max_qacc": g("max_qacc")})
         seed = g("cave_seed") if g("world") == "cave" else g("terrain_seed")
         self.world = make_world(g("world"), g("terrain"), seed)
         self.sim = CobraSim(self.world, params)
