@@ -229,6 +229,19 @@ class LocalNavNode(Node):
         self.buffer.drop_before(ns - self.period_ns)
         return True
 
+    def stamped(self, key):
+        """Lockstep: the message stamped t, or, when one stamped later is in, the earliest of
+        those: the planner answers every /odom in order, so a later /waypoint means that the one
+        of t is lost for good (a /planner that crashed and was started again; the sim then
+        republishes only its current tick)."""
+        topic, ns = key
+        msg = self.buffer.get(topic, ns)
+        if msg is None:
+            later = [k for k in self.buffer.store[topic] if k > ns]
+            if later:
+                msg = self.buffer.get(topic, min(later))
+        return msg
+
     def missing_inputs(self, ns: int, odom, waypoint) -> list[str]:
         """The inputs a policy step at ``ns`` lacks: lockstep, those not stamped t; free running,
         those absent or older than input_timeout."""
@@ -253,7 +266,7 @@ class LocalNavNode(Node):
 
     def inputs_for(self, ns: int):
         if self.lockstep:
-            return self.buffer.get("odom", ns), self.buffer.get("waypoint", ns)
+            return self.stamped(("odom", ns)), self.stamped(("waypoint", ns))
         return self.buffer.latest("odom")[1], self.buffer.latest("waypoint")[1]
 
     def observation(self, ns: int, odom: Odometry, waypoint: PoseStamped) -> NavObservation:

@@ -5,7 +5,7 @@ the whole path, with the heading along it), /waypoint and /navigation/status
 (diagnostic_msgs/DiagnosticStatus: level OK/WARN/ERROR, a readable message, values
 error_code, progress k/N, distance_left, replans). Once a goal is in, it answers every /odom
 stamped t with the /waypoint stamped t (what /local_nav waits for in lockstep). The status is
-published when it changes and once a second of sim time. Bad messages are dropped with a
+published when it changes and once a second of sim time (of wall time while no /odom is answered). Bad messages are dropped with a
 warning; a goal that cannot be reached gives ERROR and the robot holds; the node keeps running.
 
 Faults (README "Failure behaviour"): every subscription is validated
@@ -108,6 +108,7 @@ class PlannerNode(Node):
         self.route = None                     # the route last published on /plan
         self.last_status = None
         self.last_status_ns = -1
+        self.status_msg, self.status_wall = None, 0.0    # the last status sent, and when (monotonic)
 
     def on_set_parameters(self, params) -> SetParametersResult:
         try:
@@ -151,7 +152,12 @@ class PlannerNode(Node):
         self.pub_waypoint.publish(pose(msg.header.stamp, *waypoint))
 
     def watchdog(self) -> None:
-        """Localization lost: no /odom for odom_timeout (wall s) while a goal is active."""
+        """Localization lost: no /odom for odom_timeout (wall s) while a goal is active. And
+        the status again once a second of wall time when nothing else sent it (before a goal
+        no /odom is answered; a late subscriber, or a supervisor after a restart, still hears it)."""
+        if self.status_msg is not None and time.monotonic() - self.status_wall >= 1.0:
+            self.pub_status.publish(self.status_msg)
+            self.status_wall = time.monotonic()
         if self.odom_wall is None or self.nav.goal is None:
             return
         timeout = self.get_parameter("odom_timeout").value
@@ -181,6 +187,7 @@ class PlannerNode(Node):
             out.values = [KeyValue(key="error_code", value=str(int(status.code)))] + [
                 KeyValue(key=k, value=str(v)) for k, v in status.values.items()]
             self.pub_status.publish(out)
+            self.status_msg, self.status_wall = out, time.monotonic()
             if changed and status.level == ERROR:
                 self.get_logger().error(status.message)
             elif changed:
