@@ -1,6 +1,5 @@
 """Fault injection, one node at a time: the watchdogs and status of README "Failure behaviour"."""
 
-import math
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus

@@ -116,8 +116,8 @@ class JointCtrlNode(Node):
         order = joint_order(topic, msg.name, JOINT_NAMES)
         q = joint_array(topic, "position", msg.position, order, N)
         qd = joint_array(topic, "velocity", msg.velocity, order, N)
-        # The sim's own clock may trail its first /joint_states: the stamp is checked for order only.
-        ns = self.stamps.check(topic, stamp_ns(msg.header.stamp), None)
+        # (the sim's /clock of t follows its /joint_states of t: within the 1 s that the gate allows)
+        ns = self.stamps.check(topic, stamp_ns(msg.header.stamp), self.clock_ns())
         self.states_wall = time.monotonic()
         if self.health.level == ERROR:
             self.health.set(OK, "/joint_states back")

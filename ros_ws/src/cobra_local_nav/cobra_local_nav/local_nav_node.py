@@ -179,7 +179,8 @@ class LocalNavNode(Node):
     def on_states(self, msg: JointState) -> None:
         order = joint_order("/joint_states", msg.name, JOINT_NAMES)
         position = joint_array("/joint_states", "position", msg.position, order, N)
-        ns = self.stamps.check("/joint_states", stamp_ns(msg.header.stamp), None)   # the clock may trail it
+        # (the sim's /clock of t follows its /joint_states of t: within the 1 s that the gate allows)
+        ns = self.stamps.check("/joint_states", stamp_ns(msg.header.stamp), self.clock_ns())
         if ns > self.last_tick:
             self.buffer.put("states", ns, position)
         self.try_tick()

@@ -49,8 +49,13 @@ class Costmap:
         return self.cost.shape
 
     def cell_of(self, x: float, y: float) -> tuple[int, int]:
-        return (int(math.floor((y - self.origin[1]) / self.resolution)),
-                int(math.floor((x - self.origin[0]) / self.resolution)))
+        """The (row, col) of a point; a point far off the map (up to inf) maps to a cell just
+        outside it, never to an integer overflow."""
+        rows, cols = self.shape
+        r = (y - self.origin[1]) / self.resolution
+        c = (x - self.origin[0]) / self.resolution
+        return (int(math.floor(min(max(r, -1.0), rows))) if r == r else -1,
+                int(math.floor(min(max(c, -1.0), cols))) if c == c else -1)
 
     def center_of(self, cell) -> tuple[float, float]:
         return (self.origin[0] + (cell[1] + 0.5) * self.resolution,

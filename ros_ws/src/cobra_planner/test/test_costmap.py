@@ -55,3 +55,12 @@ def test_traversal_multiplier_and_unknown_handling():
     assert traversal(cm, 2.0, unknown_cost=25).tolist() == [[1.0, 2.0, np.inf, 1.5]]
     with pytest.raises(ValueError, match="unknown_cost"):
         traversal(cm, 1.0, unknown_cost=100)
+
+
+def test_a_point_far_off_the_map_is_a_cell_outside_it_not_an_overflow():
+    import math
+    from cobra_planner.costmap import Costmap
+    cm = Costmap.from_occupancy(0.5, (0.0, 0.0), 4, 3, [0] * 12)
+    for x, y in ((1e308, 1.0), (-1e308, 1.0), (1.0, math.inf), (math.nan, 1.0)):
+        assert not cm.in_bounds(cm.cell_of(x, y))
+    assert cm.cell_of(1.2, 0.7) == (1, 2)
