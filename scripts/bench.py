@@ -56,8 +56,12 @@ def main() -> int:
     args = parser.parse_args()
     if args.what == "gaits" and args.seconds <= 2.5:
         parser.error("--seconds must exceed 2.5 (speeds are taken after the first 2 s)")
-    if getattr(args, "seconds", 1.0) <= 0 or getattr(args, "repeats", 1) < 1 or getattr(args, "updates", 1) < 1:
-        parser.error("--seconds must be > 0 and --repeats >= 1")
+    if not getattr(args, "seconds", 1.0) > 0:
+        parser.error("--seconds must be > 0")
+    if getattr(args, "repeats", 1) < 1 or getattr(args, "updates", 1) < 1:
+        parser.error("--repeats and --updates must be >= 1")
+    if getattr(args, "seed", 0) < 0:
+        parser.error("--seed must be >= 0")
     bootstrap()
     from benchmarks import planner as bp, sim as bs, stack as bk, train as bt
     from cobra_sim.params import ParamError

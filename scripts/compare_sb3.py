@@ -100,6 +100,8 @@ def main() -> int:
     args = p.parse_args()
     if args.steps < args.eval_every or args.start_steps >= args.steps or args.eval_every < 1:
         p.error("need 1 <= --eval-every <= --steps and --start-steps < --steps")
+    if args.eval_episodes < 1 or min(args.seeds) < 0:
+        p.error("--eval-episodes must be >= 1 and --seeds >= 0")
     bootstrap()
     import numpy as np
     import torch

@@ -52,6 +52,8 @@ def parse_args(argv=None):
     p.add_argument("--restart-policy", choices=["fail", "restart"], default="fail",
                    help="a /local_nav or /planner that dies: end the run (fail) or start it again with "
                         "backoff while the robot holds (restart); a dead /cobra_sim or /joint_ctrl always ends it")
+    p.add_argument("--patrol", action="store_true",
+                   help="at the goal, go back to the start, and so on, until --sim-time or --timeout (an endurance run)")
     p.add_argument("--quiet", action="store_true", help="no live progress line")
     args = p.parse_args(argv)
     if len(args.goal) == 1 and args.goal[0] in ("near", "far"):

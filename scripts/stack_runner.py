@@ -18,12 +18,12 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry, Path as PathMsg
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_msgs.msg import UInt8MultiArray
 
 from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, executor_kind, make_executor
 from _bootstrap import WS
 from stack_processes import NodeProcesses
+from stack_recorder import CONTRACT_TOPICS, BagRecorder  # noqa: F401  (CONTRACT_TOPICS: the tests read it here)
 
 LOCALIZATION_LOST = "214"        # cobra_planner's PlanError: not the end of a run (the sim is watched itself)
 TRAJECTORY_COLUMNS = ["time", "com_x", "com_y", "com_z", "yaw", "waypoint_x", "waypoint_y", "waypoint", "gait_selection"]
@@ -130,45 +130,6 @@ class Observer(Node):
         self.goal_pub.publish(goal)
 
 
-# Every topic of the interface contract (BRIEF §3), for --record.
-CONTRACT_TOPICS = {
-    "/clock": "rosgraph_msgs/msg/Clock", "/joint_states": "sensor_msgs/msg/JointState",
-    "/imu/data": "sensor_msgs/msg/Imu", "/tactile": "sensor_msgs/msg/PointCloud2", "/odom": "nav_msgs/msg/Odometry",
-    "/map": "nav_msgs/msg/OccupancyGrid", "/goal_pose": "geometry_msgs/msg/PoseStamped", "/plan": "nav_msgs/msg/Path",
-    "/waypoint": "geometry_msgs/msg/PoseStamped", "/navigation/status": "diagnostic_msgs/msg/DiagnosticStatus",
-    "/joint_targets": "sensor_msgs/msg/JointState", "/joint_commands": "sensor_msgs/msg/JointState",
-    "/local_nav/gait_selection": "std_msgs/msg/UInt8MultiArray"}
-
-
-class BagRecorder:
-    """Writes the contract topics to a rosbag2 bag with MCAP storage (rosbags), as serialized
-    CDR straight from the wire; ros2 bag, PlotJuggler and Foxglove open it."""
-
-    def __init__(self, node: Node, path: Path):
-        import importlib
-        from rosbags.rosbag2 import StoragePlugin, Writer
-        from rosbags.typesys import Stores, get_typestore
-        self.writer = Writer(path, version=9, storage_plugin=StoragePlugin.MCAP)
-        self.writer.open()
-        store = get_typestore(Stores.ROS2_JAZZY)
-        self.count = collections.Counter()
-        for topic, kind in CONTRACT_TOPICS.items():
-            latched = topic in ("/map", "/plan")
-            conn = self.writer.add_connection(topic, kind, typestore=store)
-            pkg, sub, name = kind.split("/")
-            cls = getattr(importlib.import_module(f"{pkg}.{sub}"), name)
-            node.create_subscription(cls, topic, lambda data, c=conn, t=topic: self.write(c, t, data),
-                                     LATCHED_QOS if latched else QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE),
-                                     raw=True)
-
-    def write(self, conn, topic, data: bytes) -> None:
-        self.writer.write(conn, time.time_ns(), data)
-        self.count[topic] += 1
-
-    def close(self) -> None:
-        self.writer.close()
-
-
 class StackRun:
     def __init__(self, args, out: Path):
         from cobra_sim.worlds import make_cave
@@ -178,6 +139,8 @@ class StackRun:
         if start is not None and (not self.world.contains(*start) or self.world.blocks[self.world.block_of(*start)] != 0):
             raise ValueError(f"--start: {tuple(start)} is not in a free block of cave {args.cave_seed}")
         self.goal = choose_goal(self.world, args.goal, start)
+        self.other_end = tuple(start) if start is not None else self.world.default_start()   # --patrol
+        self.legs, self.leg_switched = 0, -1e9
         if self.world.blocks[self.world.block_of(*self.goal)] != 0:
             raise ValueError(f"--goal: {self.goal} lies in a wall block of cave {args.cave_seed}")
         self.out.mkdir(parents=True, exist_ok=True)
@@ -278,8 +241,16 @@ class StackRun:
             dead = self.nodes.poll()
             if dead:
                 self.request_stop(f"/{dead[0]} died (exit {dead[1]})")
-            elif status is not None and status.message == "goal reached":
-                self.request_stop("goal reached")
+            elif status is not None and status.message == "goal reached" and now - self.leg_switched > 3.0:
+                self.legs += 1
+                if getattr(self.args, "patrol", False):
+                    self.goal, self.other_end = self.other_end, self.goal
+                    self.leg_switched = now
+                    self.obs.send_goal(*self.goal)
+                    print(f"\nleg {self.legs} done at t={self.obs.sim_time:.1f} s; patrolling back to "
+                          f"({self.goal[0]:.1f}, {self.goal[1]:.1f})", flush=True)
+                else:
+                    self.request_stop("goal reached")
             elif status is not None and status.level == DiagnosticStatus.ERROR \
                     and self.obs.status_code != LOCALIZATION_LOST:
                 self.request_stop(f"planner: {status.message}")
@@ -316,7 +287,9 @@ class StackRun:
         print(f"\n{reason}", flush=True)
         if dead and reason.startswith(f"/{dead[0]}"):
             print(f"last lines of /{dead[0]}:\n{self.last_log_lines(dead[0])}", file=sys.stderr, flush=True)
-        success = reason == "goal reached"
+        # A patrol ends on a limit: it succeeded if it completed a leg and no node died.
+        success = reason == "goal reached" or (getattr(self.args, "patrol", False) and self.legs > 0
+                                               and not reason.startswith("/"))
         if hasattr(self, "obs"):
             if getattr(self, "recorder", None) is not None:
                 self.drain_recorder()
@@ -349,7 +322,7 @@ class StackRun:
                 "mode": a.mode, "success": success, "reason": reason, "interrupted": interrupted,
                 "sim_time_s": round(self.obs.sim_time, 3), "wall_time_s": round(time.monotonic() - self.wall_start, 1),
                 "path_m": round(path_m, 2), "mean_rtf": round(rtf, 3), "ros_domain_id": int(os.environ["ROS_DOMAIN_ID"]),
-                "restart_policy": getattr(a, "restart_policy", "fail"),
+                "restart_policy": getattr(a, "restart_policy", "fail"), "legs": self.legs,
                 "node_exits": self.nodes.deaths if self.nodes else [],
                 "cpu_percent": getattr(self, "cpu", {}), "sim_stats": None if interrupted else self.sim_stats()}
 

@@ -60,3 +60,32 @@ def test_the_target_entropy_can_keep_the_warm_starts_noise(tmp_path):
     assert resumed.target_entropy == pytest.approx(sac.target_entropy)
     with pytest.raises(ValueError, match="warmup_entropy"):
         TrainConfig.from_dict({"algo": "discrete_sac", "warmup_entropy": True})
+
+
+def test_a_kill_during_a_checkpoint_save_leaves_the_last_one_whole(tmp_path, monkeypatch):
+    """Checkpoints are written to a .tmp folder and renamed: a save that dies half-way (here:
+    the replay write raises, as a kill would end it) leaves ``latest`` on the previous one,
+    which loads with its counters and replay; the next save clears the leftover."""
+    import numpy as np
+
+    from cobra_local_nav.learning.replay import ReplayBuffer
+    from cobra_local_nav.learning.sac import SAC, SACConfig
+    sac = SAC(4, 2, SACConfig(hidden=(8, 8), batch_size=4), seed=0)
+    buf = ReplayBuffer(4, 2, capacity=16)
+    buf.add_batch({"obs": np.ones((5, 4)), "act": np.zeros((5, 2)), "rew": np.arange(5.0),
+                   "next_obs": np.ones((5, 4)), "done": np.zeros(5)})
+    trainer.save_checkpoint(tmp_path, sac, buf, {"env_steps": 5, "updates": 1})
+
+    def killed(*args, **kwargs):
+        raise KeyboardInterrupt("killed while saving")
+    monkeypatch.setattr(trainer.np, "savez", killed)
+    with pytest.raises(KeyboardInterrupt):
+        trainer.save_checkpoint(tmp_path, sac, buf, {"env_steps": 10, "updates": 2})
+    assert (tmp_path / "checkpoints" / "step_000000010.tmp").is_dir()          # the half-written one
+    loaded, counters = trainer.load_checkpoint(tmp_path, sac)
+    assert counters == {"env_steps": 5, "updates": 1} and loaded.size == 5
+    assert loaded.data["rew"][:5].tolist() == [0.0, 1.0, 2.0, 3.0, 4.0]
+    monkeypatch.undo()
+    trainer.save_checkpoint(tmp_path, sac, buf, {"env_steps": 10, "updates": 2})
+    assert not (tmp_path / "checkpoints" / "step_000000010.tmp").exists()
+    assert trainer.load_checkpoint(tmp_path, sac)[1]["env_steps"] == 10

@@ -24,6 +24,7 @@ Parameters that are fixed once the world is built are read-only; setting one is 
 
 from __future__ import annotations
 
+import collections
 import math
 import time
 
@@ -45,6 +46,7 @@ from cobra_sim.params import ParamError, load_robot_params
 from cobra_sim.worlds import make_world
 
 STALE_NS = 50_000_000     # a command older than 50 ms of sim time is stale (realtime mode)
+LATENCY_WINDOW = 100_000  # ticks whose latency the run's statistics cover (1000 s at 100 Hz)
 
 
 
@@ -61,7 +63,7 @@ def _int(desc, lo, hi):
 class SimNode(Node):
     def stats(self) -> dict:
         """Timing of the run so far (scripts/bench.py stack reads it from the log at exit)."""
-        lat = np.array(self.latencies_ms) if self.latencies_ms else np.full(1, np.nan)
+        lat = np.array(self.latencies_ms) if self.latencies_ms else np.full(1, np.nan)   # the last LATENCY_WINDOW
         return {"mode": self.mode, "ticks": self.ticks, "late_ticks": self.late_ticks,
                 "deadline_miss_ratio": self.late_ticks / max(self.ticks, 1),
                 "latency_ms_p50": float(np.percentile(lat, 50)), "latency_ms_p99": float(np.percentile(lat, 99)),
@@ -136,7 +138,9 @@ class SimNode(Node):
         self.bad_commands = 0
         self.waiting_since = time.monotonic()
         self.published_at = {}           # stamp -> wall time /joint_states went out
-        self.latencies_ms = []           # sim-to-effort latency of every answered tick
+        # sim-to-effort latency of the last LATENCY_WINDOW answered ticks (bounded: a list of every
+        # tick grew by 4 MB over a 30 sim-minute soak, tests/reliability/test_soak.py)
+        self.latencies_ms = collections.deque(maxlen=LATENCY_WINDOW)
         self.late_ticks = 0              # realtime: ticks that ran more than a period late
         self.last_tick_wall = None
         self.hold = JointPID(self.n, load_gains(self.n))
