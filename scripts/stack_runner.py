@@ -20,6 +20,7 @@ from nav_msgs.msg import Odometry, Path as PathMsg
 from rclpy.node import Node
 from std_msgs.msg import UInt8MultiArray
 
+from cobra_joint_ctrl.health import Health
 from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, executor_kind, make_executor
 from _bootstrap import WS
 from stack_processes import NodeProcesses
@@ -80,11 +81,15 @@ class Observer(Node):
         self.status_code = "0"
         self.waypoint, self.gaits, self.sim_time, self.k_of_n = None, "", 0.0, ""
         self.first_tick_wall = None
-        self.create_subscription(Odometry, "/odom", self.on_odom, TICK_QOS)
-        self.create_subscription(DiagnosticStatus, "/navigation/status", self.on_status, TICK_QOS)
-        self.create_subscription(PathMsg, "/plan", self.on_plan, LATCHED_QOS)
-        self.create_subscription(PoseStamped, "/waypoint", self.on_waypoint, TICK_QOS)
-        self.create_subscription(UInt8MultiArray, "/local_nav/gait_selection", self.on_gaits, TICK_QOS)
+        # Guarded like the nodes' callbacks: a bad message never ends the run (cobra_joint_ctrl.health).
+        guard = Health(self).guard
+        self.create_subscription(Odometry, "/odom", guard("/odom", self.on_odom), TICK_QOS)
+        self.create_subscription(DiagnosticStatus, "/navigation/status", guard("/navigation/status", self.on_status),
+                                 TICK_QOS)
+        self.create_subscription(PathMsg, "/plan", guard("/plan", self.on_plan), LATCHED_QOS)
+        self.create_subscription(PoseStamped, "/waypoint", guard("/waypoint", self.on_waypoint), TICK_QOS)
+        self.create_subscription(UInt8MultiArray, "/local_nav/gait_selection", guard("/local_nav/gait_selection",
+                                                                                     self.on_gaits), TICK_QOS)
         self.goal_pub = self.create_publisher(PoseStamped, "/goal_pose", TICK_QOS)
         self.last_row_ns = -1
         self.trajectory = None                # a csv.writer: rows go to disk as they come

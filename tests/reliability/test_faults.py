@@ -191,3 +191,15 @@ def test_planner_reports_a_goal_in_a_wall_and_lost_localization_and_recovers(tmp
     finally:
         probe.close()
         stop(planner)
+
+
+def test_a_node_given_an_unknown_or_bad_parameter_does_not_start_and_says_why(tmp_path):
+    """A typo in a params file or a -p override would otherwise be ignored in silence."""
+    dom = domain(44)
+    for node, params, said in (("planner", {"goal_tolerence": 0.3}, "unknown parameter(s) goal_tolerence"),
+                               ("local_nav", {"policy": "moonwalk"}, "unknown policy 'moonwalk'"),
+                               ("cobra_sim", {"mode": "sometimes"}, "mode: expected 'lockstep' or 'realtime'")):
+        log = tmp_path / f"{node}.log"
+        proc = start_node(node, dom, log, **params)
+        assert proc.wait(timeout=60) == 2, log.read_text()
+        assert said in log.read_text(), log.read_text()

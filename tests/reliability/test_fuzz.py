@@ -18,7 +18,7 @@ from geometry_msgs.msg import PoseStamped
 from hypothesis import HealthCheck, given, settings, strategies as st
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rcl_interfaces.msg import ParameterType
-from rcl_interfaces.srv import ListParameters, SetParameters
+from rcl_interfaces.srv import GetParameters, ListParameters, SetParameters
 from rclpy.parameter import Parameter
 from sensor_msgs.msg import Imu, JointState, PointCloud2, PointField
 
@@ -95,6 +95,21 @@ def set_parameters(probe, node, params, timeout=10.0):
     assert probe.spin_until(future.done, timeout), f"/{node}/set_parameters did not answer"
     probe.node.destroy_client(client)
     return future.result().results
+
+
+def get_parameter(probe, node, name):
+    client = probe.node.create_client(GetParameters, f"/{node}/get_parameters")
+    assert client.wait_for_service(timeout_sec=10.0), node
+    future = client.call_async(GetParameters.Request(names=[name]))
+    assert probe.spin_until(future.done, 10.0), f"/{node}/get_parameters did not answer"
+    probe.node.destroy_client(client)
+    value = future.result().values[0]
+    return Parameter.from_parameter_msg(rclpy_parameter(name, value)).value
+
+
+def rclpy_parameter(name, value):
+    from rcl_interfaces.msg import Parameter as ParameterMsg
+    return ParameterMsg(name=name, value=value)
 
 
 def assert_healthy(probe, pids, out):
@@ -215,11 +230,14 @@ def test_random_parameter_sets_are_applied_or_refused_with_a_reason(stack, node)
             return                      # not a ROS parameter value at all
         if param.type_ == ParameterType.PARAMETER_NOT_SET:
             return
+        before = get_parameter(probe, node, name) if name in names else None
         (result,) = set_parameters(probe, node, [param])
         if result.successful:
             outcomes["applied"] += 1
         else:
             assert result.reason, (name, value)         # a refusal always says why
+            if before is not None:                      # and the old value stays
+                assert repr(get_parameter(probe, node, name)) == repr(before), (name, value, result.reason)  # (NaN too)
             outcomes["refused"] += 1
 
     fuzz()

@@ -22,6 +22,7 @@ SIM_MINUTES = float(os.environ.get("COBRA_SOAK_MINUTES", "30"))
 
 
 def rss_mb(pid: int) -> float:
+    """Resident set size; NaN for a process that is gone or exiting (a zombie has none)."""
     for line in open(f"/proc/{pid}/status"):
         if line.startswith("VmRSS:"):
             return int(line.split()[1]) / 1024
@@ -54,6 +55,7 @@ def test_soak_memory_flat_and_rates_held(tmp_path):
     out, _ = proc.communicate(timeout=120)
     text += out
     assert f"sim time limit {seconds:.0f} s" in text, text[-3000:]
+    samples = [s for s in samples if all(np.isfinite(list(s[1].values())))]   # (not a node that is exiting)
     sims = np.array([s[0] for s in samples])
     walls = np.array([s[2] for s in samples])
     late = sims > seconds * 0.2                      # after the warm-up (imports, JIT, first plan)

@@ -24,7 +24,6 @@ Parameters that are fixed once the world is built are read-only; setting one is 
 
 from __future__ import annotations
 
-import collections
 import math
 import time
 
@@ -63,11 +62,16 @@ def _int(desc, lo, hi):
 class SimNode(Node):
     def stats(self) -> dict:
         """Timing of the run so far (scripts/bench.py stack reads it from the log at exit)."""
-        lat = np.array(self.latencies_ms) if self.latencies_ms else np.full(1, np.nan)   # the last LATENCY_WINDOW
+        n = min(self.latency_count, LATENCY_WINDOW)                 # the last LATENCY_WINDOW ticks
+        lat = self.latencies_ms[:n] if n else np.full(1, np.nan)
         return {"mode": self.mode, "ticks": self.ticks, "late_ticks": self.late_ticks,
                 "deadline_miss_ratio": self.late_ticks / max(self.ticks, 1),
                 "latency_ms_p50": float(np.percentile(lat, 50)), "latency_ms_p99": float(np.percentile(lat, 99)),
                 "bad_commands": self.bad_commands}
+
+    def record_latency(self, sent: float) -> None:
+        self.latencies_ms[self.latency_count % LATENCY_WINDOW] = (time.monotonic() - sent) * 1e3
+        self.latency_count += 1
 
     def destroy_node(self):
         import json
@@ -138,9 +142,10 @@ class SimNode(Node):
         self.bad_commands = 0
         self.waiting_since = time.monotonic()
         self.published_at = {}           # stamp -> wall time /joint_states went out
-        # sim-to-effort latency of the last LATENCY_WINDOW answered ticks (bounded: a list of every
-        # tick grew by 4 MB over a 30 sim-minute soak, tests/reliability/test_soak.py)
-        self.latencies_ms = collections.deque(maxlen=LATENCY_WINDOW)
+        # sim-to-effort latency of the last LATENCY_WINDOW answered ticks, in a preallocated ring
+        # (a list of every tick grew by 4 MB over a 30 sim-minute soak, tests/reliability/test_soak.py)
+        self.latencies_ms = np.zeros(LATENCY_WINDOW, np.float32)
+        self.latency_count = 0
         self.late_ticks = 0              # realtime: ticks that ran more than a period late
         self.last_tick_wall = None
         self.hold = JointPID(self.n, load_gains(self.n))
@@ -230,7 +235,7 @@ class SimNode(Node):
             effort = self.parse_command(msg)   # a bad one is dropped: tick t waits on for a good one
             sent = self.published_at.pop(ns, None)
             if sent is not None:
-                self.latencies_ms.append((time.monotonic() - sent) * 1e3)
+                self.record_latency(sent)
             self.advance(effort)
             self.publish_state()
         else:
@@ -241,7 +246,7 @@ class SimNode(Node):
             effort = self.parse_command(msg)
             sent = self.published_at.pop(ns, None)
             if sent is not None:
-                self.latencies_ms.append((time.monotonic() - sent) * 1e3)
+                self.record_latency(sent)
             if self.command_ns is None or ns >= self.command_ns:
                 self.effort, self.command_ns = effort, ns
 
