@@ -87,9 +87,10 @@ def test_restart_policy_restarts_a_crashed_local_nav_and_planner_and_the_run_goe
     rest, _ = proc.communicate(timeout=240)
     text += rest
     assert "/local_nav died (exit -9); restarting it in 1 s" in text and "/planner died (exit -9)" in text, text
-    assert "sim time limit 40 s" in text, text                         # the run went on to its end
     summary = json.loads((tmp_path / "summary.json").read_text())
-    assert summary["interrupted"] is False and summary["sim_time_s"] >= 40.0
+    # The run went on to its end: its limit, or the goal (a few blocks away) when the walk is quick.
+    assert summary["reason"] in ("sim time limit 40 s", "goal reached"), text
+    assert summary["interrupted"] is False and summary["sim_time_s"] > t_restart + 3.0
     assert [d["node"] for d in summary["node_exits"]] == ["local_nav", "planner"]
     assert "restart 1 of /local_nav" in (tmp_path / "logs" / "local_nav.log").read_text()
     assert "restart 1 of /planner" in (tmp_path / "logs" / "planner.log").read_text()
