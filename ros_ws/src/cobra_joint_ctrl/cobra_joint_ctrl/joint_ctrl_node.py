@@ -115,7 +115,8 @@ class JointCtrlNode(Node):
         topic = "/joint_states"
         order = joint_order(topic, msg.name, JOINT_NAMES)
         q = joint_array(topic, "position", msg.position, order, N)
-        qd = joint_array(topic, "velocity", msg.velocity, order, N)
+        # A NaN velocity means "no data": the PID drops that joint's derivative term.
+        qd = joint_array(topic, "velocity", msg.velocity, order, N, allow_nan=True)
         # (the sim's /clock of t follows its /joint_states of t: within the 1 s that the gate allows)
         ns = self.stamps.check(topic, stamp_ns(msg.header.stamp), self.clock_ns())
         self.states_wall = time.monotonic()
@@ -130,10 +131,10 @@ class JointCtrlNode(Node):
         """No /joint_states for state_timeout: zero effort, ERROR (see the module docstring)."""
         if self.states_wall is None:
             return
-        silent = time.monotonic() - self.states_wall
-        if silent < self.get_parameter("state_timeout").value:
+        timeout = self.get_parameter("state_timeout").value
+        if time.monotonic() - self.states_wall < timeout:
             return
-        self.health.set(ERROR, f"no /joint_states for {silent:.1f} s: commanding zero effort")
+        self.health.set(ERROR, f"no /joint_states for over {timeout:g} s: commanding zero effort")
         out = JointState()
         if self.lockstep:
             # Stamped with the last tick answered, which the lockstep sim has stepped past: a sim
