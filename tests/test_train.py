@@ -41,9 +41,11 @@ def rows(run):
 
 def test_two_ray_workers_loss_falls_and_a_killed_worker_is_restarted(tmp_path, tiny_config):
     run = tmp_path / "run"
-    proc = train("--steps", 700, "--workers", 2, "--config", tiny_config, "--out", run)
+    # Killed early in a run long enough for Ray to bring the worker back before the end (a
+    # fresh-clone CI once killed it so late, at 700 steps, that the restart was not seen).
+    proc = train("--steps", 1500, "--workers", 2, "--config", tiny_config, "--out", run)
     deadline = time.monotonic() + 300
-    while not (run / "progress.csv").exists() or len(rows(run)) < 4:      # updates are running
+    while not (run / "progress.csv").exists() or len(rows(run)) < 2:      # updates are running
         assert proc.poll() is None and time.monotonic() < deadline, proc.stdout.read()
         time.sleep(0.5)
     workers = subprocess.run(["pgrep", "-f", "ray::RolloutWorker"], capture_output=True, text=True).stdout.split()
@@ -52,7 +54,7 @@ def test_two_ray_workers_loss_falls_and_a_killed_worker_is_restarted(tmp_path, t
     out, _ = proc.communicate(timeout=600)
     assert proc.returncode == 0, out[-3000:]
     manifest = json.loads((run / "policy" / "manifest.json").read_text())
-    assert manifest["steps"] >= 700 and manifest["workers"] == 2 and manifest["worker_restarts"] >= 1
+    assert manifest["steps"] >= 1500 and manifest["workers"] == 2 and manifest["worker_restarts"] >= 1
     losses = [float(r["critic_loss"]) for r in rows(run) if r["critic_loss"] not in ("", "nan")]
     assert len(losses) >= 4 and min(losses[-2:]) < losses[0]
     assert all(float(r["staleness"]) >= 0 for r in rows(run))

@@ -161,7 +161,8 @@ class Workers:
     def close(self) -> None:
         if self.ray is not None:
             try:                                 # let the chunks in flight finish (< 1 s):
-                outs = self.ray.get(list(self.pending), timeout=30)   # a killed task is retried
+                outs = self.ray.get(list(self.pending), timeout=90)   # a killed task is retried (a
+                # restarted worker process takes 10-40 s to import and build its env on a loaded machine)
                 # A worker restarted near the end answers only now: count it as next_chunk does.
                 self.restarts += sum(out["version"] < 0 for out in outs)
             except Exception:   # noqa: BLE001  a dead or restarting worker: kill it anyway
