@@ -12,6 +12,10 @@ The state is built exactly as in training (cobra_sim.mdp.robot_state): joint pos
 head IMU's orientation, the robot frame (/odom) and the waypoint as the goal. The goal's
 height is taken as the robot's (/waypoint carries the planner's 2-D point); in training it
 was the ground's height at the goal, a few centimetres off on the curriculum terrains.
+A waypoint farther than the policy's training goals (its env's ``goal_distance`` maximum,
+4 m) is shown at that distance on the same bearing (``goal_horizon``, NavObservation.within):
+the planner's waypoints lie up to 8 m apart, and shown as they were, the learned policies
+crossed no cave in 900 s (results/REPORT.md at cf36188; README "Evaluation").
 """
 
 from __future__ import annotations
@@ -23,6 +27,15 @@ from cobra_local_nav.learning.policy_io import PolicyFileError, check_shapes, lo
 from cobra_local_nav.library import LIBRARY, GaitActor, adaptor_library, policies_dir
 from cobra_local_nav.observation import N_TAXELS, NavObservation  # noqa: F401  (re-exported)
 from cobra_sim import mdp
+
+
+def goal_horizon(manifest: dict) -> float:
+    """The farthest goal the policy was trained on (m): its env's goal_distance maximum, or
+    CobraTerrainEnv's default when the training config left it alone."""
+    import inspect
+    from cobra_sim.env import CobraTerrainEnv
+    default = inspect.signature(CobraTerrainEnv.__init__).parameters["goal_distance"].default
+    return float(manifest.get("env", {}).get("kwargs", {}).get("goal_distance", default)[1])
 
 
 def _decision(parts, rows, selection):
@@ -43,8 +56,10 @@ class GaitPolicy:
             self.tactile_frames = (self.actor.obs_dim - mdp.STATE_DIM) // N_TAXELS
         self.index = LIBRARY.index(name) if name in LIBRARY else 0
         self.touch = self.tactile_frames > 0
+        self.horizon = goal_horizon(self.actor.manifest)
 
     def decide(self, obs: NavObservation):
+        obs = obs.within(self.horizon)
         x = obs.state()
         if self.tactile_frames:
             x = np.concatenate([x, obs.taxels(self.tactile_frames, 1).ravel()])
@@ -78,8 +93,10 @@ class AdaptivePolicy:
         self.net.eval()
         self.n = n
         self.touch = True
+        self.horizon = goal_horizon(manifest)
 
     def decide(self, obs: NavObservation):
+        obs = obs.within(self.horizon)
         state = obs.state()
         parts = [g.inputs(state) for g in self.library]
         stacked = [np.stack([p[k] for p in parts]) for k in range(4)]
@@ -110,11 +127,13 @@ class JointTargetsPolicy:
         limit = float(load_robot_params().robot["joint_range"])
         self.low, self.high, self.scale = np.full(n, -limit), np.full(n, limit), scale_action
         self.n, self.touch = n, False
+        self.horizon = goal_horizon(manifest)
 
     def decide(self, obs: NavObservation):
         from cobra_local_nav.policies import Decision
+        state = obs.within(self.horizon).state()
         with torch.no_grad():
-            a, _ = self.actor(torch.as_tensor(obs.state(), dtype=torch.float32)[None], deterministic=True)
+            a, _ = self.actor(torch.as_tensor(state, dtype=torch.float32)[None], deterministic=True)
         zeros = np.zeros(self.n)
         return Decision(zeros, zeros, np.zeros(self.n - 1), zeros, np.zeros(self.n, np.uint8),
                         targets=self.scale(a[0].numpy().astype(float), self.low, self.high))

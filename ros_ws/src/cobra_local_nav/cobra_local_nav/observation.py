@@ -30,6 +30,18 @@ class NavObservation:
                                np.array([self.x, self.y, self.z]), mdp.yaw_quat(self.yaw),
                                np.array([self.goal_x, self.goal_y, self.z]), mdp.yaw_quat(self.goal_yaw))
 
+    def within(self, horizon: float) -> "NavObservation":
+        """This observation with the goal moved to at most ``horizon`` m from the robot, on the
+        same bearing (the goal's heading kept). A learned policy saw goals no farther than its
+        training env's goal_distance; the planner's waypoints lie up to max_waypoint_spacing
+        (8 m) apart, and shown as they are, they put the policy off its training inputs."""
+        dx, dy = self.goal_x - self.x, self.goal_y - self.y
+        d = float(np.hypot(dx, dy))
+        if not d > horizon:
+            return self
+        from dataclasses import replace
+        return replace(self, goal_x=self.x + dx * horizon / d, goal_y=self.y + dy * horizon / d)
+
     def taxels(self, frames: int, every: int) -> np.ndarray:
         """The last ``frames`` frames taken every ``every``-th of the 50 Hz history (the newest
         last), padded at the front with the oldest when the history is shorter."""

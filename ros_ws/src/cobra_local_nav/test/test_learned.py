@@ -103,3 +103,19 @@ def test_adaptors_over_a_retrained_library_are_refused(shipped):
                 {**GAIT, "name": "M2", "terrains": ["T2"]})          # M2 retrained after the Adaptors
     with pytest.raises(PolicyError, match=r"another gait library \(M2 differ"):
         make_policy("adaptive")
+
+
+def test_a_waypoint_beyond_the_training_goals_is_shown_at_their_distance_on_its_bearing(shipped):
+    from cobra_local_nav.observation import NavObservation
+    far = NavObservation(1.0, 2.0, 0.1, 0.3, 1.0 + 6.0, 2.0 + 8.0, 0.7, np.zeros(11),
+                         np.array([1.0, 0, 0, 0]), np.zeros((50, 207), np.float32))
+    seen = far.within(4.0)
+    assert np.hypot(seen.goal_x - 1.0, seen.goal_y - 2.0) == pytest.approx(4.0)
+    assert (seen.goal_x - 1.0, seen.goal_y - 2.0) == pytest.approx((2.4, 3.2))       # same bearing
+    assert seen.goal_yaw == far.goal_yaw and far.within(20.0) is far                # near goals as they are
+    for name in ("M3", "adaptive"):
+        policy = make_policy(name)
+        assert policy.horizon == 4.0                    # CobraTerrainEnv's goal_distance (2, 4): what it saw
+        a, b = policy.decide(far), policy.decide(seen)
+        assert np.array_equal(a.gait_selection, b.gait_selection) and np.allclose(a.R, b.R)
+        assert np.allclose(a.omega, b.omega) and np.allclose(a.delta, b.delta)
