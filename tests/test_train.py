@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 import yaml
@@ -39,6 +40,30 @@ def rows(run):
         return list(csv.DictReader(f))
 
 
+def descendants(pid: int) -> list[int]:
+    """All processes below pid (from /proc), so the test kills a worker of its own run only."""
+    children: dict[int, list[int]] = {}
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:                                    # gone meanwhile
+            continue
+        children.setdefault(int(fields[1]), []).append(int(stat.parent.name))
+    out, todo = [], [pid]
+    while todo:
+        kids = children.get(todo.pop(), [])
+        out += kids
+        todo += kids
+    return out
+
+
+def cmdline(pid: int) -> str:
+    try:
+        return (Path("/proc") / str(pid) / "cmdline").read_bytes().replace(b"\0", b" ").decode()
+    except OSError:
+        return ""
+
+
 def test_two_ray_workers_loss_falls_and_a_killed_worker_is_restarted(tmp_path, tiny_config):
     run = tmp_path / "run"
     # Killed early in a run long enough for Ray to bring the worker back before the end (a
@@ -48,9 +73,9 @@ def test_two_ray_workers_loss_falls_and_a_killed_worker_is_restarted(tmp_path, t
     while not (run / "progress.csv").exists() or len(rows(run)) < 2:      # updates are running
         assert proc.poll() is None and time.monotonic() < deadline, proc.stdout.read()
         time.sleep(0.5)
-    workers = subprocess.run(["pgrep", "-f", "ray::RolloutWorker"], capture_output=True, text=True).stdout.split()
-    assert workers, "no Ray rollout worker processes found"
-    os.kill(int(workers[0]), signal.SIGKILL)
+    workers = [pid for pid in descendants(proc.pid) if cmdline(pid).startswith("ray::RolloutWorker")]
+    assert workers, "no Ray rollout worker process found under the training run"
+    os.kill(workers[0], signal.SIGKILL)
     out, _ = proc.communicate(timeout=600)
     assert proc.returncode == 0, out[-3000:]
     manifest = json.loads((run / "policy" / "manifest.json").read_text())

@@ -8,6 +8,8 @@ can measure staleness (learner version - chunk version).
 
 from __future__ import annotations
 
+import uuid
+
 import numpy as np
 import torch
 
@@ -64,6 +66,7 @@ class RolloutWorker:
             self.act_dim = int(np.prod(self.env.action_space.shape))
         self.actor = make_actor(actor_spec, self.env)
         self.version = -1
+        self.incarnation = uuid.uuid4().hex     # new each time Ray re-runs the constructor
         self.worker_id = worker_id
         self.rng = np.random.default_rng([seed, worker_id])
         self.episode_seed = int(self.rng.integers(2**31))
@@ -171,7 +174,8 @@ class RolloutWorker:
         return {"batch": {"obs": np.asarray(obs_l, np.float32), "act": np.asarray(act_l, np.float32),
                           "rew": np.asarray(rew_l, np.float32), "next_obs": np.asarray(nxt_l, np.float32),
                           "done": np.asarray(done_l, np.float32)},
-                "episodes": episodes, "version": self.version, "worker": self.worker_id}
+                "episodes": episodes, "version": self.version, "worker": self.worker_id,
+                "incarnation": self.incarnation}
 
     def evaluate(self, seeds: list[int]) -> list[float]:
         """Deterministic-actor returns on episodes with these reset seeds (a separate env)."""

@@ -122,6 +122,7 @@ class Workers:
         self.actors = [cls.remote(env_spec, actor_spec, seed, i, warmup_noise, warmup_hold) for i in range(n)]
         self.pending = {}
         self.restarts = 0
+        self.incarnations: dict[int, str] = {}   # worker index -> the incarnation last heard from
 
     def push(self, tensors, version) -> None:
         if self.ray is None:
@@ -146,12 +147,20 @@ class Workers:
             except errors:                       # died for good, or still restarting: ask again
                 self.pending[self.actors[i].collect.remote(n, warmup)] = i
                 continue
-            if out["version"] < 0:
-                # A restarted worker (Ray re-ran its constructor): it lost the weights.
-                self.restarts += 1
+            self._count_restart(i, out)
+            if out["version"] < 0 and hasattr(self, "weights"):
+                # A restarted worker (Ray re-ran its constructor) lost the weights.
                 self.actors[i].set_weights.remote(*self.weights)
             self.pending[self.actors[i].collect.remote(n, warmup)] = i
             return out
+
+    def _count_restart(self, i: int, out: dict) -> None:
+        """A new incarnation of worker i is a restart. Its weights version cannot tell: Ray may
+        replay a set_weights queued during the restart before the retried collect."""
+        seen = self.incarnations.get(i)
+        if seen is not None and seen != out["incarnation"]:
+            self.restarts += 1
+        self.incarnations[i] = out["incarnation"]
 
     def evaluate(self, seeds) -> list[float]:
         if self.ray is None:
@@ -164,7 +173,8 @@ class Workers:
                 outs = self.ray.get(list(self.pending), timeout=90)   # a killed task is retried (a
                 # restarted worker process takes 10-40 s to import and build its env on a loaded machine)
                 # A worker restarted near the end answers only now: count it as next_chunk does.
-                self.restarts += sum(out["version"] < 0 for out in outs)
+                for i, out in zip(self.pending.values(), outs):
+                    self._count_restart(i, out)
             except Exception:   # noqa: BLE001  a dead or restarting worker: kill it anyway
                 pass
             for a in self.actors:
