@@ -4,7 +4,7 @@ import pytest
 import torch
 from torch import nn
 
-from cobra_local_nav.learning.discrete_sac import DiscreteSAC, DiscreteSACConfig
+from cobra_local_nav.learning.discrete_sac import DiscreteSAC, DiscreteSACConfig, JointActionQ
 
 K, M = 2, 3
 
@@ -71,3 +71,54 @@ def test_critic_only_update_holds_the_actor_and_the_temperature():
         stats = sac.update(bandit_batch()[0], actor=False)
     assert "actor_loss" not in stats and sac.alpha == alpha
     assert all(torch.equal(before[k], v) for k, v in sac.actor.state_dict().items())
+
+
+class JointQ(JointActionQ):
+    """An MLP over the context and the one-hot joint action."""
+    K, m = K, M
+
+    def __init__(self, d_in):
+        super().__init__()
+        self.net = nn.Sequential(nn.Linear(d_in + K * M, 64), nn.ReLU(), nn.Linear(64, 1))
+
+    def q_of(self, obs, onehot):
+        B, N = onehot.shape[:2]
+        return self.net(torch.cat([obs[:, None].expand(B, N, -1), onehot.reshape(B, N, -1)], -1)).squeeze(-1)
+
+
+def test_a_joint_action_critic_learns_the_contextual_bandit_too():
+    torch.manual_seed(0)
+    sac = DiscreteSAC(Heads(3), lambda: JointQ(3), K, M, DiscreteSACConfig(lr=3e-3, init_alpha=0.05, critic="joint"))
+    for _ in range(400):
+        batch, _, _ = bandit_batch()
+        sac.update(batch)
+    _, obs, c = bandit_batch(60)
+    choice = sac.act(obs, deterministic=True)
+    assert (choice[:, 0] == c).float().mean() > 0.95
+    assert (choice[:, 1] == (c + 1) % 3).float().mean() > 0.95
+    # the critic learnt the joint action's value: 2 for both right, 0 for both wrong
+    right = torch.stack([c, (c + 1) % 3], -1)
+    q = sac.q1.values(obs, torch.stack([right, (right + 1) % 3], 1))
+    assert (q[:, 0] - 2.0).abs().mean() < 0.3 and q[:, 1].abs().mean() < 0.3
+
+
+def test_counterfactual_switches_one_head_and_keeps_the_others():
+    torch.manual_seed(3)
+    q = JointQ(3)
+    obs = torch.randn(5, 3)
+    act = torch.randint(0, M, (5, K))
+    cf = q.counterfactual(obs, act)
+    for j in range(K):
+        for g in range(M):
+            switched = act.clone()
+            switched[:, j] = g
+            assert torch.allclose(cf[:, j, g], q.values(obs, switched[:, None]).squeeze(1), atol=1e-6)
+
+
+def test_the_critic_option_must_match_the_critic_module():
+    with pytest.raises(ValueError, match="joint-action"):
+        DiscreteSAC(Heads(3), lambda: Heads(3), K, M, DiscreteSACConfig(critic="joint"))
+    with pytest.raises(ValueError, match="per-head"):
+        DiscreteSAC(Heads(3), lambda: JointQ(3), K, M, DiscreteSACConfig())
+    with pytest.raises(ValueError, match="critic must be"):
+        DiscreteSAC(Heads(3), lambda: Heads(3), K, M, DiscreteSACConfig(critic="both"))

@@ -13,6 +13,12 @@ an update of the twin critics on a batch of 128 near 20 ms on one core.
 - ``CentralizedHeads`` (the centralized critic, and the actor of the centralized SAC): a CNN
   over the whole skin's history, joined with the robot state, with K factorized heads of m
   outputs (one per joint: logits for an actor, Q-values for a critic).
+- ``JointActionCritic`` (the ``critic: joint`` variant): the same CNN and state, joined with
+  the one-hot choices of all K joints, to one Q(s, a_1..a_K). Its ``counterfactual`` gives,
+  for each joint j and option g, Q with joint j switched to g and the others kept: what a
+  decentralized actor's choice is worth given what the other joints do (the centralized
+  critic of MADDPG, Lowe et al. 2017, and COMA, Foerster et al. 2018). The per-head critic
+  above can only average over the other joints' choices.
 """
 
 from __future__ import annotations
@@ -20,6 +26,8 @@ from __future__ import annotations
 import numpy as np
 import torch
 from torch import nn
+
+from cobra_local_nav.learning.discrete_sac import JointActionQ
 
 STATE_DIM = 21
 
@@ -67,21 +75,47 @@ class DecentralizedAdaptors(nn.Module):
         return self.head(h).view(B, self.K, self.n_gaits)
 
 
+def skin_conv(channels: int) -> nn.Sequential:
+    """The whole skin's history (B, 1, H, T) -> (B, channels, 2, 12): ring patches, then 3x3."""
+    c = channels
+    return nn.Sequential(
+        nn.Conv2d(1, c, (3, 9), stride=(1, 9), padding=(1, 0)), nn.ReLU(),                # ring patches
+        nn.Conv2d(c, c, (3, 3), stride=(2, 2), padding=(1, 1)), nn.ReLU(),
+        nn.AdaptiveAvgPool2d((2, 12)))
+
+
+def skin_and_state(conv: nn.Module, flat: torch.Tensor, history: int, n_taxels: int) -> torch.Tensor:
+    """(B, 24 c + 21): the skin CNN's features joined with the robot state."""
+    state, tax = split_obs(flat, history, n_taxels)
+    return torch.cat([conv(torch.log1p(torch.clamp(tax, min=0.0)).unsqueeze(1)).flatten(1), state], dim=-1)
+
+
 class CentralizedHeads(nn.Module):
     def __init__(self, history: int, n_taxels: int, n_heads: int, n_options: int, channels: int = 16,
                  hidden: int = 256):
         super().__init__()
         self.history, self.n_taxels, self.K, self.m = history, n_taxels, n_heads, n_options
-        c = channels
-        self.conv = nn.Sequential(
-            nn.Conv2d(1, c, (3, 9), stride=(1, 9), padding=(1, 0)), nn.ReLU(),                # ring patches
-            nn.Conv2d(c, c, (3, 3), stride=(2, 2), padding=(1, 1)), nn.ReLU(),
-            nn.AdaptiveAvgPool2d((2, 12)))
-        self.mlp = nn.Sequential(nn.Linear(c * 24 + STATE_DIM, hidden), nn.ReLU(),
+        self.conv = skin_conv(channels)
+        self.mlp = nn.Sequential(nn.Linear(channels * 24 + STATE_DIM, hidden), nn.ReLU(),
                                  nn.Linear(hidden, hidden), nn.ReLU(), nn.Linear(hidden, n_heads * n_options))
 
     def forward(self, flat: torch.Tensor) -> torch.Tensor:
         """(B, K, m): whole-skin history + robot state -> K heads of m values."""
-        state, tax = split_obs(flat, self.history, self.n_taxels)
-        h = self.conv(torch.log1p(torch.clamp(tax, min=0.0)).unsqueeze(1)).flatten(1)
-        return self.mlp(torch.cat([h, state], dim=-1)).view(-1, self.K, self.m)
+        return self.mlp(skin_and_state(self.conv, flat, self.history, self.n_taxels)).view(-1, self.K, self.m)
+
+
+class JointActionCritic(JointActionQ):
+    """Q(s, a) of the whole joint action a = (a_1..a_K), each a_j one of m options."""
+
+    def __init__(self, history: int, n_taxels: int, n_heads: int, n_options: int, channels: int = 16,
+                 hidden: int = 256):
+        super().__init__()
+        self.history, self.n_taxels, self.K, self.m = history, n_taxels, n_heads, n_options
+        self.conv = skin_conv(channels)
+        self.trunk = nn.Sequential(nn.Linear(channels * 24 + STATE_DIM, hidden), nn.ReLU())
+        self.head = nn.Sequential(nn.Linear(hidden + n_heads * n_options, hidden), nn.ReLU(), nn.Linear(hidden, 1))
+
+    def q_of(self, flat: torch.Tensor, onehot: torch.Tensor) -> torch.Tensor:
+        h = self.trunk(skin_and_state(self.conv, flat, self.history, self.n_taxels))    # the state, once
+        B, N = onehot.shape[:2]
+        return self.head(torch.cat([h[:, None].expand(B, N, -1), onehot.reshape(B, N, -1)], -1)).squeeze(-1)

@@ -12,6 +12,14 @@ Each head has its own Q_j(s, .), all computed from the same (centralized) critic
 the heads' losses are summed: the critic of a decentralized actor (decSAC: each head sees its
 own local input) or of one centralized actor with factorized heads (SAC) alike.
 
+``critic: joint`` (a JointActionQ, as adaptors.JointActionCritic) instead learns one Q(s, a_1..a_K) of the whole
+joint action (a centralized critic as in MADDPG/COMA). Its expectations over 6^11 joint actions
+are not exact: the target samples ``target_samples`` joint actions a' ~ pi(.|s'),
+    y = r + gamma (1 - done) [mean_a' min_i Q'_i(s', a') + alpha sum_j H(pi_j(.|s'))],
+and head j's actor loss takes the expectation over its own choice exactly, the other joints'
+choices as in the replayed action (MADDPG's form, eq. 12 per head):
+    J_pi = sum_j sum_g pi_j(g|o_j) [alpha log pi_j(g|o_j) - min_i Q_i(s, a_-j, a_j = g)].
+
 ``target_entropy_fraction`` sets H_target = fraction * log m per head. Near 1 (the maximum,
 log m) the temperature grows without bound when few actions are good, as others have
 reported; the fraction is a config value chosen by a measured sweep (README "Learning").
@@ -27,6 +35,29 @@ import torch.nn.functional as F
 from torch import nn
 
 
+class JointActionQ(nn.Module):
+    """A critic of the whole joint action: subclasses give ``q_of(obs, onehot (B, N, K, m)) ->
+    (B, N)`` and set ``K`` and ``m``; this adds the two queries DiscreteSAC makes of it."""
+
+    K: int
+    m: int
+
+    def q_of(self, obs: torch.Tensor, onehot: torch.Tensor) -> torch.Tensor:
+        raise NotImplementedError
+
+    def values(self, obs: torch.Tensor, act: torch.Tensor) -> torch.Tensor:
+        """(B, N): Q of the joint actions act (B, N, K) (option indices)."""
+        return self.q_of(obs, F.one_hot(act.long(), self.m).float())
+
+    def counterfactual(self, obs: torch.Tensor, act: torch.Tensor) -> torch.Tensor:
+        """(B, K, m): Q(s, a with a_j = g) for each head j and option g, the others as in act (B, K)."""
+        B, K, m = act.shape[0], self.K, self.m
+        variants = F.one_hot(act.long(), m).float()[:, None, None].repeat(1, K, m, 1, 1)   # (B, K, m, K, m)
+        jj = torch.arange(K)
+        variants[:, jj, :, jj, :] = torch.eye(m)                                           # head j -> option g
+        return self.q_of(obs, variants.view(B, K * m, K, m)).view(B, K, m)
+
+
 @dataclass(frozen=True)
 class DiscreteSACConfig:
     lr: float = 3e-4
@@ -35,6 +66,8 @@ class DiscreteSACConfig:
     batch_size: int = 256
     init_alpha: float = 0.2
     target_entropy_fraction: float = 0.5
+    critic: str = "marginal"           # "marginal": Q_j(s, a_j) per head; "joint": Q(s, a_1..a_K)
+    target_samples: int = 4            # joint critic: sampled a' ~ pi(.|s') per target
 
 
 class DiscreteSAC:
@@ -45,9 +78,16 @@ class DiscreteSAC:
                  config: DiscreteSACConfig = DiscreteSACConfig()):
         if not 0.0 < config.target_entropy_fraction < 1.0:
             raise ValueError("target_entropy_fraction must lie in (0, 1)")
+        if config.critic not in ("marginal", "joint") or config.target_samples < 1:
+            raise ValueError(f"critic must be 'marginal' or 'joint' and target_samples >= 1, got "
+                             f"{config.critic!r}, {config.target_samples!r}")
         self.config, self.K, self.m = config, n_heads, n_actions
         self.actor = actor
         self.q1, self.q2 = critic_factory(), critic_factory()
+        self.joint = config.critic == "joint"
+        if self.joint != isinstance(self.q1, JointActionQ):
+            raise ValueError(f"critic {config.critic!r} needs a {'joint-action' if self.joint else 'per-head'} "
+                             f"critic module, got {type(self.q1).__name__}")
         self.q1_t, self.q2_t = critic_factory(), critic_factory()
         self.q1_t.load_state_dict(self.q1.state_dict())
         self.q2_t.load_state_dict(self.q2.state_dict())
@@ -84,20 +124,31 @@ class DiscreteSAC:
                      "next_obs_actor": batch["next_obs"], "next_obs_critic": batch["next_obs"]}
         a, r, done = batch["act"].long(), batch["rew"], batch["done"]
         alpha = self.log_alpha.exp().detach()
+        s, s2 = batch["obs_critic"], batch["next_obs_critic"]
         with torch.no_grad():                                              # eq. 3
             p2, logp2 = self.policy(batch["next_obs_actor"])
-            q_next = torch.min(self.q1_t(batch["next_obs_critic"]), self.q2_t(batch["next_obs_critic"]))
-            v_next = (p2 * (q_next - alpha * logp2)).sum(-1)               # (B, K)
-            y = r[:, None] + self.config.gamma * (1.0 - done[:, None]) * v_next
-        q1 = self.q1(batch["obs_critic"]).gather(-1, a[..., None]).squeeze(-1)
-        q2 = self.q2(batch["obs_critic"]).gather(-1, a[..., None]).squeeze(-1)
-        critic_loss = 0.5 * (F.mse_loss(q1, y) + F.mse_loss(q2, y)) * self.K
+            if self.joint:                                                 # sampled joint actions
+                a2 = torch.distributions.Categorical(probs=p2).sample((self.config.target_samples,)).transpose(0, 1)
+                q_next = torch.min(self.q1_t.values(s2, a2), self.q2_t.values(s2, a2)).mean(1)
+                v_next = q_next - alpha * (p2 * logp2).sum(-1).sum(-1)     # (B,)
+                y = r + self.config.gamma * (1.0 - done) * v_next
+            else:
+                q_next = torch.min(self.q1_t(s2), self.q2_t(s2))
+                v_next = (p2 * (q_next - alpha * logp2)).sum(-1)           # (B, K)
+                y = r[:, None] + self.config.gamma * (1.0 - done[:, None]) * v_next
+        if self.joint:
+            q1, q2 = self.q1.values(s, a[:, None]).squeeze(1), self.q2.values(s, a[:, None]).squeeze(1)
+            critic_loss = 0.5 * (F.mse_loss(q1, y) + F.mse_loss(q2, y))
+        else:
+            q1 = self.q1(s).gather(-1, a[..., None]).squeeze(-1)
+            q2 = self.q2(s).gather(-1, a[..., None]).squeeze(-1)
+            critic_loss = 0.5 * (F.mse_loss(q1, y) + F.mse_loss(q2, y)) * self.K
         self.critic_opt.zero_grad()
         critic_loss.backward()
         self.critic_opt.step()
         stats = {"critic_loss": critic_loss.item()}
         if actor:
-            stats.update(self._actor_update(batch["obs_actor"], batch["obs_critic"], alpha))
+            stats.update(self._actor_update(batch["obs_actor"], s, a, alpha))
         with torch.no_grad():
             for net, tgt in ((self.q1, self.q1_t), (self.q2, self.q2_t)):
                 for p, pt in zip(net.parameters(), tgt.parameters()):
@@ -105,10 +156,13 @@ class DiscreteSAC:
         self.updates += 1
         return {**stats, "alpha": self.alpha}
 
-    def _actor_update(self, obs_actor, obs_critic, alpha) -> dict:
+    def _actor_update(self, obs_actor, obs_critic, act, alpha) -> dict:
         probs, logp = self.policy(obs_actor)                               # eq. 12
-        with torch.no_grad():
-            q = torch.min(self.q1(obs_critic), self.q2(obs_critic))
+        with torch.no_grad():                                              # (B, K, m) either way
+            if self.joint:
+                q = torch.min(self.q1.counterfactual(obs_critic, act), self.q2.counterfactual(obs_critic, act))
+            else:
+                q = torch.min(self.q1(obs_critic), self.q2(obs_critic))
         actor_loss = (probs * (alpha * logp - q)).sum(-1).sum(-1).mean()
         self.actor_opt.zero_grad()
         actor_loss.backward()

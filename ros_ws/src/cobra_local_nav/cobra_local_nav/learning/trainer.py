@@ -192,12 +192,12 @@ def make_learner(cfg: TrainConfig, env, seed: int):
     from gymnasium import spaces
     if cfg.algo == "sac":
         return SAC(int(spaces.flatdim(env.observation_space)), int(np.prod(env.action_space.shape)), cfg.sac, seed)
-    from cobra_local_nav.learning.adaptors import CentralizedHeads
+    from cobra_local_nav.learning.adaptors import CentralizedHeads, JointActionCritic
     torch.manual_seed(seed)
     history, n_tax = env.observation_space["tactile"].shape
     K, m = len(env.action_space.nvec), int(env.action_space.nvec[0])
-    return DiscreteSAC(make_actor(actor_spec(cfg), env), lambda: CentralizedHeads(history, n_tax, K, m),
-                       K, m, cfg.discrete)
+    critic = JointActionCritic if cfg.discrete.critic == "joint" else CentralizedHeads
+    return DiscreteSAC(make_actor(actor_spec(cfg), env), lambda: critic(history, n_tax, K, m), K, m, cfg.discrete)
 
 
 def actor_tensors(sac) -> dict:
