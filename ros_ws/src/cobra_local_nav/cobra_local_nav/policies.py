@@ -4,8 +4,8 @@ A policy is asked once per policy step (0.5 s) for the CPG inputs and the gait e
 follows, given the robot's pose and the waypoint. Names (BRIEF §3):
 - ``scripted_<gait>`` for the four gaits of config/gaits.yaml: the preset, steered toward the
   waypoint (``ScriptedSteering``);
-- ``adaptive`` (gait library + tactile Adaptors, the default), ``sac``, ``cpg``, ``dr``, ``tac``
-  and the library's gaits ``M1``..``M6``: the trained policies (cobra_local_nav.learned), loaded
+- ``adaptive`` (gait library + tactile Adaptors; BRIEF's default, not yet config/local_nav.yaml's),
+  ``sac``, ``cpg``, ``dr``, ``tac`` and the library's gaits ``M1``..``M6``: the trained policies (cobra_local_nav.learned), loaded
   from the shipped policies folder. A missing, corrupt or mismatched file is refused with the
   reason (and /local_nav keeps its running policy). ``rj`` answers joint targets (no CPG)
   every 0.1 s, its own policy step (a policy's ``period``, where it has one).

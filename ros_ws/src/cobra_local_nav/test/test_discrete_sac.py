@@ -86,9 +86,11 @@ class JointQ(JointActionQ):
         return self.net(torch.cat([obs[:, None].expand(B, N, -1), onehot.reshape(B, N, -1)], -1)).squeeze(-1)
 
 
-def test_a_joint_action_critic_learns_the_contextual_bandit_too():
+@pytest.mark.parametrize("others", ["replay", "policy"])
+def test_a_joint_action_critic_learns_the_contextual_bandit_too(others):
     torch.manual_seed(0)
-    sac = DiscreteSAC(Heads(3), lambda: JointQ(3), K, M, DiscreteSACConfig(lr=3e-3, init_alpha=0.05, critic="joint"))
+    sac = DiscreteSAC(Heads(3), lambda: JointQ(3), K, M,
+                      DiscreteSACConfig(lr=3e-3, init_alpha=0.05, critic="joint", others=others))
     for _ in range(400):
         batch, _, _ = bandit_batch()
         sac.update(batch)
@@ -122,3 +124,5 @@ def test_the_critic_option_must_match_the_critic_module():
         DiscreteSAC(Heads(3), lambda: JointQ(3), K, M, DiscreteSACConfig())
     with pytest.raises(ValueError, match="critic must be"):
         DiscreteSAC(Heads(3), lambda: Heads(3), K, M, DiscreteSACConfig(critic="both"))
+    with pytest.raises(ValueError, match="others"):
+        DiscreteSAC(Heads(3), lambda: JointQ(3), K, M, DiscreteSACConfig(critic="joint", others="all"))

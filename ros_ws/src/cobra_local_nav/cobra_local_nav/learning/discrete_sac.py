@@ -17,7 +17,8 @@ joint action (a centralized critic as in MADDPG/COMA). Its expectations over 6^1
 are not exact: the target samples ``target_samples`` joint actions a' ~ pi(.|s'),
     y = r + gamma (1 - done) [mean_a' min_i Q'_i(s', a') + alpha sum_j H(pi_j(.|s'))],
 and head j's actor loss takes the expectation over its own choice exactly, the other joints'
-choices as in the replayed action (MADDPG's form, eq. 12 per head):
+choices a_-j as replayed (``others: replay``, MADDPG's form) or drawn from the current policy
+(``others: policy``, COMA's), eq. 12 per head:
     J_pi = sum_j sum_g pi_j(g|o_j) [alpha log pi_j(g|o_j) - min_i Q_i(s, a_-j, a_j = g)].
 
 ``target_entropy_fraction`` sets H_target = fraction * log m per head. Near 1 (the maximum,
@@ -68,6 +69,7 @@ class DiscreteSACConfig:
     target_entropy_fraction: float = 0.5
     critic: str = "marginal"           # "marginal": Q_j(s, a_j) per head; "joint": Q(s, a_1..a_K)
     target_samples: int = 4            # joint critic: sampled a' ~ pi(.|s') per target
+    others: str = "replay"             # joint critic: the other heads' choices in the actor loss
 
 
 class DiscreteSAC:
@@ -78,9 +80,10 @@ class DiscreteSAC:
                  config: DiscreteSACConfig = DiscreteSACConfig()):
         if not 0.0 < config.target_entropy_fraction < 1.0:
             raise ValueError("target_entropy_fraction must lie in (0, 1)")
-        if config.critic not in ("marginal", "joint") or config.target_samples < 1:
-            raise ValueError(f"critic must be 'marginal' or 'joint' and target_samples >= 1, got "
-                             f"{config.critic!r}, {config.target_samples!r}")
+        if (config.critic not in ("marginal", "joint") or config.target_samples < 1
+                or config.others not in ("replay", "policy")):
+            raise ValueError(f"critic must be 'marginal' or 'joint', target_samples >= 1 and others 'replay' "
+                             f"or 'policy', got {config.critic!r}, {config.target_samples!r}, {config.others!r}")
         self.config, self.K, self.m = config, n_heads, n_actions
         self.actor = actor
         self.q1, self.q2 = critic_factory(), critic_factory()
@@ -160,6 +163,8 @@ class DiscreteSAC:
         probs, logp = self.policy(obs_actor)                               # eq. 12
         with torch.no_grad():                                              # (B, K, m) either way
             if self.joint:
+                if self.config.others == "policy":
+                    act = torch.distributions.Categorical(probs=probs.detach()).sample()
                 q = torch.min(self.q1.counterfactual(obs_critic, act), self.q2.counterfactual(obs_critic, act))
             else:
                 q = torch.min(self.q1(obs_critic), self.q2(obs_critic))
