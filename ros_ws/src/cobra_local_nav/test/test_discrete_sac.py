@@ -59,7 +59,7 @@ def test_temperature_tracks_the_entropy_target(fraction, falls):
 
 def test_fraction_out_of_range_is_refused():
     with pytest.raises(ValueError, match="target_entropy_fraction"):
-        DiscreteSAC(Heads(3), lambda: Heads(3), K, M, DiscreteSACConfig(target_entropy_fraction=1.0))
+        DiscreteSACConfig(target_entropy_fraction=1.0)
 
 
 def test_critic_only_update_holds_the_actor_and_the_temperature():
@@ -123,6 +123,6 @@ def test_the_critic_option_must_match_the_critic_module():
     with pytest.raises(ValueError, match="per-head"):
         DiscreteSAC(Heads(3), lambda: JointQ(3), K, M, DiscreteSACConfig())
     with pytest.raises(ValueError, match="critic must be"):
-        DiscreteSAC(Heads(3), lambda: Heads(3), K, M, DiscreteSACConfig(critic="both"))
+        DiscreteSACConfig(critic="both")
     with pytest.raises(ValueError, match="others"):
-        DiscreteSAC(Heads(3), lambda: JointQ(3), K, M, DiscreteSACConfig(critic="joint", others="all"))
+        DiscreteSACConfig(critic="joint", others="all")

@@ -71,6 +71,14 @@ class DiscreteSACConfig:
     target_samples: int = 4            # joint critic: sampled a' ~ pi(.|s') per target
     others: str = "replay"             # joint critic: the other heads' choices in the actor loss
 
+    def __post_init__(self):
+        if not 0.0 < self.target_entropy_fraction < 1.0:
+            raise ValueError(f"target_entropy_fraction must lie in (0, 1), got {self.target_entropy_fraction!r}")
+        if (self.critic not in ("marginal", "joint") or self.target_samples < 1
+                or self.others not in ("replay", "policy")):
+            raise ValueError(f"critic must be 'marginal' or 'joint', target_samples >= 1 and others 'replay' "
+                             f"or 'policy', got {self.critic!r}, {self.target_samples!r}, {self.others!r}")
+
 
 class DiscreteSAC:
     """``actor(obs_actor) -> (B, K, m) logits``; ``critic_factory() -> module(obs_critic) ->
@@ -78,12 +86,6 @@ class DiscreteSAC:
 
     def __init__(self, actor: nn.Module, critic_factory, n_heads: int, n_actions: int,
                  config: DiscreteSACConfig = DiscreteSACConfig()):
-        if not 0.0 < config.target_entropy_fraction < 1.0:
-            raise ValueError("target_entropy_fraction must lie in (0, 1)")
-        if (config.critic not in ("marginal", "joint") or config.target_samples < 1
-                or config.others not in ("replay", "policy")):
-            raise ValueError(f"critic must be 'marginal' or 'joint', target_samples >= 1 and others 'replay' "
-                             f"or 'policy', got {config.critic!r}, {config.target_samples!r}, {config.others!r}")
         self.config, self.K, self.m = config, n_heads, n_actions
         self.actor = actor
         self.q1, self.q2 = critic_factory(), critic_factory()

@@ -1,0 +1,76 @@
+"""Does a constant offset on the yaw joints turn the steered sidewinding gait? (run by hand)
+
+    .venv/bin/python results/yaw_offset/yaw_offset.py heading T1      # heading rate, CoM speed
+    .venv/bin/python results/yaw_offset/yaw_offset.py returns T1      # steered, 20 episodes
+
+`heading`: open-loop sidewinding (omega = +5) for 20 s from 3 reset seeds, with the offset
+delta on the yaw joints only, and on all joints: the robot frame's mean heading rate and the
+CoM's net speed after the first 2 s. `returns`: ScriptedSteering's sidewinding on CobraCPG-v0
+(60 s episodes, reset seeds 30000-30019) with delta = c * sign(omega) on the yaw joints. The
+env's delta bound (+-0.1 rad, BRIEF's) is widened to +-1 rad for the experiment only.
+"""
+import sys
+
+import numpy as np
+
+from cobra_local_nav.cpg_env import make_cpg_env
+from cobra_local_nav.gaits import get_gait
+from cobra_local_nav.learning.evaluate import run_episodes, scripted
+
+YAW = np.arange(11) % 2 == 0
+
+
+def env_with_wide_offsets(terrain, **kw):
+    env = make_cpg_env(tactile=False, action="full", terrain=terrain, **kw)
+    for bounds in (env.full_low, env.action_space.low):
+        bounds[-11:] = -1.0
+    for bounds in (env.full_high, env.action_space.high):
+        bounds[-11:] = 1.0
+    return env
+
+
+def heading(terrain):
+    g = get_gait("sidewinding")
+    R, om, th, _ = g.cpg_inputs(11)
+    for on_pitch in (False, True):
+        for d in ([0.0, 0.1, 0.2, 0.3, 0.5] if not on_pitch else [-0.1, 0.1]):
+            rates, speeds = [], []
+            for seed in range(3):
+                env = env_with_wide_offsets(terrain, episode_time=200.0)
+                env.reset(seed=seed)
+                a = np.concatenate([R, om, th, np.where(YAW | on_pitch, d, 0.0)])
+                sim, hs, ps = env.unwrapped.sim, [], []
+                for _ in range(40):                                   # 40 policy steps of 0.5 s
+                    env.step(a)
+                    hs.append(sim.heading())
+                    ps.append(sim.com()[:2].copy())
+                h = np.unwrap(np.array(hs))
+                rates.append((h[-1] - h[4]) / (0.5 * 35))
+                speeds.append(np.linalg.norm(ps[-1] - ps[4]) / (0.5 * 35))
+            where = "all joints" if on_pitch else "the yaw joints"
+            print(f"{terrain} delta {d:+.1f} on {where}: heading rate {np.round(rates, 3)} rad/s, "
+                  f"net speed {np.round(speeds, 3)} m/s", flush=True)
+
+
+def returns(terrain):
+    for c in (0.0, 0.05, 0.1, 0.15, -0.1, -0.15):
+        env = env_with_wide_offsets(terrain)
+        base = scripted("sidewinding")
+
+        class Offset:
+            def reset(self):
+                base.reset()
+
+            def __call__(self, env, obs):
+                a = base(env, obs).astype(np.float64)
+                a[-11:] = np.where(YAW, c * np.sign(a[11]), 0.0)       # a[11]: omega of joint 1
+                return a
+
+        res = run_episodes(env, Offset(), range(30000, 30020))
+        r = np.array([x["return"] for x in res])
+        print(f"{terrain} c = {c:+.2f}: return {r.mean():.1f} +- {r.std():.1f} (se {r.std() / np.sqrt(len(r)):.1f}), "
+              f"success {np.mean([x['success'] for x in res]):.2f}", flush=True)
+
+
+if __name__ == "__main__":
+    {"heading": heading, "returns": returns}[sys.argv[1]](sys.argv[2] if len(sys.argv) > 2 else "T1")
