@@ -28,9 +28,10 @@ def bandit_batch(n=256):
             "next_obs_critic": obs, "done": torch.ones(n)}, obs, c
 
 
-def test_factorized_heads_learn_a_contextual_bandit():
+def trained_on_the_bandit(critic_factory, **config):
+    """A DiscreteSAC after 400 updates on the bandit, and 60 fresh contexts with its choices."""
     torch.manual_seed(0)
-    sac = DiscreteSAC(Heads(3), lambda: Heads(3), K, M, DiscreteSACConfig(lr=3e-3, init_alpha=0.05))
+    sac = DiscreteSAC(Heads(3), critic_factory, K, M, DiscreteSACConfig(lr=3e-3, init_alpha=0.05, **config))
     for _ in range(400):
         batch, _, _ = bandit_batch()
         sac.update(batch)
@@ -38,6 +39,11 @@ def test_factorized_heads_learn_a_contextual_bandit():
     choice = sac.act(obs, deterministic=True)
     assert (choice[:, 0] == c).float().mean() > 0.95
     assert (choice[:, 1] == (c + 1) % 3).float().mean() > 0.95
+    return sac, obs, c
+
+
+def test_factorized_heads_learn_a_contextual_bandit():
+    trained_on_the_bandit(lambda: Heads(3))
 
 
 @pytest.mark.parametrize("fraction,falls", [(0.1, True), (0.99, False)])
@@ -88,16 +94,7 @@ class JointQ(JointActionQ):
 
 @pytest.mark.parametrize("others", ["replay", "policy"])
 def test_a_joint_action_critic_learns_the_contextual_bandit_too(others):
-    torch.manual_seed(0)
-    sac = DiscreteSAC(Heads(3), lambda: JointQ(3), K, M,
-                      DiscreteSACConfig(lr=3e-3, init_alpha=0.05, critic="joint", others=others))
-    for _ in range(400):
-        batch, _, _ = bandit_batch()
-        sac.update(batch)
-    _, obs, c = bandit_batch(60)
-    choice = sac.act(obs, deterministic=True)
-    assert (choice[:, 0] == c).float().mean() > 0.95
-    assert (choice[:, 1] == (c + 1) % 3).float().mean() > 0.95
+    sac, obs, c = trained_on_the_bandit(lambda: JointQ(3), critic="joint", others=others)
     # the critic learnt the joint action's value: 2 for both right, 0 for both wrong
     right = torch.stack([c, (c + 1) % 3], -1)
     q = sac.q1.values(obs, torch.stack([right, (right + 1) % 3], 1))
