@@ -108,7 +108,7 @@ class JointCtrlNode(Node):
         self.buffer.put("targets", ns, (position, velocity))
         if self.targets_ns is None or ns >= self.targets_ns:
             self.targets_ns, self.targets = ns, (position, velocity)
-        for pending in sorted(k for k in self.buffer.store["states"] if k > self.last_tick):
+        for pending in self.buffer.stamps("states", after=self.last_tick):
             self.try_answer(pending)          # a tick that was waiting for these targets
 
     def on_states(self, msg: JointState) -> None:
@@ -160,10 +160,10 @@ class JointCtrlNode(Node):
                 # /local_nav publishes its targets in stamp order, so targets newer than key (up to
                 # t) mean that those of key are lost for good (a /local_nav that crashed and was
                 # started again): go on with the newest. Otherwise wait for those stamped key.
-                newer = [k for k in self.buffer.store["targets"] if key < k <= ns]
+                newer = self.buffer.stamps("targets", after=key, upto=ns)
                 if not newer:
                     return
-                paired = self.buffer.get("targets", max(newer))
+                paired = self.buffer.get("targets", newer[-1])
             target, target_velocity = paired
         else:
             target, target_velocity = self.current_targets(ns, q)

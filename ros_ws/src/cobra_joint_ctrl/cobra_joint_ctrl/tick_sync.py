@@ -37,6 +37,11 @@ class StampBuffer:
     def get(self, topic: str, ns: int):
         return self.store[topic].get(ns)
 
+    def stamps(self, topic: str, after: int | None = None, upto: int | None = None) -> list[int]:
+        """The stamps held for ``topic``, oldest first: those > ``after`` and <= ``upto`` if given."""
+        return sorted(k for k in self.store[topic]
+                      if (after is None or k > after) and (upto is None or k <= upto))
+
     def latest(self, topic: str):
         """(stamp, msg) of the newest message on ``topic``, or (None, None)."""
         slot = self.store[topic]

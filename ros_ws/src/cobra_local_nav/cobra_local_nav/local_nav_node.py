@@ -188,7 +188,7 @@ class LocalNavNode(Node):
     def try_tick(self) -> None:
         """Answer every buffered tick that is complete, oldest first."""
         while True:
-            pending = sorted(k for k in self.buffer.store["states"] if k > self.last_tick)
+            pending = self.buffer.stamps("states", after=self.last_tick)
             if not pending or not self.tick(pending[0]):
                 return
 
@@ -238,9 +238,9 @@ class LocalNavNode(Node):
         topic, ns = key
         msg = self.buffer.get(topic, ns)
         if msg is None:
-            later = [k for k in self.buffer.store[topic] if k > ns]
+            later = self.buffer.stamps(topic, after=ns)
             if later:
-                msg = self.buffer.get(topic, min(later))
+                msg = self.buffer.get(topic, later[0])
         return msg
 
     def missing_inputs(self, ns: int, odom, waypoint) -> list[str]:
