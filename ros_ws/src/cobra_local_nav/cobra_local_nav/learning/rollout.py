@@ -177,6 +177,10 @@ class RolloutWorker:
                 "episodes": episodes, "version": self.version, "worker": self.worker_id,
                 "incarnation": self.incarnation}
 
+    def identity(self) -> str:
+        """This instance's incarnation id (another one after Ray restarts the process)."""
+        return self.incarnation
+
     def evaluate(self, seeds: list[int]) -> list[float]:
         """Deterministic-actor returns on episodes with these reset seeds (a separate env)."""
         returns = []

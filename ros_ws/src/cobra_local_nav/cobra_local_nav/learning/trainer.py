@@ -122,7 +122,9 @@ class Workers:
         self.actors = [cls.remote(env_spec, actor_spec, seed, i, warmup_noise, warmup_hold) for i in range(n)]
         self.pending = {}
         self.restarts = 0
-        self.incarnations: dict[int, str] = {}   # worker index -> the incarnation last heard from
+        # worker index -> the incarnation last heard from; asked now, so that a worker killed
+        # before its first chunk is still seen to come back as another
+        self.incarnations: dict[int, str] = dict(enumerate(ray.get([a.identity.remote() for a in self.actors])))
 
     def push(self, tensors, version) -> None:
         if self.ray is None:
