@@ -20,7 +20,7 @@ from nav_msgs.msg import Odometry, Path as PathMsg
 from rclpy.node import Node
 from std_msgs.msg import UInt8MultiArray
 
-from cobra_joint_ctrl.health import Health
+from cobra_joint_ctrl.health_ros import Health
 from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, executor_kind, make_executor
 from _bootstrap import WS
 from stack_processes import NodeProcesses
@@ -81,7 +81,7 @@ class Observer(Node):
         self.status_code = "0"
         self.waypoint, self.gaits, self.sim_time, self.k_of_n = None, "", 0.0, ""
         self.first_tick_wall = None
-        # Guarded like the nodes' callbacks: a bad message never ends the run (cobra_joint_ctrl.health).
+        # Guarded like the nodes' callbacks: a bad message never ends the run (cobra_joint_ctrl.health_ros).
         guard = Health(self).guard
         self.create_subscription(Odometry, "/odom", guard("/odom", self.on_odom), TICK_QOS)
         self.create_subscription(DiagnosticStatus, "/navigation/status", guard("/navigation/status", self.on_status),

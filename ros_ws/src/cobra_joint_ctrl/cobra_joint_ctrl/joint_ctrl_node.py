@@ -14,7 +14,7 @@ Watchdog (ros2_control's behaviour on timeout, README "Failure behaviour"):
   waiting tick every 0.2 s, so a waiting stack is not a silent one) means the sensors are gone:
   it commands zero effort at 10 Hz and reports ERROR, and goes back to OK by itself when they
   return.
-The state is on /diagnostics (cobra_joint_ctrl.health). Messages are validated
+The state is on /diagnostics (cobra_joint_ctrl.health_ros). Messages are validated
 (cobra_joint_ctrl.msg_checks): joints are taken by name, and a non-finite or wrong-size field
 or a stamp that goes back or lies ahead of the clock drops the message with a throttled
 warning. Gains are parameters, validated, and can change at run time.
@@ -29,7 +29,7 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
-from cobra_joint_ctrl.health import ERROR, OK, WARN, Health
+from cobra_joint_ctrl.health_ros import ERROR, OK, WARN, Health
 from cobra_joint_ctrl.msg_checks import StampGate, joint_array, joint_order
 from cobra_joint_ctrl.spin_ros import JOINT_NAMES, TICK_QOS, run
 from cobra_joint_ctrl.pid import GAIN_RANGES, JointPID, check_gain, load_gains

@@ -32,10 +32,8 @@ from cobra_sim import mdp
 def goal_horizon(manifest: dict) -> float:
     """The farthest goal the policy was trained on (m): its env's goal_distance maximum, or
     CobraTerrainEnv's default when the training config left it alone."""
-    import inspect
-    from cobra_sim.env import CobraTerrainEnv
-    default = inspect.signature(CobraTerrainEnv.__init__).parameters["goal_distance"].default
-    return float(manifest.get("env", {}).get("kwargs", {}).get("goal_distance", default)[1])
+    from cobra_sim.env import GOAL_DISTANCE
+    return float(manifest.get("env", {}).get("kwargs", {}).get("goal_distance", GOAL_DISTANCE)[1])
 
 
 def _decision(parts, rows, selection):

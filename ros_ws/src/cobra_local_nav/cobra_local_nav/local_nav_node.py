@@ -15,7 +15,7 @@ rejected with the reason, and the running policy stays. The CPGs run as a bank (
 the policy drives: six for the Adaptors, one otherwise), and joint j follows channel j of
 the gait the policy chose for it.
 
-Faults (README "Failure behaviour"), reported on /diagnostics (cobra_joint_ctrl.health):
+Faults (README "Failure behaviour"), reported on /diagnostics (cobra_joint_ctrl.health_ros):
 - every subscription is validated (cobra_joint_ctrl.msg_checks): a non-finite or wrong-size
   field, unknown joint names, or a stamp that goes back or lies ahead of the clock drops the
   message with a throttled warning; nothing raises out of a callback;
@@ -41,7 +41,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState, PointCloud2
 from std_msgs.msg import UInt8MultiArray
 
-from cobra_joint_ctrl.health import OK, WARN, Health
+from cobra_joint_ctrl.health_ros import OK, WARN, Health
 from cobra_joint_ctrl.msg_checks import BadMessage, StampGate, finite_values, joint_array, joint_order
 from cobra_joint_ctrl.spin_ros import JOINT_NAMES, TICK_QOS, WAYPOINT_QOS, run
 from cobra_joint_ctrl.tick_sync import StampBuffer, split_ns, stamp_ns

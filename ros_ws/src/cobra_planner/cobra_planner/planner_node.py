@@ -28,7 +28,7 @@ from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 
-from cobra_joint_ctrl.health import Health
+from cobra_joint_ctrl.health_ros import Health
 from cobra_joint_ctrl.msg_checks import StampGate, finite_values
 from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, WAYPOINT_QOS, run
 from cobra_joint_ctrl.tick_sync import stamp_ns

@@ -66,11 +66,14 @@ def _check_randomize(spec):
     return out
 
 
+GOAL_DISTANCE = (2.0, 4.0)   # m: the default range of an episode's goal distance
+
+
 class CobraTerrainEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
 
     def __init__(self, terrain: str = "T1", terrain_seed: int = 0, episode_time: float = 60.0,
-                 goal_distance: tuple[float, float] = (2.0, 4.0), goal_tolerance: float = 0.3,
+                 goal_distance: tuple[float, float] = GOAL_DISTANCE, goal_tolerance: float = 0.3,
                  start_box: float = 4.0, settle_time: float = 0.3, robot_yaml: str | None = None,
                  pid_yaml: str | None = None, render_mode: str | None = None,
                  randomize: dict | None = None):

@@ -118,6 +118,7 @@ class Workers:
                 ray.init(num_cpus=max(n, 1) + 1, include_dashboard=False, log_to_driver=False,
                          configure_logging=False)
         self.ray = ray
+        self.weights = None                      # (object ref, version) of the last push
         cls = ray_worker_class()
         self.actors = [cls.remote(env_spec, actor_spec, seed, i, warmup_noise, warmup_hold) for i in range(n)]
         self.pending = {}
@@ -150,7 +151,7 @@ class Workers:
                 self.pending[self.actors[i].collect.remote(n, warmup)] = i
                 continue
             self._count_restart(i, out)
-            if out["version"] < 0 and hasattr(self, "weights"):
+            if out["version"] < 0 and self.weights is not None:
                 # A restarted worker (Ray re-ran its constructor) lost the weights.
                 self.actors[i].set_weights.remote(*self.weights)
             self.pending[self.actors[i].collect.remote(n, warmup)] = i

@@ -1,5 +1,8 @@
 """A node's health: guarded callbacks, throttled drop warnings and its /diagnostics status.
 
+The ROS side (rclpy, diagnostic_msgs), like spin_ros.py: only the ``*_node.py`` wrappers and
+run_stack's observer use it; the ROS-free core (msg_checks.py, pid.py, tick_sync.py) never does.
+
 Every node of the stack builds one ``Health``. It
 
 - wraps each subscription callback (``guard``): a ``BadMessage`` (cobra_joint_ctrl.msg_checks)
