@@ -8,6 +8,10 @@ channel j drives it:
 - ``mixing="onehot"`` (the paper's): MultiDiscrete([m] * n), joint j follows gait a_j;
 - ``mixing="softmax"`` (the ablation the paper reports as failing): Box(-5, 5, (n * m,))
   logits w, and joint j follows sum_i softmax(w_j)_i x_ij, a weighted mixture of gaits.
+``phase`` (cpg.CPGBank): ``independent``, the m CPGs' own phases (the paper's m modules,
+and the shipped Adaptors up to commit cfb09be), or ``shared``, one phase per joint advanced
+by the equation of the gait it follows (with softmax, of the mixture), so that joints on
+different gaits still form one travelling wave.
 Observation: {"state": (21,), "tactile": (history, 207)}: the last ``history_time`` (1 s)
 of taxels sampled at ``history_rate`` (10 Hz: 10 frames), oldest first. (The skin runs at
 50 Hz; 10 Hz keeps a replay of 10^5 transitions in memory.)
@@ -30,7 +34,8 @@ from cobra_sim.env import CobraTerrainEnv
 
 class CobraAdaptiveEnv(gym.Wrapper):
     def __init__(self, env: CobraTerrainEnv, library=None, policy_dt: float = 0.5,
-                 history_time: float = 1.0, history_rate: float = 10.0, mixing: str = "onehot"):
+                 history_time: float = 1.0, history_rate: float = 10.0, mixing: str = "onehot",
+                 phase: str = "independent"):
         super().__init__(env)
         base: CobraTerrainEnv = env.unwrapped
         self.base = base
@@ -47,7 +52,7 @@ class CobraAdaptiveEnv(gym.Wrapper):
         self.frame_ticks = max(1, int(round(1.0 / (history_rate * base.dt))))
         self.history = max(1, int(round(history_time * history_rate)))
         cfg = cpg_config()
-        self.bank = CPGBank(self.m, self.n, a=cfg["a"], mu=cfg["mu"], dt=base.dt)
+        self.bank = CPGBank(self.m, self.n, a=cfg["a"], mu=cfg["mu"], dt=base.dt, phase=phase)
         n_tax = base.sim.layout.n_taxels
         self.observation_space = spaces.Dict({
             "state": spaces.Box(-np.inf, np.inf, shape=(mdp.STATE_DIM,), dtype=np.float32),
@@ -93,21 +98,22 @@ class CobraAdaptiveEnv(gym.Wrapper):
         w = self.weights(action)
         self.bank.set_inputs(*self.library_inputs(self.base.observe()["state"]))
         if not self._started:              # first inputs of the episode: start at their equilibrium
-            self.bank.reset()
+            self.bank.reset(w)
             self._started = True
         def push(tick: int) -> None:
             if (tick + 1) % self.frame_ticks == 0:
                 self.tactile.push(self.base._tactile)
         r, self._d_prev, terminated, truncated, info = self.base.run_ticks(
-            lambda: (w * self.bank.step()).sum(axis=0), self.ticks_per_step, self._d_prev, push)
+            lambda: (w * self.bank.step(weights=w)).sum(axis=0), self.ticks_per_step, self._d_prev, push)
         info["selection"] = self.last_selection.copy()
         return self._obs(self.base.observe()), r, terminated, truncated, info
 
 
 def make_adaptive_env(library_dir: str | None = None, library: tuple = LIBRARY, policy_dt: float = 0.5,
                       history_time: float = 1.0, history_rate: float = 10.0, mixing: str = "onehot",
-                      **terrain_kwargs) -> CobraAdaptiveEnv:
+                      phase: str = "independent", **terrain_kwargs) -> CobraAdaptiveEnv:
     """Entry point of CobraAdaptive-v0: the library ``library`` from ``library_dir`` (default:
     the shipped policies folder) over CobraTerrainEnv(**terrain_kwargs)."""
     lib = load_library(library, library_dir)
-    return CobraAdaptiveEnv(CobraTerrainEnv(**terrain_kwargs), lib, policy_dt, history_time, history_rate, mixing)
+    return CobraAdaptiveEnv(CobraTerrainEnv(**terrain_kwargs), lib, policy_dt, history_time, history_rate,
+                            mixing, phase)

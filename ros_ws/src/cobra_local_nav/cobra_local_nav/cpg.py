@@ -102,18 +102,39 @@ class CPG:
         return self.r * np.sin(self.phi) + self.delta
 
 
+PHASES = ("independent", "shared")
+
+
 class CPGBank:
     """m CPGs of n channels each, integrated together (one per gait of the library), and the
     per-joint choice of Fig. 5b: joint j follows channel j of the gait ``selection[j]``.
 
-    All m oscillators keep running whichever gait a joint follows, so a joint that switches
-    gait picks up an oscillation already in progress. Same equations as ``CPG``, batched:
-    phi, r (m, n); inputs (m, n) and theta (m, n - 1).
+    Same equations as ``CPG``, batched: r (m, n), inputs (m, n) and theta (m, n - 1). The
+    amplitudes of all m gaits always run, so a joint that switches gait picks up an amplitude
+    already in progress. The phases, ``phase``:
+    - ``"independent"``: each gait integrates its own phases phi_i (m, n), eq. 1 per gait, as
+      the paper's Fig. 5b draws m separate modules. The library's gaits steer by the sign and
+      size of omega, so their oscillators drift apart: with the whole body on M4 on P1, the
+      other gaits' channel-0 phases lay pi/2 from M4's on average (uniformly spread) over
+      the second half of a minute, and a joint that takes another gait's channel breaks the
+      travelling wave (results/gait_mixing/).
+    - ``"shared"``: the body keeps one phase per joint, Phi (n,), and one frequency, the mean
+      over the joints of the omega of the gait each follows; each joint keeps the lags of its
+      own gait. With weights w (m, n) (one-hot: the choice; each column summing to 1):
+          Phi_dot_j = mean_k sum_i w_ik omega_ik + sum_i w_ij (B theta_i)_j + (A(mu) Phi)_j   (eq. 1)
+      Joints on different gaits stay one travelling wave, and a joint that switches keeps its
+      phase. With every joint on one gait of uniform omega (the wave action's), it is that
+      gait's CPG.
+    ``phi`` is (m, n) in both cases (in ``shared`` its rows are equal).
     """
 
-    def __init__(self, m: int, n: int = 11, a: float = 20.0, mu: float = 1.0, dt: float = 0.01):
+    def __init__(self, m: int, n: int = 11, a: float = 20.0, mu: float = 1.0, dt: float = 0.01,
+                 phase: str = "independent"):
+        if phase not in PHASES:
+            raise ValueError(f"phase: expected one of {list(PHASES)}, got {phase!r}")
         self.proto = CPG(n, a, mu, dt)                  # validates n, a, mu, dt
         self.m, self.n, self.a, self.mu, self.dt = int(m), n, self.proto.a, self.proto.mu, self.proto.dt
+        self.phase = phase
         self.A, self.B = self.proto.A, self.proto.B
         self.R, self.omega, self.delta = (np.zeros((m, n)) for _ in range(3))
         self.theta = np.zeros((m, n - 1))
@@ -133,21 +154,50 @@ class CPGBank:
             new[name] = arr.copy()
         self.R, self.omega, self.theta, self.delta = new["R"], new["omega"], new["theta"], new["delta"]
 
-    def reset(self) -> None:
-        """Zero amplitudes; phases at the equilibrium of the current lags (as CPG.reset)."""
+    def _weights(self, weights) -> np.ndarray:
+        if weights is None:                             # every joint on gait 0
+            w = np.zeros((self.m, self.n))
+            w[0] = 1.0
+            return w
+        w = np.asarray(weights, dtype=float)
+        if w.shape != (self.m, self.n):
+            raise ValueError(f"weights: expected shape {(self.m, self.n)}, got {w.shape}")
+        return w
+
+    def reset(self, weights=None) -> None:
+        """Zero amplitudes; phases at the equilibrium of the current lags (as CPG.reset): each
+        gait's own (``independent``), or their mixture by ``weights`` (``shared``; default:
+        gait 0's)."""
         self.phi = -np.concatenate([np.zeros((self.m, 1)), np.cumsum(self.theta / self.mu, axis=1)], axis=1)
+        if self.phase == "shared":
+            self.phi = np.broadcast_to((self._weights(weights) * self.phi).sum(axis=0), (self.m, self.n)).copy()
         self.r = np.zeros((self.m, self.n))
         self.r_dot = np.zeros((self.m, self.n))
 
-    def step(self, dt: float | None = None) -> np.ndarray:
-        """Advance all m gaits; their outputs x, (m, n)."""
+    def step(self, dt: float | None = None, weights=None) -> np.ndarray:
+        """Advance all m gaits; their outputs x, (m, n). ``weights`` (m, n): how much of each
+        gait drives joint j's phase (``shared`` only; default: every joint on gait 0)."""
         dt = self.dt if dt is None else dt
         self.r_dot += dt * self.a * (self.a / 4.0 * (self.R - self.r) - self.r_dot)
         self.r += dt * self.r_dot
-        self.phi += dt * (self.omega + self.phi @ self.A.T + self.theta @ self.B.T)     # eq. 1, per gait
+        if self.phase == "independent":                 # eq. 1, per gait
+            self.phi += dt * (self.omega + self.phi @ self.A.T + self.theta @ self.B.T)
+        else:                                           # rows of phi equal: one phase per joint
+            w = self._weights(weights)
+            omega = (w * self.omega).sum(axis=0).mean()
+            lags = (w * (self.theta @ self.B.T)).sum(axis=0)
+            self.phi[:] = self.phi[0] + dt * (omega + self.phi[0] @ self.A.T + lags)
         return self.r * np.sin(self.phi) + self.delta
 
     @staticmethod
     def select(x: np.ndarray, selection: np.ndarray) -> np.ndarray:
         """Joint j's target: channel j of gait selection[j] (x: (m, n) outputs)."""
         return x[np.asarray(selection), np.arange(x.shape[1])]
+
+    @staticmethod
+    def one_hot(selection: np.ndarray, m: int) -> np.ndarray:
+        """(m, n) weights of the per-joint choice ``selection`` (n,)."""
+        sel = np.asarray(selection, dtype=np.int64)
+        w = np.zeros((m, len(sel)))
+        w[sel, np.arange(len(sel))] = 1.0
+        return w

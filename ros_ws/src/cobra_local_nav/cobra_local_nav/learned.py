@@ -92,6 +92,10 @@ class AdaptivePolicy:
         self.n = n
         self.touch = True
         self.horizon = goal_horizon(manifest)
+        self.phase = str(kwargs.get("phase", "independent"))      # the CPG bank it was trained with
+        from cobra_local_nav.cpg import PHASES
+        if self.phase not in PHASES:
+            raise PolicyFileError(f"policy {name!r}: manifest env phase {self.phase!r} is not one of {list(PHASES)}")
 
     def decide(self, obs: NavObservation):
         obs = obs.within(self.horizon)

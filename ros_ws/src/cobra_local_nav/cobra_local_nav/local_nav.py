@@ -5,7 +5,8 @@ Every policy step (``policy_period``, 0.5 s of sim time, or the policy's own ``p
 0.1 s) the policy (cobra_local_nav.policies) decides the CPG inputs of one or more gaits from
 a NavObservation; every control tick the CPG bank (one CPG per gait: six for the Adaptors,
 one otherwise) is integrated, and joint j follows channel j of the gait chosen for it (paper
-Fig. 5b), clipped to the joint range. A policy that answers joint targets (rj) has them held
+Fig. 5b), clipped to the joint range; the bank's phases are independent or shared as the
+policy was trained (its ``phase``; cpg.CPGBank). A policy that answers joint targets (rj) has them held
 until its next step instead.
 """
 
@@ -31,6 +32,7 @@ class LocalNav:
         self.cpg: CPGBank | None = None
         self.targets: np.ndarray | None = None
         self.rows = np.zeros(N, np.int64)
+        self.weights: np.ndarray | None = None
         self.selection = np.zeros(N, np.uint8)
         self.started = False                  # the policy has decided once: there is a gait to follow
 
@@ -75,10 +77,13 @@ class LocalNav:
         self.targets = None
         R, omega, theta, delta = (np.atleast_2d(v) for v in (d.R, d.omega, d.theta, d.delta))
         self.rows = np.zeros(N, np.int64) if d.rows is None else np.asarray(d.rows, np.int64)
-        if self.cpg is None or self.cpg.m != len(R):     # the first step, or a swap to another number of gaits
-            self.cpg = CPGBank(len(R), N, a=self.cfg["a"], mu=self.cfg["mu"], dt=self.dt)
+        self.weights = CPGBank.one_hot(self.rows, len(R))
+        phase = getattr(self.policy, "phase", "independent")
+        if self.cpg is None or (self.cpg.m, self.cpg.phase) != (len(R), phase):
+            # the first step, or a swap to another number of gaits or another bank
+            self.cpg = CPGBank(len(R), N, a=self.cfg["a"], mu=self.cfg["mu"], dt=self.dt, phase=phase)
             self.cpg.set_inputs(R, omega, theta, delta)
-            self.cpg.reset()
+            self.cpg.reset(self.weights)
         else:
             self.cpg.set_inputs(R, omega, theta, delta)
         return d
@@ -87,5 +92,5 @@ class LocalNav:
         """The joint targets (rad) after integrating the CPGs by ``dt`` (s; default the
         control tick): channel j of joint j's gait, or the policy's held targets, clipped to
         the joint range."""
-        x = self.targets if self.targets is not None else CPGBank.select(self.cpg.step(dt), self.rows)
+        x = self.targets if self.targets is not None else CPGBank.select(self.cpg.step(dt, self.weights), self.rows)
         return np.clip(x, -self.limit, self.limit)

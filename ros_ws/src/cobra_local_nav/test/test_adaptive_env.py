@@ -87,3 +87,18 @@ def test_library_warmup_on_the_softmax_mixing_is_one_hot_logits(library):
     logits = worker.collect(4, "library")["batch"]["act"].reshape(4, 11, 6)
     assert set(np.unique(logits)) == {-1.0, 1.0} and (logits.max(-1) == 1.0).all()
     assert (logits.argmax(-1) == logits[0, 0].argmax()).all()          # one gait, whole body, held
+
+
+def test_shared_phase_with_one_gait_everywhere_is_the_independent_bank(library):
+    """With every joint on one gait the shared phase changes nothing; with a mixture it does."""
+    rewards = {}
+    for phase in ("independent", "shared"):
+        env = gym.make("CobraAdaptive-v0", library_dir=library, terrain="T1", episode_time=3.0, phase=phase)
+        env.reset(seed=0)
+        rewards[phase] = [env.step(np.full(11, 2))[1] for _ in range(4)]
+        rewards[phase, "mix"] = [env.step(np.array([0, 1] * 5 + [0]))[1] for _ in range(2)]
+        assert env.get_wrapper_attr("bank").phase == phase
+    assert rewards["independent"] == pytest.approx(rewards["shared"], rel=1e-6)     # to rounding
+    assert rewards["independent", "mix"] != rewards["shared", "mix"]
+    with pytest.raises(ValueError, match="phase"):
+        gym.make("CobraAdaptive-v0", library_dir=library, terrain="T1", phase="locked")

@@ -90,3 +90,90 @@ def test_bank_runs_each_gait_like_its_own_cpg_and_selects_per_joint():
     assert CPGBank.select(x, sel) == pytest.approx(ref[sel, np.arange(n)])
     with pytest.raises(ValueError, match="omega: expected shape"):
         bank.set_inputs(np.zeros((m, n)), np.zeros((m, n - 1)), np.zeros((m, n - 1)), np.zeros((m, n)))
+
+
+def _random_gaits(rng, m, n):
+    """m travelling waves: per-channel amplitudes, lags and offsets, one omega each (the wave action's)."""
+    return [(rng.uniform(0.2, 1.5, n), np.full(n, rng.uniform(-5, 5)), rng.uniform(-3, 3, n - 1),
+             rng.uniform(-0.1, 0.1, n)) for _ in range(m)]
+
+
+def test_shared_phase_bank_with_every_joint_on_one_gait_is_that_gaits_cpg():
+    from cobra_local_nav.cpg import CPGBank
+    rng = np.random.default_rng(1)
+    m, n = 3, 11
+    gaits = _random_gaits(rng, m, n)
+    for k in range(m):
+        bank = CPGBank(m, n, phase="shared")
+        bank.set_inputs(*(np.stack([g[i] for g in gaits]) for i in range(4)))
+        w = CPGBank.one_hot(np.full(n, k), m)
+        bank.reset(w)
+        single = CPG(n)
+        single.set_inputs(*gaits[k])
+        single.reset()
+        for _ in range(200):
+            x = bank.step(weights=w)
+            ref = single.step()
+        assert x[k] == pytest.approx(ref, abs=1e-9)
+        # every gait's oscillator shares gait k's phases (only their amplitudes and offsets differ)
+        assert np.ptp(bank.phi, axis=0) == pytest.approx(np.zeros(n))
+
+
+def test_shared_phase_keeps_a_switching_joint_in_step_with_its_neighbours():
+    """Two gaits travelling in opposite directions: with independent phases, a joint that
+    switches to the other gait takes up a phase far from its neighbours'; with the shared
+    phase it keeps its own, and the neighbouring lags stay those of the equations."""
+    from cobra_local_nav.cpg import CPGBank
+    m, n = 2, 11
+    R, theta, delta = np.full((m, n), 1.0), np.full((m, n - 1), 0.5), np.zeros((m, n))
+    omega = np.stack([np.full(n, 5.0), np.full(n, -5.0)])
+    lags = {}
+    for phase in ("independent", "shared"):
+        bank = CPGBank(m, n, phase=phase)
+        bank.set_inputs(R, omega, theta, delta)
+        on0 = CPGBank.one_hot(np.zeros(n, int), m)
+        bank.reset(on0)
+        for _ in range(300):                       # 3 s: the two gaits' phases have moved 30 rad apart
+            bank.step(weights=on0)
+        sel = np.zeros(n, int)
+        sel[5] = 1                                 # joint 5 switches to gait 1
+        before = bank.phi[0, 5]
+        bank.step(weights=CPGBank.one_hot(sel, m))
+        lags[phase] = abs(bank.phi[sel[5], 5] - before)
+    assert lags["independent"] > 10.0
+    assert lags["shared"] < 0.1
+
+
+def test_shared_phase_runs_a_mixture_of_two_frequencies_as_one_wave():
+    """Half the body on a gait at 2 rad/s, half on one at 5 rad/s, same lags: independent,
+    the halves slip against each other; shared, every joint turns at the mean frequency and
+    the neighbouring lags settle at the gaits' lag."""
+    from cobra_local_nav.cpg import CPGBank
+    m, n = 2, 11
+    R, theta, delta = np.ones((m, n)), np.full((m, n - 1), 0.5), np.zeros((m, n))
+    omega = np.stack([np.full(n, 2.0), np.full(n, 5.0)])
+    sel = np.array([0] * 6 + [1] * 5)
+    w = CPGBank.one_hot(sel, m)
+    for phase in ("independent", "shared"):
+        bank = CPGBank(m, n, phase=phase)
+        bank.set_inputs(R, omega, theta, delta)
+        bank.reset(w)
+        for _ in range(6000):                      # 60 s
+            bank.step(weights=w)
+        executed = bank.phi[sel, np.arange(n)]
+        if phase == "independent":
+            assert np.ptp(np.diff(executed)) > 10.0
+        else:
+            assert -np.diff(executed) == pytest.approx(np.full(n - 1, 0.5), abs=0.02)
+            before = executed.copy()
+            bank.step(weights=w)
+            assert (bank.phi[0] - before) / bank.dt == pytest.approx(np.full(n, (6 * 2.0 + 5 * 5.0) / 11), abs=1e-3)
+
+
+def test_bank_refuses_an_unknown_phase_mode_and_misshapen_weights():
+    from cobra_local_nav.cpg import CPGBank
+    with pytest.raises(ValueError, match="phase: expected one of"):
+        CPGBank(2, 11, phase="locked")
+    bank = CPGBank(2, 11, phase="shared")
+    with pytest.raises(ValueError, match="weights: expected shape"):
+        bank.step(weights=np.ones((11, 2)))

@@ -53,3 +53,31 @@ def test_a_joint_target_policy_is_held_between_its_own_policy_steps():
     assert core.due(100_000_000) and not core.due(150_000_000)
     for _ in range(3):
         assert core.tick() == pytest.approx(np.clip(np.linspace(-2, 2, 11), -1, 1))
+
+
+def test_the_bank_runs_the_phases_the_policy_was_trained_with():
+    """An Adaptor policy trained on the shared-phase bank gets one (and a swap to a policy of
+    the other kind rebuilds it); joint j follows channel j of its gait."""
+    from cobra_local_nav.policies import Decision
+    m = 2
+
+    class TwoGaits:
+        touch = False
+
+        def __init__(self, phase):
+            self.phase = phase
+
+        def decide(self, o):
+            R, om = np.ones((m, 11)), np.stack([np.full(11, 2.0), np.full(11, 5.0)])
+            rows = np.array([0, 1] * 5 + [0])
+            return Decision(R, om, np.full((m, 10), 0.5), np.zeros((m, 11)), rows.astype(np.uint8), rows=rows)
+    core = LocalNav("scripted_sidewinding")
+    core.pending = ("two", TwoGaits("shared"))
+    core.policy_step(obs())
+    assert core.cpg.m == 2 and core.cpg.phase == "shared"
+    x = np.stack([core.tick() for _ in range(100)])
+    assert np.ptp(core.cpg.phi, axis=0) == pytest.approx(np.zeros(11))      # one phase per joint
+    assert np.ptp(x, axis=0).min() > 0.5
+    core.pending = ("two", TwoGaits("independent"))
+    core.policy_step(obs())
+    assert core.cpg.phase == "independent"
