@@ -10,6 +10,7 @@
     python3 scripts/evaluate.py speed       # simulator speed beside the paper's Table 3
     python3 scripts/evaluate.py tactile     # taxel-by-time images of the scripted gaits (Fig. 2)
     python3 scripts/evaluate.py all         # everything, into results/REPORT.md (--quick: small)
+    python3 scripts/evaluate.py generalization --methods adaptive --policy adaptive=out/train/adaptive_seed0/policy
 
 A method is a /local_nav policy name (scripted_<gait>, adaptive, sac, cpg, dr, tac, rj) or a
 library gait M1..M6. Each runs in the env it was trained in (its manifest's; CobraCPG-v0 for
@@ -23,7 +24,10 @@ ablation ({"mixing": {METHOD: {TERRAIN: {"entropy_over_log_m", "max_weight", "re
 Returns are on the 0.5 s policy step (RJ's 0.1 s steps: r1 weighted by 0.2). ``caves`` runs each
 method across each cave through the stack's cores in process (evaluation/caves.py; --json:
 {"runs": [{"cave_seed", "method", "success", "time_s", "path_m", "falls"}]}); ``all`` runs every
-step and writes REPORT.md (evaluation/run_all.py, README "Evaluation").
+step and writes REPORT.md (evaluation/run_all.py, README "Evaluation"). ``--policy NAME=DIR``
+(generalization, mixing, caves) runs the policy folder DIR (a run's ``policy/``, before or
+instead of shipping it) as NAME, the other methods as shipped; cave runs then go to out/caves
+unless --out says where.
 """
 
 from __future__ import annotations
@@ -43,6 +47,7 @@ LEARNED = LIBRARY + ["cpg", "dr", "rj", "tac", "sac", "adaptive", "adaptive_soft
 SCRIPTED = ["scripted_sidewinding", "scripted_lateral_rolling", "scripted_helical_rolling", "scripted_tumbling"]
 MIXING = ["adaptive", "sac", "adaptive_softmax"]
 CAVES = ["rj", "cpg", "dr", "sac", "adaptive", "scripted_sidewinding"]   # Fig. 10's, and the stack's default
+DEFAULT_CAVES_OUT = ROOT / "results" / "caves"
 
 
 def speed_or_tactile(args) -> int:
@@ -71,6 +76,34 @@ def speed_or_tactile(args) -> int:
     return 0
 
 
+def use_policies(p, specs) -> None:
+    """--policy NAME=DIR: a folder (under out/) with the shipped policies linked in and NAME
+    linked to DIR, named by COBRA_POLICIES (cobra_local_nav.library.policies_dir) for this
+    process and the workers it spawns."""
+    if not specs:
+        return
+    import os
+    import tempfile
+    from cobra_local_nav.library import POLICIES_ENV, policies_dir
+    shipped = policies_dir()
+    chosen = {}
+    for spec in specs:
+        name, sep, folder = spec.partition("=")
+        if not sep or name not in LEARNED or not (Path(folder) / "manifest.json").is_file():
+            p.error(f"--policy {spec!r}: expected NAME=DIR with NAME one of {LEARNED} and DIR a policy "
+                    "folder (manifest.json + weights.safetensors, e.g. a run's policy/)")
+        chosen[name] = Path(folder).resolve()
+    (ROOT / "out").mkdir(exist_ok=True)
+    root = Path(tempfile.mkdtemp(prefix="policies_", dir=ROOT / "out"))
+    for entry in shipped.iterdir():
+        if entry.is_dir() and entry.name not in chosen:
+            (root / entry.name).symlink_to(entry.resolve())
+    for name, folder in chosen.items():
+        (root / name).symlink_to(folder)
+    os.environ[POLICIES_ENV] = str(root)
+    print(f"policies: {', '.join(f'{n} from {f}' for n, f in chosen.items())}, the others shipped", file=sys.stderr)
+
+
 def caves(p, args) -> int:
     """Each method from one corner of each cave to the opposite one (evaluation/caves.py)."""
     methods = args.methods or CAVES
@@ -80,6 +113,9 @@ def caves(p, args) -> int:
     if not 1 <= args.workers <= 64 or not 1.0 <= args.time_limit <= 36_000 or min(args.cave_seeds) < 0:
         p.error("--workers in 1..64, --time-limit in 1..36000 sim s, --cave-seeds >= 0")
     bootstrap()
+    use_policies(p, args.policy)
+    if args.policy and args.out == DEFAULT_CAVES_OUT:       # not over the shipped policies' runs
+        args.out = ROOT / "out" / "caves"
     import multiprocessing as mp
     from evaluation.caves import run_job, write_run
     from cobra_local_nav.policies import PolicyError, make_policy
@@ -126,10 +162,14 @@ def main(argv=None) -> int:
     p.add_argument("--cave-seeds", nargs="+", type=int, default=list(range(5)), help="caves: the caves (0-4)")
     p.add_argument("--time-limit", type=float, default=900.0,
                    help="caves: sim seconds before a run counts as failed")
-    p.add_argument("--out", type=Path, default=ROOT / "results" / "caves",
+    p.add_argument("--out", type=Path, default=DEFAULT_CAVES_OUT,
                    help="caves: folder for each run's trajectory (CSV) and gait selection")
+    p.add_argument("--policy", action="append", metavar="NAME=DIR",
+                   help="generalization, mixing, caves: run the policy folder DIR as NAME (repeatable)")
     p.add_argument("--json", action="store_true")
     args = p.parse_args(argv)
+    if args.policy and args.what not in ("generalization", "mixing", "caves"):
+        p.error(f"--policy is for generalization, mixing and caves (the report is of the shipped policies), not {args.what}")
     if args.what == "caves":
         return caves(p, args)
     if args.what in ("speed", "tactile"):
@@ -151,6 +191,7 @@ def main(argv=None) -> int:
     if not 1 <= args.episodes <= 1000 or not 1 <= args.workers <= 64 or args.seeds < 0:
         p.error("--episodes in 1..1000, --workers in 1..64, --seeds >= 0")
     bootstrap()
+    use_policies(p, args.policy)
     import multiprocessing as mp
     import numpy as np
     from cobra_sim.worlds import adaptation_terrain_names, terrain_names

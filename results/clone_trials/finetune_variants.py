@@ -3,7 +3,7 @@ finetune_variants.py T1:scripted_sidewinding A_trainer ...): the trainer's warm 
 data, mse clone, critic-only updates), then online SAC fine-tuning variants, evaluated on the 20
 selection episodes at 50/250/1000 updates. Output: finetune_variants.log (two processes, A-C and D-F), run at 8e24e2c: its mse clone had no
 spread term yet (the actor's std stayed at its initial ~1; the deterministic evaluations do not use it)."""
-import copy, sys, time, numpy as np, torch
+import copy, sys, numpy as np, torch
 torch.set_num_threads(1)
 from cobra_local_nav.learning.rollout import RolloutWorker
 from cobra_local_nav.learning.replay import ReplayBuffer

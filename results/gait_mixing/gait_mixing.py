@@ -2,13 +2,15 @@
 
     .venv/bin/python results/gait_mixing/gait_mixing.py drift      # the gaits' phases and omegas
     .venv/bin/python results/gait_mixing/gait_mixing.py returns    # one gait against mixtures
+    .venv/bin/python results/gait_mixing/gait_mixing.py returns shared   # ... on the shared phase
 
 `drift`: CobraAdaptive-v0 on P1 with every joint on M4, 60 s from reset seeds 30000-30002:
 how often each gait's omega (channel 0) has M4's sign, its mean |omega|, and how far its
 channel-0 phase is from M4's over the second half (wrapped to [-pi, pi]; pi/2 on average
 means uniformly spread). `returns`: 30 s episodes on P1-P6 (reset seeds 30000-30009) with
 fixed choices: every joint on M4 (the best single gait on P1-P6), the front six joints on M4
-and the back five on M1 (the two best sidewinding clones on T1), and every other joint on M1.
+and the back five on M1 (the two best sidewinding clones on T1), and every other joint on M1,
+with the CPG bank's phases ``independent`` (the default) or ``shared`` (cpg.CPGBank).
 """
 import sys
 
@@ -36,11 +38,11 @@ def drift():
               f"mean |phase - M4's| {np.round(np.abs(dphi[len(dphi) // 2:]).mean(0), 2)} rad", flush=True)
 
 
-def returns():
+def returns(phase="independent"):
     for name, sel in CHOICES.items():
         means = []
         for terrain in ("P1", "P2", "P3", "P4", "P5", "P6"):
-            env = make_adaptive_env(terrain=terrain, episode_time=30.0)
+            env = make_adaptive_env(terrain=terrain, episode_time=30.0, phase=phase)
             rs = []
             for seed in range(30000, 30010):
                 env.reset(seed=seed)
@@ -50,9 +52,9 @@ def returns():
                     total, done = total + r, terminated or truncated
                 rs.append(total)
             means.append(np.mean(rs))
-        print(f"{name}: " + ", ".join(f"P{i + 1} {m:.1f}" for i, m in enumerate(means)) + f"; mean {np.mean(means):.1f}",
+        print(f"{phase} phases, {name}: " + ", ".join(f"P{i + 1} {m:.1f}" for i, m in enumerate(means)) + f"; mean {np.mean(means):.1f}",
               flush=True)
 
 
 if __name__ == "__main__":
-    {"drift": drift, "returns": returns}[sys.argv[1]]()
+    {"drift": drift, "returns": returns}[sys.argv[1]](*sys.argv[2:])

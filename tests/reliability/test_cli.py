@@ -20,6 +20,8 @@ BAD = [
     ("evaluate.py", ["generalization", "--episodes", "0"], "--episodes"),
     ("evaluate.py", ["caves", "--cave-seeds", "-1"], "--cave-seeds"),
     ("evaluate.py", ["generalization", "--methods", "moonwalk"], "--methods"),
+    ("evaluate.py", ["generalization", "--methods", "adaptive", "--policy", "adaptive=/nonexistent"], "--policy"),
+    ("evaluate.py", ["speed", "--policy", "adaptive=results"], "--policy"),
     ("bench.py", ["sim", "--seconds", "-1"], "--seconds"),
     ("bench.py", ["planner", "--repeats", "0"], "--repeats"),
     ("bench.py", ["train", "--updates", "0"], "--updates"),

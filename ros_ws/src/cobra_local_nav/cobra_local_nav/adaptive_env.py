@@ -9,9 +9,9 @@ channel j drives it:
 - ``mixing="softmax"`` (the ablation the paper reports as failing): Box(-5, 5, (n * m,))
   logits w, and joint j follows sum_i softmax(w_j)_i x_ij, a weighted mixture of gaits.
 ``phase`` (cpg.CPGBank): ``independent``, the m CPGs' own phases (the paper's m modules,
-and the shipped Adaptors up to commit cfb09be), or ``shared``, one phase per joint advanced
-by the equation of the gait it follows (with softmax, of the mixture), so that joints on
-different gaits still form one travelling wave.
+and the shipped Adaptors'), or ``shared``, one phase per joint and one frequency for the
+body, each joint with its own gait's lags (with softmax, the mixture's), so that joints on
+different gaits still form one travelling wave (README "Phase 2" has what it changed).
 Observation: {"state": (21,), "tactile": (history, 207)}: the last ``history_time`` (1 s)
 of taxels sampled at ``history_rate`` (10 Hz: 10 frames), oldest first. (The skin runs at
 50 Hz; 10 Hz keeps a replay of 10^5 transitions in memory.)

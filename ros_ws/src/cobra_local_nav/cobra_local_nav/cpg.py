@@ -124,7 +124,7 @@ class CPGBank:
           Phi_dot_j = mean_k sum_i w_ik omega_ik + sum_i w_ij (B theta_i)_j + (A(mu) Phi)_j   (eq. 1)
       Joints on different gaits stay one travelling wave, and a joint that switches keeps its
       phase. With every joint on one gait of uniform omega (the wave action's), it is that
-      gait's CPG.
+      gait's CPG (to rounding).
     ``phi`` is (m, n) in both cases (in ``shared`` its rows are equal).
     """
 

@@ -11,6 +11,7 @@ inputs, or the 6 ``wave`` parameters), so it is scaled back the same way.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -25,9 +26,19 @@ from cobra_sim import mdp
 LIBRARY = tuple(f"M{i}" for i in range(1, 7))
 
 
+POLICIES_ENV = "COBRA_POLICIES"
+
+
 def policies_dir() -> Path:
     """The shipped policies folder: ros_ws/src/cobra_local_nav/policies, installed to
-    share/cobra_local_nav/policies (README "Learning" lists what is in it)."""
+    share/cobra_local_nav/policies (README "Learning" lists what is in it), or the folder
+    named by the environment variable COBRA_POLICIES (laid out the same way: how
+    scripts/evaluate.py --policy runs a policy that is not shipped)."""
+    override = os.environ.get(POLICIES_ENV)
+    if override:
+        if not Path(override).is_dir():
+            raise PolicyFileError(f"{POLICIES_ENV}={override!r}: not a folder")
+        return Path(override)
     from cobra_joint_ctrl.share import share_file
     return Path(share_file("cobra_local_nav", "policies"))
 

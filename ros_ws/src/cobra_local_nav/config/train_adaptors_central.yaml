@@ -8,8 +8,6 @@ env:
     terrain_seed: 0
     episode_time: 30.0
     mixing: onehot
-    phase: shared                       # one phase per joint and one frequency (cpg.CPGBank): the
-                                        # library's own oscillators drift apart (results/gait_mixing/)
 train:
   algo: discrete_sac
   adaptors: central

@@ -9,8 +9,6 @@ env:
     terrain_seed: 0
     episode_time: 30.0
     mixing: softmax
-    phase: shared                       # one phase per joint and one frequency (cpg.CPGBank): the
-                                        # library's own oscillators drift apart (results/gait_mixing/)
 train:
   algo: sac
   total_steps: 16000

@@ -93,3 +93,14 @@ def test_adaptors_refuse_a_gait_library_they_were_not_trained_over(tmp_path):
         check_library(manifest, load_library(["M1", "M2"], tmp_path))
     with pytest.raises(PolicyFileError, match="library_sha256"):
         check_library({"name": "adaptive"}, lib)
+
+
+def test_cobra_policies_names_another_policies_folder(tmp_path, monkeypatch):
+    from cobra_local_nav import library
+    ship(tmp_path, "M1", 6, "wave")
+    monkeypatch.setenv(library.POLICIES_ENV, str(tmp_path))
+    assert library.policies_dir() == tmp_path
+    assert load_library(["M1"])[0].name == "M1"
+    monkeypatch.setenv(library.POLICIES_ENV, str(tmp_path / "missing"))
+    with pytest.raises(PolicyFileError, match="COBRA_POLICIES"):
+        library.policies_dir()
