@@ -46,20 +46,23 @@ def ros2(env, *args, timeout=30):
 
 def test_topic_list_has_the_contract(stack):
     # Without ros2cli's daemon every call discovers the graph anew; on a loaded machine one
-    # call can end before the sim's endpoints are in, so a few tries are allowed.
-    for _ in range(4):
+    # call can end before the sim's endpoints are in (4 quick tries once missed /map with
+    # both cores busy), so up to 8 tries are allowed, a second apart.
+    for _ in range(8):
         listed = ros2(stack, "topic", "list", "-t")
         assert listed.returncode == 0, listed.stderr
         lines = dict(line.split(" ", 1) for line in listed.stdout.splitlines())
         if all(topic in lines for topic in CONTRACT):
             break
+        time.sleep(1.0)
     for topic, kind in CONTRACT.items():
         assert lines.get(topic) == f"[{kind}]", (topic, listed.stdout)
     wanted = {"/cobra_sim", "/joint_ctrl", "/local_nav", "/planner"}
-    for _ in range(4):                       # the same discovery race as for the topics
+    for _ in range(8):                       # the same discovery race as for the topics
         nodes = set(ros2(stack, "node", "list").stdout.split())
         if wanted <= nodes:
             break
+        time.sleep(1.0)
     assert wanted <= nodes
 
 
