@@ -89,7 +89,7 @@ def job(args) -> tuple[str, str, str]:
     return args.method, "baseline", f"train_baseline_{args.method}.yaml"
 
 
-def plot_curves(run: Path, out_png: Path, title: str) -> None:
+def plot_curves(run: Path, out_png: Path, title: str, eval_episodes: int) -> None:
     import csv
     import matplotlib
     matplotlib.use("Agg")
@@ -100,7 +100,7 @@ def plot_curves(run: Path, out_png: Path, title: str) -> None:
     ax.plot(steps, [float(r["return_mean"]) for r in rows], label="training episodes (last 20)")
     ev = [(s, float(r["eval_return"])) for s, r in zip(steps, rows) if r["eval_return"] not in ("", "nan")]
     if ev:
-        ax.plot(*zip(*ev), "o-", label="evaluation (deterministic, 5 fixed goals)")
+        ax.plot(*zip(*ev), "o-", label=f"evaluation (deterministic, {eval_episodes} fixed goals)")
     ax.set_xlabel("env steps (0.5 s each)")
     ax.set_ylabel("episode return (r1 + r2)")
     ax.set_title(title)
@@ -227,7 +227,7 @@ def main(argv=None) -> int:
         lib = load_library(tuple(kw.get("library", LIBRARY)), kw.get("library_dir"))
         manifest["library_sha256"] = library_sha256(lib)
     save_policy(run / "policy", actor.state_dict(), manifest)
-    plot_curves(run, run / "curves.png", f"{name} on {'+'.join(terrains)}")
+    plot_curves(run, run / "curves.png", f"{name} on {'+'.join(terrains)}", cfg.eval_episodes)
     print(json.dumps({k: manifest[k] for k in ("name", "steps", "best_eval_return", "selected_step", "test",
                                               "wall_s")}), flush=True)
     if args.ship:
