@@ -82,7 +82,9 @@ def use_policies(p, specs) -> None:
     process and the workers it spawns."""
     if not specs:
         return
+    import atexit
     import os
+    import shutil
     import tempfile
     from cobra_local_nav.library import POLICIES_ENV, policies_dir
     shipped = policies_dir()
@@ -95,6 +97,7 @@ def use_policies(p, specs) -> None:
         chosen[name] = Path(folder).resolve()
     (ROOT / "out").mkdir(exist_ok=True)
     root = Path(tempfile.mkdtemp(prefix="policies_", dir=ROOT / "out"))
+    atexit.register(shutil.rmtree, root, ignore_errors=True)       # the links, not what they name
     for entry in shipped.iterdir():
         if entry.is_dir() and entry.name not in chosen:
             (root / entry.name).symlink_to(entry.resolve())

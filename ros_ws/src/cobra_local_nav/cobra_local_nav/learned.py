@@ -23,6 +23,7 @@ from __future__ import annotations
 import numpy as np
 import torch
 
+from cobra_local_nav.cpg import PHASES
 from cobra_local_nav.learning.policy_io import PolicyFileError, check_shapes, load_policy
 from cobra_local_nav.library import LIBRARY, GaitActor, adaptor_library, policies_dir
 from cobra_local_nav.observation import N_TAXELS, NavObservation  # noqa: F401  (re-exported)
@@ -93,7 +94,6 @@ class AdaptivePolicy:
         self.touch = True
         self.horizon = goal_horizon(manifest)
         self.phase = str(kwargs.get("phase", "independent"))      # the CPG bank it was trained with
-        from cobra_local_nav.cpg import PHASES
         if self.phase not in PHASES:
             raise PolicyFileError(f"policy {name!r}: manifest env phase {self.phase!r} is not one of {list(PHASES)}")
 

@@ -6,8 +6,8 @@ Every policy step (``policy_period``, 0.5 s of sim time, or the policy's own ``p
 a NavObservation; every control tick the CPG bank (one CPG per gait: six for the Adaptors,
 one otherwise) is integrated, and joint j follows channel j of the gait chosen for it (paper
 Fig. 5b), clipped to the joint range; the bank's phases are independent or shared as the
-policy was trained (its ``phase``; cpg.CPGBank). A policy that answers joint targets (rj) has them held
-until its next step instead.
+policy was trained (its ``phase``; cpg.CPGBank). A policy that answers joint targets (rj)
+has them held until its next step instead.
 """
 
 from __future__ import annotations
