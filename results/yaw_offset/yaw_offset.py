@@ -2,12 +2,15 @@
 
     .venv/bin/python results/yaw_offset/yaw_offset.py heading T1      # heading rate, CoM speed
     .venv/bin/python results/yaw_offset/yaw_offset.py returns T1      # steered, 20 episodes
+    .venv/bin/python results/yaw_offset/yaw_offset.py short T1 T2 T3  # steered, 30 s, 40 episodes
 
 `heading`: open-loop sidewinding (omega = +5) for 20 s from 3 reset seeds, with the offset
 delta on the yaw joints only, and on all joints: the robot frame's mean heading rate and the
 CoM's net speed after the first 2 s. `returns`: ScriptedSteering's sidewinding on CobraCPG-v0
 (60 s episodes, reset seeds 30000-30019) with delta = c * sign(omega) on the yaw joints. The
 env's delta bound (+-0.1 rad, BRIEF's) is widened to +-1 rad for the experiment only.
+`short`: the same steering in the training episodes of the gaits (30 s, reset seeds
+30000-30039, the generalization tables' episodes), c within BRIEF's bound, per terrain given.
 """
 import sys
 
@@ -52,9 +55,10 @@ def heading(terrain):
                   f"net speed {np.round(speeds, 3)} m/s", flush=True)
 
 
-def returns(terrain):
-    for c in (0.0, 0.05, 0.1, 0.15, -0.1, -0.15):
-        env = env_with_wide_offsets(terrain)
+def returns(terrain, cs=(0.0, 0.05, 0.1, 0.15, -0.1, -0.15), episode_time=60.0, episodes=20, wide=True):
+    for c in cs:
+        env = (env_with_wide_offsets(terrain, episode_time=episode_time) if wide else
+               make_cpg_env(tactile=False, action="full", terrain=terrain, episode_time=episode_time))
         base = scripted("sidewinding")
 
         class Offset:
@@ -66,11 +70,19 @@ def returns(terrain):
                 a[-11:] = np.where(YAW, c * np.sign(a[11]), 0.0)       # a[11]: omega of joint 1
                 return a
 
-        res = run_episodes(env, Offset(), range(30000, 30020))
+        res = run_episodes(env, Offset(), range(30000, 30000 + episodes))
         r = np.array([x["return"] for x in res])
         print(f"{terrain} c = {c:+.2f}: return {r.mean():.1f} +- {r.std():.1f} (se {r.std() / np.sqrt(len(r)):.1f}), "
               f"success {np.mean([x['success'] for x in res]):.2f}", flush=True)
 
 
+def short(*terrains):
+    for terrain in terrains:
+        returns(terrain, (0.0, 0.05, 0.1, -0.05), episode_time=30.0, episodes=40, wide=False)
+
+
 if __name__ == "__main__":
-    {"heading": heading, "returns": returns}[sys.argv[1]](sys.argv[2] if len(sys.argv) > 2 else "T1")
+    if sys.argv[1] == "short":
+        short(*(sys.argv[2:] or ["T1"]))
+    else:
+        {"heading": heading, "returns": returns}[sys.argv[1]](sys.argv[2] if len(sys.argv) > 2 else "T1")

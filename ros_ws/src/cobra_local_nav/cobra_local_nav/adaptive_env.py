@@ -85,9 +85,7 @@ class CobraAdaptiveEnv(gym.Wrapper):
             if sel.min() < 0 or sel.max() >= self.m:
                 raise ValueError(f"action: gait indices must lie in 0..{self.m - 1}, got {sel.tolist()}")
             self.last_selection = sel
-            w = np.zeros((self.m, self.n))
-            w[sel, np.arange(self.n)] = 1.0
-            return w
+            return CPGBank.one_hot(sel, self.m)
         logits = np.clip(np.asarray(action, dtype=float).reshape(self.n, self.m), -5.0, 5.0)
         e = np.exp(logits - logits.max(axis=1, keepdims=True))
         w = (e / e.sum(axis=1, keepdims=True)).T
