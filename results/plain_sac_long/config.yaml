@@ -4,6 +4,10 @@
 # of random actions). Does SAC learn a gait here from scratch given more steps? Run by hand:
 #   python3 scripts/train.py gaits --terrain T1 --config results/plain_sac_long/config.yaml --out out/train/plain_sac_long
 #   python3 scripts/train.py gaits --terrain T1 --config results/plain_sac_long/config.yaml --out out/train/plain_sac_long --resume --steps 200000
+# The same config from scratch on T3 and T5 for 300k steps, two at a time (T3/ and T5/ hold
+# their progress, curves, manifest and weights; summarize.py prints the table and the figure):
+#   python3 scripts/train.py gaits --terrain T3 --config results/plain_sac_long/config.yaml --out out/train/plain_sac_T3 --steps 300000
+#   python3 scripts/train.py gaits --terrain T5 --config results/plain_sac_long/config.yaml --out out/train/plain_sac_T5 --steps 300000
 env:
   id: CobraCPG-v0
   kwargs:
