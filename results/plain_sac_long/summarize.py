@@ -19,24 +19,22 @@ import json
 import math
 from pathlib import Path
 
+import yaml
+
 HERE = Path(__file__).resolve().parent
 LIBRARY = HERE.parent / "generalization_library.json"
-RUNS = {"T1": HERE, "T3": HERE / "T3", "T5": HERE / "T5"}
-SCRIPTED = ("scripted_sidewinding", "scripted_lateral_rolling", "scripted_helical_rolling",
-            "scripted_tumbling")
+RUNS = {"T1": HERE, "T3": HERE / "T3", "T5": HERE / "T5"}      # all three ran config.yaml
 
 
-def selection_curve(run: Path) -> tuple[list[int], list[float], list[float]]:
-    """(env steps, selection return, wall s) at each evaluation row of progress.csv."""
-    steps, ret, wall = [], [], []
+def read_progress(run: Path, start_steps: int) -> tuple[list[int], list[float], float, float]:
+    """(env steps and selection return at each evaluation row, the training return of the
+    uniform random warm-up (the last 20 episodes at ``start_steps``), the run's wall s)."""
     with open(run / "progress.csv") as f:
-        for row in csv.DictReader(f):
-            value = float(row["eval_return"])
-            if math.isfinite(value):
-                steps.append(int(row["env_steps"]))
-                ret.append(value)
-                wall.append(float(row["wall_s"]))
-    return steps, ret, wall
+        rows = list(csv.DictReader(f))
+    evals = [(int(r["env_steps"]), float(r["eval_return"])) for r in rows
+             if math.isfinite(float(r["eval_return"]))]
+    warmup = next(float(r["return_mean"]) for r in rows if int(r["env_steps"]) == start_steps)
+    return [s for s, _ in evals], [v for _, v in evals], warmup, float(rows[-1]["wall_s"])
 
 
 def cell(table: dict, method: str, terrain: str) -> tuple[float, float]:
@@ -47,28 +45,30 @@ def cell(table: dict, method: str, terrain: str) -> tuple[float, float]:
 
 def main() -> None:
     library = json.loads(LIBRARY.read_text())
+    scripted_gaits = [m for m in library["returns"] if m.startswith("scripted_")]
+    start_steps = yaml.safe_load((HERE / "config.yaml").read_text())["train"]["start_steps"]
     rows, curves = [], {}
     for terrain, run in RUNS.items():
         if not (run / "progress.csv").exists():
             print(f"{terrain}: no run in {run}")
             continue
         manifest = json.loads((run / "manifest.json").read_text())
-        steps, ret, wall = selection_curve(run)
+        steps, ret, warmup, wall = read_progress(run, start_steps)
         curves[terrain] = (steps, ret)
         gait = f"M{terrain[1]}"
         ours = cell(json.loads((run / f"generalization_{terrain}.json").read_text()), gait, terrain)
         shipped = cell(library, gait, terrain)
-        best = max(SCRIPTED, key=lambda m: cell(library, m, terrain)[0])
+        best = max(scripted_gaits, key=lambda m: cell(library, m, terrain)[0])
         scripted = cell(library, best, terrain)
-        rows.append((terrain, manifest["steps"], wall[-1] / 60, max(ret), manifest["selected_step"],
-                     ours, shipped, best.removeprefix("scripted_"), scripted))
+        rows.append((terrain, manifest["steps"], wall / 60, warmup, min(ret), max(ret),
+                     manifest["selected_step"], ours, shipped, best.removeprefix("scripted_"), scripted))
 
-    print("| terrain | steps | wall (min) | best selection return (step) | from scratch, 40 eps "
-          "| shipped Mi | best scripted | from scratch / scripted |")
-    print("|---|---|---|---|---|---|---|---|")
-    for t, n, w, sel, at, ours, shipped, best, scripted in rows:
-        print(f"| {t} | {n} | {w:.0f} | {sel:.1f} ({at}) | {ours[0]:.1f} ± {ours[1]:.1f} "
-              f"| {shipped[0]:.1f} ± {shipped[1]:.1f} | {best} {scripted[0]:.1f} ± {scripted[1]:.1f} "
+    print("| terrain | steps | wall (min) | random warm-up return | selection returns (best at step) "
+          "| from scratch, 40 eps | shipped Mi | best scripted | from scratch / scripted |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for t, n, w, warm, lo, hi, at, ours, shipped, best, scripted in rows:
+        print(f"| {t} | {n} | {w:.0f} | {warm:.1f} | {lo:.1f}-{hi:.1f} ({at}) "
+              f"| {ours[0]:.1f} ± {ours[1]:.1f} | {shipped[0]:.1f} ± {shipped[1]:.1f} | {best} {scripted[0]:.1f} ± {scripted[1]:.1f} "
               f"| {ours[0] / scripted[0]:.2f} |")
 
     import matplotlib
@@ -77,8 +77,8 @@ def main() -> None:
     fig, ax = plt.subplots(figsize=(7, 4))
     for (terrain, (steps, ret)), row in zip(curves.items(), rows):
         line, = ax.plot([s / 1000 for s in steps], ret, label=f"{terrain}: selection return")
-        ax.axhline(row[8][0], color=line.get_color(), ls="--", lw=1,
-                   label=f"{terrain}: best scripted ({row[7]}), 40 test eps")
+        ax.axhline(row[-1][0], color=line.get_color(), ls="--", lw=1,
+                   label=f"{terrain}: best scripted ({row[-2]}), 40 test eps")
     ax.set_xlabel("env steps (thousands; 0.5 s each)")
     ax.set_ylabel("return (r1 + r2)")
     ax.set_title("Plain SAC from scratch (no teacher), 10 selection episodes per point")
