@@ -40,7 +40,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _bootstrap import ROOT, bootstrap  # noqa: E402
-from evaluation.generalization import cell, mixing_cell, mixing_table, table  # noqa: E402
+from evaluation.generalization import cell, mixing_cell, mixing_table, paired_table, table  # noqa: E402
 
 LIBRARY = [f"M{i}" for i in range(1, 7)]
 LEARNED = LIBRARY + ["cpg", "dr", "rj", "tac", "sac", "adaptive", "adaptive_softmax"]
@@ -113,9 +113,11 @@ def caves(p, args) -> int:
     bad = [m for m in methods if m not in SCRIPTED + LEARNED or m == "adaptive_softmax"]
     if bad:        # a cave run is /local_nav's policy; the softmax ablation is not one of its names
         p.error(f"--methods: {bad} are not cave methods (/local_nav policies); choose from {SCRIPTED + LEARNED[:-1]}")
-    if not 1 <= args.workers <= 64 or not 1.0 <= args.time_limit <= 36_000 or min(args.cave_seeds) < 0:
+    if not 1 <= args.workers <= 64 or not 1.0 <= args.time_limit <= 36_000 or min(args.cave_seeds or [0]) < 0:
         p.error("--workers in 1..64, --time-limit in 1..36000 sim s, --cave-seeds >= 0")
     bootstrap()
+    from cobra_sim.worlds import seed_list
+    args.cave_seeds = args.cave_seeds or seed_list("cave_eval")
     use_policies(p, args.policy)
     if args.policy and args.out == DEFAULT_CAVES_OUT:       # not over the shipped policies' runs
         args.out = ROOT / "out" / "caves"
@@ -161,8 +163,16 @@ def main(argv=None) -> int:
                    "terrains P1.. on request")
     p.add_argument("--episodes", type=int, default=10)
     p.add_argument("--seeds", type=int, default=30_000, help="first reset seed (episodes use seed, seed+1, ...)")
+    p.add_argument("--terrain-seeds", nargs=2, type=int, metavar=("FIRST", "LAST"),
+                   help="generalization, mixing: the heightfields, an inclusive range; episode k runs on "
+                   "FIRST + (k mod count) with reset seed --seeds + k (default: the held-out terrain_eval "
+                   "of worlds.yaml seeds)")
+    p.add_argument("--against", metavar="METHOD",
+                   help="generalization: also print each method's paired difference from METHOD on the "
+                   "same episodes (± its standard error; bold at 2 standard errors or more)")
     p.add_argument("--workers", type=int, default=2, help="parallel processes")
-    p.add_argument("--cave-seeds", nargs="+", type=int, default=list(range(5)), help="caves: the caves (0-4)")
+    p.add_argument("--cave-seeds", nargs="+", type=int, default=None,
+                   help="caves: the caves (default: cave_eval of worlds.yaml seeds, caves 0-4)")
     p.add_argument("--time-limit", type=float, default=900.0,
                    help="caves: sim seconds before a run counts as failed")
     p.add_argument("--out", type=Path, default=DEFAULT_CAVES_OUT,
@@ -182,6 +192,9 @@ def main(argv=None) -> int:
             p.error("all: --episodes in 1..1000, --workers in 1..64; --methods and --terrains are for the single steps")
         args.report = args.report or (ROOT / "out" / "report_quick" if args.quick else ROOT / "results")
         bootstrap()
+        from cobra_sim.worlds import seed_list
+        args.cave_seeds = args.cave_seeds or seed_list("cave_eval")
+        args.terrain_seeds = args.terrain_seeds or None
         from evaluation.run_all import run_all
         return run_all(args, SCRIPTED + LEARNED, ROOT, "python3 scripts/evaluate.py " + " ".join(argv or sys.argv[1:]))
     if args.methods is None:
@@ -193,6 +206,10 @@ def main(argv=None) -> int:
         p.error(f"--methods: unknown {bad}; choose from {SCRIPTED + LEARNED}")
     if not 1 <= args.episodes <= 1000 or not 1 <= args.workers <= 64 or args.seeds < 0:
         p.error("--episodes in 1..1000, --workers in 1..64, --seeds >= 0")
+    if args.terrain_seeds and not 0 <= args.terrain_seeds[0] <= args.terrain_seeds[1]:
+        p.error(f"--terrain-seeds: expected 0 <= FIRST <= LAST, got {args.terrain_seeds}")
+    if args.against and (args.what != "generalization" or args.against not in args.methods):
+        p.error(f"--against: a method of --methods, for generalization (got {args.against!r})")
     bootstrap()
     use_policies(p, args.policy)
     import multiprocessing as mp
@@ -208,7 +225,14 @@ def main(argv=None) -> int:
     methods = [m for m in args.methods if m not in missing]
     if missing:
         print(f"not shipped (shown as missing): {missing}", file=sys.stderr)
-    seeds = list(range(args.seeds, args.seeds + args.episodes))
+    from cobra_local_nav.learning.evaluate import episode_pairs, summary
+    from cobra_sim.worlds import seed_range
+    terrain_seeds = tuple(args.terrain_seeds) if args.terrain_seeds else seed_range("terrain_eval")
+    train = seed_range("terrain_train")
+    if terrain_seeds[0] <= train[1] and train[0] <= terrain_seeds[1]:
+        print(f"warning: --terrain-seeds {terrain_seeds[0]} {terrain_seeds[1]} overlap the training fields "
+              f"{train[0]}..{train[1]} (worlds.yaml seeds): the policies may have trained on them", file=sys.stderr)
+    seeds = episode_pairs(args.seeds, args.episodes, terrain_seeds)
     jobs = [(m, t, seeds) for m in methods for t in args.terrains]
     print(f"{len(jobs)} cells x {args.episodes} episodes on {args.workers} processes "
           f"(about {len(jobs) * args.episodes * 0.6 / args.workers / 60:.0f} min at ~0.6 s an episode)", file=sys.stderr)
@@ -221,19 +245,24 @@ def main(argv=None) -> int:
                 print(f"[{k}/{len(jobs)}] {m} on {t}: weight entropy {out['entropy_over_log_m']:.2f} log m "
                       f"({time.monotonic() - t0:.0f} s)", file=sys.stderr, flush=True)
                 continue
-            results.setdefault(m, {})[t] = {"mean": float(np.mean(out)), "std": float(np.std(out)), "n": len(out)}
+            results.setdefault(m, {})[t] = summary(out)
             print(f"[{k}/{len(jobs)}] {m} on {t}: {np.mean(out):.1f} ({time.monotonic() - t0:.0f} s)",
                   file=sys.stderr, flush=True)
     if args.what == "mixing":
         if args.json:
-            print(json.dumps({"mixing": results, "seeds": [seeds[0], seeds[-1]]}, indent=1))
+            print(json.dumps({"mixing": results, "seeds": [seeds[0][1], seeds[-1][1]],
+                              "terrain_seeds": list(terrain_seeds)}, indent=1))
         else:
             print(mixing_table(results, methods, args.terrains))
         return 0
     if args.json:
-        print(json.dumps({"returns": results, "seeds": [seeds[0], seeds[-1]]}, indent=1))
+        print(json.dumps({"returns": results, "seeds": [seeds[0][1], seeds[-1][1]],
+                          "terrain_seeds": list(terrain_seeds), "episodes": seeds}, indent=1))
     else:
         print(table(results, args.methods, args.terrains))
+        if args.against:
+            print()
+            print(paired_table(results, args.methods, args.terrains, args.against))
     return 0
 
 

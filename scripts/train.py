@@ -50,7 +50,9 @@ def parse(argv=None):
     p.add_argument("--mixing", choices=["onehot", "softmax"], default="onehot",
                    help="adaptors: a one-hot gait choice per joint, or the softmax-mixture ablation")
     p.add_argument("--method", choices=BASELINES, help="baseline: which one")
-    p.add_argument("--terrain-seed", type=int, default=0)
+    p.add_argument("--terrain-seed", type=int, default=None,
+                   help="train on this one heightfield (the policies shipped before the held-out protocol "
+                        "used 0); default: a fresh field per episode from worlds.yaml seeds.terrain_train")
     p.add_argument("--steps", type=int, help="env steps (default: the config's total_steps)")
     p.add_argument("--workers", type=int, default=0, help="Ray rollout workers (0: in this process)")
     p.add_argument("--address", help="HOST:PORT of an existing Ray cluster to join")
@@ -58,6 +60,9 @@ def parse(argv=None):
     p.add_argument("--out", type=Path, help="run folder")
     p.add_argument("--config", type=Path, help="training YAML (default: the package's config/train_<job>.yaml)")
     p.add_argument("--resume", action="store_true", help="resume the run folder's last checkpoint")
+    p.add_argument("--resume-from", type=Path, metavar="CKPT",
+                   help="restart from a compact checkpoint (a run's compact/ folder, e.g. committed under "
+                        "results/), into --out: the counters and the curve carry on, the replay from its sample")
     p.add_argument("--ship", action="store_true", help="copy the trained policy into the shipped policies folder")
     p.add_argument("--no-progress", action="store_true", help="no progress bar (log files only)")
     args = p.parse_args(argv)
@@ -67,13 +72,18 @@ def parse(argv=None):
         p.error("--terrain is for gaits; the adaptors and baselines train on their config's terrains")
     if args.what == "baseline" and args.method is None:
         p.error(f"baseline: --method is required ({BASELINES})")
+    if args.resume and args.resume_from:
+        p.error("--resume (the run folder's own checkpoint) or --resume-from CKPT, not both")
+    if args.resume_from and not (args.resume_from / "state.json").is_file():
+        p.error(f"--resume-from {args.resume_from}: not a compact checkpoint (a run's compact/ folder, "
+                "with sac.pt, replay.npz and state.json)")
     if args.steps is not None and args.steps < 1:
         p.error("--steps must be >= 1")
     if args.workers < 0 or args.workers > 64:
         p.error("--workers must be in 0..64")
     if args.address and not re.fullmatch(r"[\w.\-]+:\d{1,5}", args.address):
         p.error(f"--address: expected HOST:PORT, got {args.address!r}")
-    if args.seed < 0 or args.terrain_seed < 0:
+    if args.seed < 0 or (args.terrain_seed is not None and args.terrain_seed < 0):
         p.error("--seed and --terrain-seed must be >= 0")
     return p, args
 
@@ -128,19 +138,48 @@ def judge(env_spec: dict, actor_spec: dict, actor, teacher: str | None = None) -
     def learned(e, obs):
         return worker.env_action(worker.policy_action(flatten_obs(space, obs), deterministic=True))
     policies = {"policy": learned}
+    scripted_env = None
     if env_spec["id"] == "CobraCPG-v0":
         policies.update({f"scripted_{g}": scripted(g) for g in gait_names()})
+        scripted_env = plain_cpg_env(env_spec)
     if teacher is not None:
         from cobra_local_nav.learning.evaluate import actor_policy
         from cobra_local_nav.library import load_teacher
         policies[teacher] = actor_policy(load_teacher(teacher, env))
     out = {}
     for name, pol in policies.items():
-        eps = run_episodes(env, pol, TEST_SEEDS)
+        eps = run_episodes(scripted_env if name.startswith("scripted_") else env, pol, TEST_SEEDS)
         out[name] = {"return": round(float(np.mean([e["return"] for e in eps])), 3),
                      "success": round(float(np.mean([e["success"] for e in eps])), 3)}
     env.close()
+    if scripted_env is not None:
+        scripted_env.close()
     return {"seeds": [TEST_SEEDS[0], TEST_SEEDS[-1]], **out}
+
+
+RESIDUAL_KEYS = ("base_gait", "residual_scale", "yaw_offset")
+
+
+def plain_cpg_env(env_spec: dict):
+    """CobraCPG-v0 on the same terrains and episodes as ``env_spec``, with the 43 CPG inputs as
+    action: where the scripted gaits run (a residual env's action is a correction, not a gait)."""
+    from cobra_local_nav.learning.rollout import make_env
+    kwargs = {k: v for k, v in env_spec["kwargs"].items() if k not in RESIDUAL_KEYS}
+    return make_env({"id": "CobraCPG-v0", "kwargs": {**kwargs, "action": "full"}})
+
+
+def best_scripted(env_spec: dict, episodes: int) -> tuple[str, dict]:
+    """The scripted gait that scores best on the training env's selection episodes (seeds
+    10000+, the trainer's), and every gait's mean return there."""
+    import numpy as np
+    from cobra_local_nav.gaits import gait_names
+    from cobra_local_nav.learning.evaluate import run_episodes, scripted
+    env = plain_cpg_env(env_spec)
+    seeds = [10_000 + i for i in range(episodes)]
+    returns = {f"scripted_{g}": float(np.mean([e["return"] for e in run_episodes(env, scripted(g), seeds)]))
+               for g in gait_names()}
+    env.close()
+    return max(returns, key=returns.get), returns
 
 
 def main(argv=None) -> int:
@@ -162,12 +201,22 @@ def main(argv=None) -> int:
         parser.error(f"--config {cfg_path}: {exc}")
     if args.steps is not None:
         cfg.total_steps = args.steps
-    env_spec = {"id": raw["env"]["id"], "kwargs": {**raw["env"].get("kwargs", {}), "terrain_seed": args.terrain_seed}}
+    from cobra_sim.worlds import seed_range
+    fields = ({"terrain_seed": args.terrain_seed} if args.terrain_seed is not None
+              else {"terrain_seeds": list(seed_range("terrain_train"))})
+    env_spec = {"id": raw["env"]["id"], "kwargs": {**raw["env"].get("kwargs", {}), **fields}}
     if args.terrain:
         env_spec["kwargs"]["terrain"] = args.terrain
     terrains = env_spec["kwargs"].get("terrain", "T1")
     terrains = [terrains] if isinstance(terrains, str) else list(terrains)
     teacher_returns = {}
+    if env_spec["kwargs"].get("base_gait") == "auto":
+        # A residual gait's base: the scripted gait that scores best here, measured on the
+        # selection episodes (training fields), as the warm-up teacher of warmup: auto is.
+        best, teacher_returns = best_scripted(env_spec, cfg.eval_episodes)
+        env_spec["kwargs"]["base_gait"] = best.removeprefix("scripted_")
+        print(f"base candidates on {'+'.join(terrains)}: " + ", ".join(f"{c} {r:.1f}" for c, r in teacher_returns.items())
+              + f"; base {best}", flush=True)
     if cfg.warmup in ("auto", "auto_library"):
         # The teacher of the warm start, i.e. the curriculum. Round 1 (auto): the scripted gait
         # that scores best on this terrain. A next round (auto_library): the shipped library
@@ -200,7 +249,7 @@ def main(argv=None) -> int:
           f"run folder {run}", flush=True)
     try:
         result = train(run, env_spec, cfg, seed=args.seed, workers=args.workers, address=args.address,
-                       resume=args.resume, progress=not args.no_progress)
+                       resume=args.resume, progress=not args.no_progress, resume_from=args.resume_from)
     except FileNotFoundError as exc:
         parser.error(str(exc))
     except KeyboardInterrupt:

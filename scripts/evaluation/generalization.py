@@ -15,7 +15,8 @@ def load_worker(method: str, terrain: str):
     if manifest["kind"] == "adaptors":             # refused over another library
         from cobra_local_nav.library import adaptor_library
         adaptor_library(manifest)
-    kwargs = {k: v for k, v in manifest["env"]["kwargs"].items() if k not in ("terrain", "randomize")}
+    kwargs = {k: v for k, v in manifest["env"]["kwargs"].items() if k not in ("terrain", "randomize", "terrain_seed")}
+    kwargs.pop("terrain_seeds", None)            # the evaluation names each episode's field
     spec = {"id": manifest["env"]["id"], "kwargs": {**kwargs, "terrain": terrain, "terrain_seed": 0, **EPISODE}}
     worker = RolloutWorker(spec, manifest.get("actor", {"kind": "gaussian", "hidden": manifest["hidden"]}), seed=0)
     worker.set_weights(tensors, 0)
@@ -30,7 +31,8 @@ def deterministic(worker):
 
 
 def cell(job: tuple) -> tuple:
-    """(method, terrain, returns) of one method on one terrain."""
+    """(method, terrain, returns) of one method on one terrain; ``seeds`` are reset seeds (on
+    heightfield 0) or (terrain seed, reset seed) pairs (learning.evaluate.episode_pairs)."""
     method, terrain, seeds = job
     import torch
     torch.set_num_threads(1)
@@ -78,7 +80,28 @@ def table(results: dict, methods, terrains) -> str:
         row = []
         for t in terrains:
             c = results.get(m, {}).get(t)
-            row.append("missing" if c is None else f"{c['mean']:.1f} ± {c['std']:.1f}")
+            row.append("missing" if c is None else f"{c['mean']:.1f} ± {c.get('sem', c['std']):.1f}")
+        lines.append(f"| {m} | " + " | ".join(row) + " |")
+    return "\n".join(lines)
+
+
+def paired_table(results: dict, methods, terrains, against: str) -> str:
+    """Each method's paired difference from ``against`` on the same episodes: diff ± its
+    standard error, bold where |diff| >= 2 standard errors."""
+    from cobra_local_nav.learning.evaluate import paired
+    lines = [f"| method - {against} | " + " | ".join(terrains) + " |", "|---" * (len(terrains) + 1) + "|"]
+    for m in methods:
+        if m == against:
+            continue
+        row = []
+        for t in terrains:
+            a, b = results.get(m, {}).get(t), results.get(against, {}).get(t)
+            if a is None or b is None or "returns" not in a or "returns" not in b:
+                row.append("missing")
+                continue
+            d = paired(a["returns"], b["returns"])
+            text = f"{d['diff']:+.1f} ± {d['sem']:.1f}"
+            row.append(f"**{text}**" if abs(d["z"]) >= 2 else text)
         lines.append(f"| {m} | " + " | ".join(row) + " |")
     return "\n".join(lines)
 

@@ -101,9 +101,10 @@ def write(folder, header: dict, res: dict) -> str:
     if res.get("unavailable"):
         lines += ["Not evaluated (shown as missing): " + "; ".join(f"`{m}`: {why}" for m, why in res["unavailable"].items()), ""]
     lines += ["## 1. Generalization (paper Table 1)", "",
-              f"Mean ± std of the episode return, {g.get('episodes', '?')} episodes per cell (reset seeds "
-              f"{g.get('seeds', ['?', '?'])[0]}-{g.get('seeds', ['?', '?'])[-1]}), 30 s episodes with a random goal "
-              "2-4 m away.", "", table(g.get("returns", {}), g.get("methods", []), g.get("terrains", [])), "",
+              f"Mean ± standard error of the episode return, {g.get('episodes', '?')} episodes per cell (reset seeds "
+              f"{g.get('seeds', ['?', '?'])[0]}-{g.get('seeds', ['?', '?'])[-1]} on the held-out heightfields "
+              f"{g.get('terrain_seeds', ['?', '?'])[0]}-{g.get('terrain_seeds', ['?', '?'])[-1]}, the same episodes "
+              "for every method), 30 s episodes with a random goal 2-4 m away.", "", table(g.get("returns", {}), g.get("methods", []), g.get("terrains", [])), "",
               "![heatmap](figures/generalization.png)", "", "Claims of the paper:", ""]
     lines += claims(g.get("returns", {}), res.get("mixing"))
     lines += ["", "## 2. Training curves (paper Fig. 9)", "", "From each shipped policy's progress.csv "

@@ -76,7 +76,10 @@ def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
             cave_methods.append(m)
         except PolicyError as exc:               # shown as missing in the table, with the reason here
             log(f"caves: {m} cannot run ({exc})")
-    seeds = list(range(args.seeds, args.seeds + episodes))
+    from cobra_local_nav.learning.evaluate import episode_pairs, summary
+    from cobra_sim.worlds import seed_range
+    terrain_seeds = tuple(args.terrain_seeds) if getattr(args, "terrain_seeds", None) else seed_range("terrain_eval")
+    seeds = episode_pairs(args.seeds, episodes, terrain_seeds)      # held-out fields, paired
     gen_jobs = [(m, t, seeds) for m in gen_methods if m not in unavailable for t in terrains]
     mix_jobs = [(m, t, seeds) for m in mix_methods for t in terrains]
     cave_jobs = [(s, m, time_limit) for s in cave_seeds for m in cave_methods]
@@ -88,10 +91,11 @@ def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
     with mp.get_context("spawn").Pool(args.workers) as pool:
         returns = {}
         for k, (m, t, r) in enumerate(pool.imap_unordered(cell, gen_jobs), 1):
-            returns.setdefault(m, {})[t] = {"mean": float(np.mean(r)), "std": float(np.std(r)), "n": len(r)}
+            returns.setdefault(m, {})[t] = summary(r)
             log(f"generalization [{k}/{len(gen_jobs)}] {m} on {t}: {np.mean(r):.1f}")
         res["generalization"] = {"returns": returns, "methods": gen_methods, "terrains": terrains,
-                                 "episodes": episodes, "seeds": [seeds[0], seeds[-1]]}
+                                 "episodes": episodes, "seeds": [seeds[0][1], seeds[-1][1]],
+                                 "terrain_seeds": list(terrain_seeds)}
         mixing = {}
         for m, t, c in pool.imap_unordered(mixing_cell, mix_jobs):
             mixing.setdefault(m, {})[t] = c

@@ -71,11 +71,16 @@ class CobraAdaptiveEnv(gym.Wrapper):
         self.tactile.fill(inner["tactile"])
         self._started = False
         self._d_prev = info["distance"]
+        for g in self.library:             # a residual gait's steering starts afresh
+            g.reset()
         return self._obs(inner), info
 
     def library_inputs(self, state: np.ndarray):
-        """The m gaits' CPG inputs for one 21-D state: R, omega, delta (m, n), theta (m, n-1)."""
-        parts = [g.inputs(state) for g in self.library]
+        """The m gaits' CPG inputs for one 21-D state: R, omega, delta (m, n), theta (m, n-1)
+        (a residual gait's base steers by the robot's pose and the goal as well)."""
+        x, y, _, yaw = self.base.sim.robot_frame()
+        pose = (x, y, yaw, *self.base.goal_pos[:2])
+        parts = [g.inputs(state, pose) for g in self.library]
         return tuple(np.stack([p[k] for p in parts]) for k in range(4))
 
     def weights(self, action) -> np.ndarray:

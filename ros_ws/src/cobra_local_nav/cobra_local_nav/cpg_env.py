@@ -11,6 +11,10 @@ ranges follow the public re-implementation of the sister paper (BRIEF §2), whos
 kappa, psi, omega, delta] in the ranges of cobra_local_nav.gaits.FIELDS, and expands them
 into the 43 inputs (gaits.wave_inputs): the family the scripted gaits of Fig. 2 belong to.
 It is not the paper's action; README "Learning" says why it is there.
+``action="residual"`` takes 7 numbers in [-1, 1]: a correction of ``base_gait`` steered toward
+the goal (cobra_local_nav.residual: base(s) + lambda * a, and a yaw-only offset); the
+observation is then the 21-D state and the base's direction sign and moving flag (23-D; no
+touch). At a = 0 the robot runs the steered scripted gait exactly.
 One step is one policy step (0.5 s): the inputs are held while the CPG is integrated at the
 control tick and its output x drives the PID targets.
 Observation: {"state": (21,), "tactile": (history, 207)} with the last ``history_time``
@@ -64,7 +68,8 @@ def split_action(action: np.ndarray, n: int = 11):
 
 class CobraCPGEnv(gym.Wrapper):
     def __init__(self, env: CobraTerrainEnv, policy_dt: float = 0.5, history_time: float = 1.0,
-                 tactile: bool = True, action: str = "full"):
+                 tactile: bool = True, action: str = "full", base_gait: str = "sidewinding",
+                 residual_scale: float = 0.25, yaw_offset: float = 0.1):
         super().__init__(env)
         base: CobraTerrainEnv = env.unwrapped
         self.base = base
@@ -73,19 +78,31 @@ class CobraCPGEnv(gym.Wrapper):
         self.policy_dt = self.ticks_per_step * base.dt
         cfg = cpg_config()
         self.cpg = CPG(self.n, a=cfg["a"], mu=cfg["mu"], dt=base.dt)
-        if action not in ("full", "wave"):
-            raise ValueError(f"action: expected 'full' or 'wave', got {action!r}")
+        if action not in ("full", "wave", "residual"):
+            raise ValueError(f"action: expected 'full', 'wave' or 'residual', got {action!r}")
+        if action == "residual" and tactile:
+            raise ValueError("action 'residual' observes the state and the base (tactile: false)")
         self.action_kind = action
         self.full_low, self.full_high = action_bounds(self.n)
-        low, high = ((self.full_low, self.full_high) if action == "full" else
-                     (np.array([lo for lo, _ in FIELDS.values()]), np.array([hi for _, hi in FIELDS.values()])))
+        self.residual = None
+        if action == "residual":
+            from cobra_local_nav.residual import RESIDUAL_DIM, ResidualWave
+            self.residual = ResidualWave(base_gait, residual_scale, yaw_offset, self.n,
+                                         bool(base.params.joint_is_yaw()[0]))
+            low, high = -np.ones(RESIDUAL_DIM), np.ones(RESIDUAL_DIM)
+        elif action == "full":
+            low, high = self.full_low, self.full_high
+        else:
+            low, high = np.array([lo for lo, _ in FIELDS.values()]), np.array([hi for _, hi in FIELDS.values()])
         self.action_space = spaces.Box(low.astype(np.float32), high.astype(np.float32))
         # where omega (the direction of travel) sits in the action: its range is symmetric
-        self.omega_slice = slice(self.n, 2 * self.n) if action == "full" else slice(4, 5)
+        self.omega_slice = {"full": slice(self.n, 2 * self.n), "wave": slice(4, 5), "residual": slice(4, 5)}[action]
         self.with_tactile = tactile
         tactile_dt = base.dt * base.tactile_every
         self.history = max(1, int(round(history_time / tactile_dt)))
-        state = spaces.Box(-np.inf, np.inf, shape=(mdp.STATE_DIM,), dtype=np.float32)
+        from cobra_local_nav.residual import FEATURES
+        extra = FEATURES if self.residual is not None else 0
+        state = spaces.Box(-np.inf, np.inf, shape=(mdp.STATE_DIM + extra,), dtype=np.float32)
         n_tax = base.sim.layout.n_taxels
         self.observation_space = spaces.Dict({
             "state": state,
@@ -95,6 +112,11 @@ class CobraCPGEnv(gym.Wrapper):
         self._started = False
 
     def _obs(self, inner: dict):
+        if self.residual is not None:
+            # the base of the coming step, from this pose (the steering's evidence updated)
+            x, y, _, yaw = self.base.sim.robot_frame()
+            self._base_wave = self.residual.base(x, y, yaw, *self.base.goal_pos[:2])
+            return np.concatenate([inner["state"], self.residual.features()]).astype(np.float32)
         if not self.with_tactile:
             return inner["state"]
         return {"state": inner["state"], "tactile": self.tactile.read()}
@@ -109,12 +131,17 @@ class CobraCPGEnv(gym.Wrapper):
         self._started = False
         self.cpg.reset()
         self._d_prev = info["distance"]
+        if self.residual is not None:
+            self.residual.reset()             # before _obs, which takes the first step's base
         return self._obs(inner), info
 
     def step(self, action):
         action = np.clip(action, self.action_space.low, self.action_space.high)
         if self.action_kind == "wave":
             action = np.concatenate(wave_inputs(*action, n=self.n))
+        elif self.action_kind == "residual":
+            # float32, as the scripted policies answer: the same base gives the same episode
+            action = np.concatenate(self.residual.inputs(self._base_wave, action)).astype(np.float32)
         R, omega, theta, delta = split_action(np.clip(action, self.full_low, self.full_high), self.n)
         self.cpg.set_inputs(R, omega, theta, delta)
         if not self._started:          # first inputs of the episode: start at their equilibrium
@@ -126,6 +153,8 @@ class CobraCPGEnv(gym.Wrapper):
 
 
 def make_cpg_env(policy_dt: float = 0.5, history_time: float = 1.0, tactile: bool = True,
-                 action: str = "full", **terrain_kwargs) -> CobraCPGEnv:
+                 action: str = "full", base_gait: str = "sidewinding", residual_scale: float = 0.25,
+                 yaw_offset: float = 0.1, **terrain_kwargs) -> CobraCPGEnv:
     """Entry point of CobraCPG-v0: CobraTerrainEnv(**terrain_kwargs) wrapped."""
-    return CobraCPGEnv(CobraTerrainEnv(**terrain_kwargs), policy_dt, history_time, tactile, action)
+    return CobraCPGEnv(CobraTerrainEnv(**terrain_kwargs), policy_dt, history_time, tactile, action,
+                       base_gait, residual_scale, yaw_offset)

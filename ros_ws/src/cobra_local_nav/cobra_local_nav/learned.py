@@ -62,7 +62,8 @@ class GaitPolicy:
         x = obs.state()
         if self.tactile_frames:
             x = np.concatenate([x, obs.taxels(self.tactile_frames, 1).ravel()])
-        return _decision(self.actor.inputs(x), np.zeros(self.n), np.full(self.n, self.index))
+        pose = (obs.x, obs.y, obs.yaw, obs.goal_x, obs.goal_y)       # a residual gait's base steers by it
+        return _decision(self.actor.inputs(x, pose), np.zeros(self.n), np.full(self.n, self.index))
 
 
 class AdaptivePolicy:
@@ -100,7 +101,8 @@ class AdaptivePolicy:
     def decide(self, obs: NavObservation):
         obs = obs.within(self.horizon)
         state = obs.state()
-        parts = [g.inputs(state) for g in self.library]
+        pose = (obs.x, obs.y, obs.yaw, obs.goal_x, obs.goal_y)
+        parts = [g.inputs(state, pose) for g in self.library]
         stacked = [np.stack([p[k] for p in parts]) for k in range(4)]
         flat = np.concatenate([state, obs.taxels(self.frames, self.every).ravel()]).astype(np.float32)
         with torch.no_grad():

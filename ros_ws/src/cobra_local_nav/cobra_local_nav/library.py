@@ -21,6 +21,7 @@ from cobra_local_nav.cpg_env import action_bounds, split_action
 from cobra_local_nav.gaits import FIELDS, wave_inputs
 from cobra_local_nav.learning.policy_io import PolicyFileError, check_shapes, load_policy
 from cobra_local_nav.learning.sac import SquashedGaussianActor, scale_action
+from cobra_local_nav.residual import RESIDUAL_DIM, ResidualWave
 from cobra_sim import mdp
 
 LIBRARY = tuple(f"M{i}" for i in range(1, 7))
@@ -54,10 +55,18 @@ class GaitActor:
         obs_dim = int(manifest["obs_dim"])
         if obs_dim < mdp.STATE_DIM:
             raise PolicyFileError(f"policy {folder.name!r}: obs_dim {obs_dim} < the {mdp.STATE_DIM}-D state")
-        kind = manifest.get("env", {}).get("kwargs", {}).get("action", "full")
-        if kind not in ("full", "wave"):
+        kwargs = manifest.get("env", {}).get("kwargs", {})
+        kind = kwargs.get("action", "full")
+        if kind not in ("full", "wave", "residual"):
             raise PolicyFileError(f"policy {folder.name!r}: unknown action kind {kind!r} in its manifest")
-        act_dim = 4 * n - 1 if kind == "full" else len(FIELDS)
+        act_dim = {"full": 4 * n - 1, "wave": len(FIELDS), "residual": RESIDUAL_DIM}[kind]
+        self.residual = None
+        if kind == "residual":                  # a correction of a steered scripted gait
+            try:
+                self.residual = ResidualWave(kwargs.get("base_gait", "sidewinding"), kwargs.get("residual_scale", 0.25),
+                                             kwargs.get("yaw_offset", 0.1), n)
+            except ValueError as exc:
+                raise PolicyFileError(f"policy {folder.name!r}: {exc}") from None
         if manifest["act_dim"] != act_dim:
             raise PolicyFileError(f"policy {folder.name!r}: act_dim {manifest['act_dim']} does not fit "
                                   f"the {kind!r} action ({act_dim})")
@@ -69,6 +78,8 @@ class GaitActor:
         self.name, self.manifest, self.kind, self.n = manifest["name"], manifest, kind, n
         if kind == "full":
             self.low, self.high = action_bounds(n)
+        elif kind == "residual":
+            self.low, self.high = -np.ones(act_dim), np.ones(act_dim)
         else:
             self.low = np.array([lo for lo, _ in FIELDS.values()])
             self.high = np.array([hi for _, hi in FIELDS.values()])
@@ -79,15 +90,31 @@ class GaitActor:
             a, _ = self.actor(torch.as_tensor(np.asarray(states, np.float32)), deterministic=True)
         return scale_action(a.numpy().astype(float), self.low, self.high)
 
-    def inputs(self, obs: np.ndarray):
-        """(R, omega, theta, delta) for one observation (the 21-D state, or what it was trained on)."""
+    def inputs(self, obs: np.ndarray, pose: tuple | None = None):
+        """(R, omega, theta, delta) for one observation (the 21-D state, or what it was trained
+        on). A residual gait also needs ``pose`` = (x, y, yaw, goal_x, goal_y), once per policy
+        step, for its base (its steering keeps evidence from step to step: ``reset()`` it at
+        a new episode)."""
         obs = np.asarray(obs, np.float32)
+        if self.residual is not None:
+            if pose is None:
+                raise ValueError(f"{self.name}: a residual gait needs the pose and goal for its base")
+            base = self.residual.base(*pose)
+            obs = np.concatenate([obs, self.residual.features()])
         if obs.shape != (self.obs_dim,):
             raise ValueError(f"{self.name}: expected an observation of {self.obs_dim} values, got {obs.shape}")
         a = self.env_action(obs[None])[0]
+        if self.residual is not None:
+            return self.residual.inputs(base, a)
         if self.kind == "wave":
             return wave_inputs(*a, n=self.n)
         return split_action(a, self.n)
+
+
+    def reset(self) -> None:
+        """A new episode (a residual gait's steering starts afresh)."""
+        if self.residual is not None:
+            self.residual.reset()
 
 
 def load_library(names=LIBRARY, folder: Path | None = None, n: int = 11) -> list[GaitActor]:

@@ -104,3 +104,28 @@ def test_cobra_policies_names_another_policies_folder(tmp_path, monkeypatch):
     monkeypatch.setenv(library.POLICIES_ENV, str(tmp_path / "missing"))
     with pytest.raises(PolicyFileError, match="COBRA_POLICIES"):
         library.policies_dir()
+
+
+def test_a_residual_gait_actor_runs_as_its_training_env_does(tmp_path):
+    """A residual library gait (action: residual) gives /local_nav the CPG inputs its env
+    computed in training: the steered base from the pose and goal, plus the actor's correction."""
+    from cobra_local_nav.learning.rollout import make_env
+    from cobra_local_nav.learning.sac import act
+    from cobra_local_nav.residual import RESIDUAL_DIM
+    kwargs = {"tactile": False, "terrain": "T1", "episode_time": 2.0, "action": "residual", "base_gait": "lateral_rolling",
+              "residual_scale": 0.3, "yaw_offset": 0.05}
+    actor = SquashedGaussianActor(23, RESIDUAL_DIM, (8, 8))
+    save_policy(tmp_path / "M1", actor.state_dict(), {**BASE, "obs_dim": 23, "name": "M1", "act_dim": RESIDUAL_DIM,
+                                                     "env": {"id": "CobraCPG-v0", "kwargs": kwargs}})
+    gait = GaitActor(tmp_path / "M1")
+    env = make_env({"id": "CobraCPG-v0", "kwargs": kwargs})
+    obs, _ = env.reset(seed=4)
+    cpg = env.get_wrapper_attr("residual")
+    x, y, _, yaw = env.unwrapped.sim.robot_frame()
+    gx, gy = env.unwrapped.goal_pos[:2]
+    with pytest.raises(ValueError, match="pose"):
+        gait.inputs(obs[:21])
+    got = gait.inputs(obs[:21], (x, y, yaw, gx, gy))
+    want = cpg.inputs(env.get_wrapper_attr("_base_wave"), act(actor, obs, deterministic=True))
+    for g, w in zip(got, want):
+        assert np.allclose(g, w)

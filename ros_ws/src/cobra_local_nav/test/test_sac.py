@@ -108,3 +108,29 @@ def test_cloning_fits_the_teacher_and_the_q_filter_gates_it(bc_loss):
     stats = sac.update(batch, demo={k: v[:64] for k, v in demo.items()}, bc_weight=1.0)
     assert 0.0 <= stats["bc_frac"] <= 1.0
     assert sac.update(batch, demo={k: v[:64] for k, v in demo.items()}, bc_weight=1.0, bc_filter=False)["bc_frac"] == 1.0
+
+
+def test_residual_options_start_at_the_base_and_normalise_the_critics():
+    """zero_mean_init: the deterministic action is 0 for any state (the residual's base);
+    init_log_std sets the first spread; layer_norm puts LayerNorm in both critics."""
+    import torch
+    from cobra_local_nav.learning.sac import SAC, SACConfig
+    sac = SAC(23, 7, SACConfig(hidden=(16, 16), zero_mean_init=True, init_log_std=-1.0, layer_norm=True))
+    obs = torch.randn(5, 23)
+    a, _ = sac.actor(obs, deterministic=True)
+    assert torch.equal(a, torch.zeros(5, 7))
+    h = sac.actor.body(obs)
+    assert torch.allclose(sac.actor.log_std(h), torch.full((5, 7), -1.0))
+    assert sum(isinstance(m, torch.nn.LayerNorm) for m in sac.critic.modules()) == 4
+
+
+def test_colored_noise_is_unit_and_correlated_in_time():
+    from cobra_local_nav.learning.sac import colored_noise
+    rng = np.random.default_rng(0)
+    lag1 = {}
+    for beta in (0.0, 1.0, 2.0):
+        x = colored_noise(beta, 256, 400, rng)
+        assert x.shape == (256, 400)
+        assert np.allclose(x.mean(0), 0, atol=1e-9) and np.allclose(x.std(0), 1.0)
+        lag1[beta] = float(np.mean(x[1:] * x[:-1]))
+    assert abs(lag1[0.0]) < 0.05 < lag1[1.0] < lag1[2.0]

@@ -89,3 +89,67 @@ def test_a_kill_during_a_checkpoint_save_leaves_the_last_one_whole(tmp_path, mon
     trainer.save_checkpoint(tmp_path, sac, buf, {"env_steps": 10, "updates": 2})
     assert not (tmp_path / "checkpoints" / "step_000000010.tmp").exists()
     assert trainer.load_checkpoint(tmp_path, sac)[1]["env_steps"] == 10
+
+
+def _state_equal(a: dict, b: dict) -> bool:
+    """Nested state dicts (networks, optimizers) equal, tensors exactly."""
+    import torch
+    if isinstance(a, dict):
+        return a.keys() == b.keys() and all(_state_equal(a[k], b[k]) for k in a)
+    if isinstance(a, (list, tuple)):
+        return len(a) == len(b) and all(_state_equal(x, y) for x, y in zip(a, b))
+    if isinstance(a, torch.Tensor):
+        return torch.equal(a, b)
+    return a == b
+
+
+def test_a_compact_checkpoint_restores_the_learner_with_a_bounded_replay_sample(tmp_path):
+    """compact/: networks, optimizers, temperature and update counter as they were (a fresh
+    learner made equal), the counters, and a replay sample within its MB budget."""
+    import numpy as np
+    from cobra_local_nav.learning.checkpoint import load_compact, save_compact
+    from cobra_local_nav.learning.replay import ReplayBuffer
+    from cobra_local_nav.learning.sac import SAC, SACConfig
+    sac = SAC(4, 2, SACConfig(hidden=(8, 8), batch_size=8), seed=0)
+    buf = ReplayBuffer(4, 2, capacity=5000, seed=0)
+    n = 4000
+    buf.add_batch({"obs": np.random.rand(n, 4), "act": np.random.rand(n, 2), "rew": np.arange(float(n)),
+                   "next_obs": np.random.rand(n, 4), "done": np.zeros(n)})
+    for _ in range(3):
+        sac.update(buf.sample(8))
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "progress.csv").write_text("env_steps\n100\n")
+    folder = save_compact(run, sac, buf, {"env_steps": n, "episodes": 7}, max_mb=0.05)
+    other = SAC(4, 2, SACConfig(hidden=(8, 8), batch_size=8), seed=1)
+    assert not _state_equal(other.state_dict(), sac.state_dict())
+    fresh = tmp_path / "fresh"
+    fresh.mkdir()
+    loaded, counters = load_compact(folder, other, fresh, capacity=5000)
+    assert _state_equal(other.state_dict(), sac.state_dict()) and other.updates == 3
+    assert counters == {"env_steps": n, "episodes": 7}
+    per = 4 * (4 + 2 + 1 + 4 + 1)
+    assert 0 < loaded.size <= 0.05 * 2**20 // per < n
+    assert set(loaded.data["rew"][:loaded.size]) <= set(range(n))              # a sample of the replay
+    assert (fresh / "progress.csv").read_text() == "env_steps\n100\n"          # the curve goes on
+    with pytest.raises(FileNotFoundError, match="compact"):
+        load_compact(tmp_path, other, fresh, capacity=10)
+
+
+def test_a_run_resumed_from_its_compact_checkpoint_continues_counters_and_curve(tmp_path):
+    """Lose the run folder but compact/: a new folder resumed from it carries on the env
+    steps, the update counter and progress.csv."""
+    import csv
+    import shutil
+    cfg = {"total_steps": 60, "start_steps": 20, "chunk": 10, "eval_episodes": 1, "eval_every": 100_000,
+           "checkpoint_every": 30, "log_every": 10, "compact_mb": 0.01, "sac": {"hidden": [8, 8], "batch_size": 8}}
+    first = tmp_path / "first"
+    out = train(first, SPEC, TrainConfig.from_dict(cfg), progress=False)
+    saved = tmp_path / "saved"
+    shutil.copytree(first / "compact", saved)
+    shutil.rmtree(first)
+    second = tmp_path / "second"
+    more = train(second, SPEC, TrainConfig.from_dict({**cfg, "total_steps": 90}), progress=False, resume_from=saved)
+    assert more["counters"]["env_steps"] == 90 and more["sac"].updates == out["sac"].updates + 30
+    steps = [int(r["env_steps"]) for r in csv.DictReader(open(second / "progress.csv"))]
+    assert steps == list(range(10, 100, 10))

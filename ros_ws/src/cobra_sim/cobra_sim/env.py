@@ -23,6 +23,12 @@ just outside the tolerance than for arriving, and a slow approach would out-earn
 over a fixed time the return is highest for arriving first and staying.
 ``reset(seed=s)`` is deterministic: the same seed gives the same start, goal and rollout.
 ``terrain`` may be a list of names: one is drawn per episode (phase 2 and the baselines).
+Heightfields: ``terrain_seed`` fixes one seed for every episode; ``terrain_seeds=(lo, hi)``
+draws a fresh seed in lo..hi (inclusive) at each reset, after the terrain, so that a policy
+trains on many fields of one kind and is judged on others (worlds.yaml ``seeds``: training
+and held-out ranges). ``reset(options={"terrain_seed": s})`` asks for field ``s``: the
+evaluation pairs methods on the same (terrain seed, reset seed) episodes. Built sims are
+kept (the last ``SIM_CACHE`` of them): a new field costs ~35 ms, an episode of 30 s ~2 s.
 ``randomize`` scales friction and masses per episode (the DR baseline; ``_check_randomize``).
 """
 
@@ -30,6 +36,7 @@ from __future__ import annotations
 
 import logging
 import math
+from collections import OrderedDict
 
 import gymnasium as gym
 import numpy as np
@@ -39,7 +46,7 @@ from cobra_joint_ctrl.pid import JointPID, load_gains
 from cobra_sim import mdp
 from cobra_sim.core import CobraSim, SimulationDiverged
 from cobra_sim.params import ParamError, load_robot_params
-from cobra_sim.worlds import make_terrain
+from cobra_sim.worlds import check_seed, make_terrain
 
 log = logging.getLogger(__name__)
 
@@ -67,6 +74,19 @@ def _check_randomize(spec):
 
 
 GOAL_DISTANCE = (2.0, 4.0)   # m: the default range of an episode's goal distance
+SIM_CACHE = 8                # built (world, sim) pairs kept by CobraTerrainEnv
+
+
+def check_seed_range(seeds, name: str = "terrain_seeds"):
+    """None, or an inclusive (lo, hi) range of non-negative integer seeds."""
+    if seeds is None:
+        return None
+    if not (isinstance(seeds, (tuple, list)) and len(seeds) == 2):
+        raise ParamError(f"{name}: expected (first, last), an inclusive range of seeds, got {seeds!r}")
+    lo, hi = check_seed(seeds[0], f"{name}[0]"), check_seed(seeds[1], f"{name}[1]")
+    if hi < lo:
+        raise ParamError(f"{name}: expected first <= last, got {seeds!r}")
+    return (lo, hi)
 
 
 class CobraTerrainEnv(gym.Env):
@@ -76,14 +96,18 @@ class CobraTerrainEnv(gym.Env):
                  goal_distance: tuple[float, float] = GOAL_DISTANCE, goal_tolerance: float = 0.3,
                  start_box: float = 4.0, settle_time: float = 0.3, robot_yaml: str | None = None,
                  pid_yaml: str | None = None, render_mode: str | None = None,
-                 randomize: dict | None = None):
+                 randomize: dict | None = None, terrain_seeds: tuple[int, int] | None = None):
         names = [terrain] if isinstance(terrain, str) else list(terrain)
         if not names:
             raise ParamError("terrain: expected a name (T1..T8) or a non-empty list of names")
-        self.worlds = [make_terrain(name, terrain_seed) for name in names]
+        self.terrain_seed = check_seed(terrain_seed, "terrain_seed")
+        self.terrain_seeds = check_seed_range(terrain_seeds)
         self.terrain_names = names
-        self.world = self.worlds[0]
         self.params = load_robot_params(robot_yaml)
+        self._built: OrderedDict = OrderedDict()     # (name, seed) -> (world, sim, nominal)
+        for name in names:                          # unknown names fail here, not at a reset
+            self._select(name, self.terrain_seed if self.terrain_seeds is None else self.terrain_seeds[0])
+        self._select(names[0], self.terrain_seed if self.terrain_seeds is None else self.terrain_seeds[0])
         self.randomize = _check_randomize(randomize)
         self.episode_time = _check_range("episode_time", episode_time, 0.01, 1e5)
         if not (isinstance(goal_distance, (tuple, list)) and len(goal_distance) == 2):
@@ -98,10 +122,6 @@ class CobraTerrainEnv(gym.Env):
             raise ParamError(f"render_mode: expected None or 'rgb_array', got {render_mode!r}")
         self.render_mode = render_mode
 
-        self.sims = [CobraSim(w, self.params) for w in self.worlds]
-        self._nominal = [(sim.model.geom_friction[:, 0].copy(), sim.model.body_mass.copy()) for sim in self.sims]
-        self.sim = self.sims[0]
-        self.terrain = names[0]
         n = self.sim.n_joints
         self.pid = JointPID(n, load_gains(n, pid_yaml))
         limit = self.params.robot["joint_range"]
@@ -116,6 +136,7 @@ class CobraTerrainEnv(gym.Env):
         self.tactile_every = max(1, int(round(sim_cfg["control_rate"] / sim_cfg["tactile_rate"])))
         self.dt = self.sim.control_dt
         self._renderer = None
+        self._renderer_model = None
         self.goal_pos = np.zeros(3)
         self.goal_quat = np.array([1.0, 0, 0, 0])
         self._tactile = np.zeros(n_tax)
@@ -123,6 +144,20 @@ class CobraTerrainEnv(gym.Env):
         self._d_prev = 0.0
         self._episode_start = 0.0
         self._reached = False
+
+    def _select(self, name: str, seed: int) -> None:
+        """Make terrain ``name`` with heightfield ``seed`` the current world (built once, kept
+        among the last SIM_CACHE)."""
+        key = (name, check_seed(seed, "terrain_seed"))
+        if key not in self._built:
+            world = make_terrain(name, key[1])
+            sim = CobraSim(world, self.params)
+            self._built[key] = (world, sim, (sim.model.geom_friction[:, 0].copy(), sim.model.body_mass.copy()))
+            while len(self._built) > max(SIM_CACHE, len(self.terrain_names)):
+                self._built.popitem(last=False)
+        self._built.move_to_end(key)
+        self.world, self.sim, self._nominal = self._built[key]
+        self.terrain = name
 
     # ---------------------------------------------------------------- core loop pieces
     def advance(self, targets: np.ndarray) -> bool:
@@ -188,12 +223,18 @@ class CobraTerrainEnv(gym.Env):
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
         rng = self.np_random
-        if len(self.sims) > 1:                  # a list of terrains: one drawn per episode
-            i = int(rng.integers(len(self.sims)))
-            self.sim, self.world, self.terrain = self.sims[i], self.worlds[i], self.terrain_names[i]
+        name = self.terrain_names[0]
+        if len(self.terrain_names) > 1:         # a list of terrains: one drawn per episode
+            name = self.terrain_names[int(rng.integers(len(self.terrain_names)))]
+        if options and options.get("terrain_seed") is not None:     # the evaluation's pairing
+            seed = options["terrain_seed"]
+        elif self.terrain_seeds is not None:    # a fresh heightfield per episode
+            seed = int(rng.integers(self.terrain_seeds[0], self.terrain_seeds[1] + 1))
+        else:
+            seed = self.terrain_seed
+        self._select(name, seed)
         if self.randomize:                      # domain randomization: scale friction and link masses
-            i = self.sims.index(self.sim)
-            friction, mass = self._nominal[i]
+            friction, mass = self._nominal
             f = rng.uniform(*self.randomize.get("friction", (1.0, 1.0)))
             m = rng.uniform(*self.randomize.get("mass", (1.0, 1.0)))
             self.sim.model.geom_friction[:, 0] = friction * f
@@ -220,7 +261,8 @@ class CobraTerrainEnv(gym.Env):
         self._episode_start = self.sim.time
         self._reached = False
         self._d_prev = self.distance()
-        return self.observe(), {"distance": self._d_prev, "goal": self.goal_pos.copy(), "terrain": self.terrain}
+        return self.observe(), {"distance": self._d_prev, "goal": self.goal_pos.copy(), "terrain": self.terrain,
+                                "terrain_seed": self.world.seed}
 
     def step(self, action):
         ok = self.advance(np.asarray(action, dtype=float))
@@ -234,8 +276,12 @@ class CobraTerrainEnv(gym.Env):
     def render(self):
         if self.render_mode != "rgb_array":
             return None
+        if self._renderer is not None and self._renderer_model is not self.sim.model:
+            self._renderer.close()                  # another heightfield: another model
+            self._renderer = None
         if self._renderer is None:
             self._renderer = make_renderer(self.sim.model)
+            self._renderer_model = self.sim.model
         cam = tracking_camera(self.sim)
         self._renderer.update_scene(self.sim.data, camera=cam)
         return self._renderer.render()

@@ -112,7 +112,9 @@ def _worlds_schema() -> dict:
                         "friction": number(0.0, 5.0, exclusive_lo=True), "floor": {"type": "array", "items": layer}}),
         "traversability": record({"resolution": number(0.0, exclusive_lo=True), "lethal_slope_deg": number(0.0, 90.0),
                                   "lethal_roughness": number(0.0, exclusive_lo=True)})},
-        {"adaptation_terrains": mapping_of(terrain)})
+        {"adaptation_terrains": mapping_of(terrain),
+         "seeds": record({k: {"type": "array", "items": integer(0, 2**31 - 1), "minItems": 2, "maxItems": 2}
+                          for k in SEED_RANGES})})
 
 
 @lru_cache(maxsize=1)
@@ -124,6 +126,32 @@ def _checked_config() -> str:
         raise ConfigError(f"worlds.yaml: not valid YAML ({exc})") from None
     check(data, _worlds_schema(), "worlds.yaml")
     return _config_text()
+
+
+SEED_RANGES = ("terrain_train", "terrain_eval", "cave_train", "cave_eval")
+
+
+def seed_range(which: str) -> tuple[int, int]:
+    """worlds.yaml ``seeds.<which>``: an inclusive (first, last) range; the ranges of one kind
+    (terrain, cave) must not overlap, so that nothing is trained on what it is judged on."""
+    if which not in SEED_RANGES:
+        raise ParamError(f"seed range: unknown {which!r}; choose one of {list(SEED_RANGES)}")
+    seeds = world_config().get("seeds", {})
+    if set(seeds) != set(SEED_RANGES):
+        raise ParamError(f"worlds.yaml seeds: expected the ranges {list(SEED_RANGES)}, got {sorted(seeds)}")
+    for kind in ("terrain", "cave"):
+        (a0, a1), (b0, b1) = seeds[f"{kind}_train"], seeds[f"{kind}_eval"]
+        if a1 < a0 or b1 < b0 or not (a1 < b0 or b1 < a0):
+            raise ParamError(f"worlds.yaml seeds: {kind}_train {seeds[f'{kind}_train']} and {kind}_eval "
+                             f"{seeds[f'{kind}_eval']} must be ranges [first, last] that do not overlap")
+    lo, hi = seeds[which]
+    return int(lo), int(hi)
+
+
+def seed_list(which: str) -> list[int]:
+    """Every seed of ``seed_range(which)``, in order."""
+    lo, hi = seed_range(which)
+    return list(range(lo, hi + 1))
 
 
 def world_config() -> dict:

@@ -103,6 +103,22 @@ adaptation_terrains:
     layers:
       - {amplitude: 0.35, wavelength: 4.0, octaves: 2, ridged: false}
 
+# Seeds of the heightfields and caves, as inclusive ranges [first, last], disjoint.
+# - terrain_train: training draws a fresh heightfield from here at every episode
+#   (CobraTerrainEnv terrain_seeds; scripts/train.py's default). The policies shipped before
+#   this protocol trained on seed 0 alone, which lies in this range.
+# - terrain_eval: the held-out fields no policy trains on. scripts/evaluate.py
+#   generalization's default (--terrain-seeds): episode k of a cell runs on field
+#   first + (k mod count) with reset seed --seeds + k, so that every method meets the same
+#   (terrain seed, reset seed) episodes and is compared with paired differences.
+# - cave_train: for training on cave floors; nothing trains there yet.
+# - cave_eval: the caves of scripts/evaluate.py caves (--cave-seeds) and of the report.
+seeds:
+  terrain_train: [0, 9999]
+  terrain_eval: [100000, 100039]
+  cave_train: [1000, 1999]
+  cave_eval: [0, 4]
+
 cave:
   width: 155.0          # m (x), paper section 4
   height: 102.0         # m (y)

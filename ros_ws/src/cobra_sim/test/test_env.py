@@ -70,3 +70,25 @@ def test_bad_kwargs():
         gym.make("CobraTerrain-v0", terrain_seed=1.5)
     with pytest.raises(ParamError, match="goal_distance"):
         gym.make("CobraTerrain-v0", goal_distance=(3.0, 1.0))
+
+
+def test_terrain_seeds_draw_a_field_per_episode_and_the_reset_option_picks_one():
+    """terrain_seeds: a fresh heightfield from the range at each reset, deterministic per reset
+    seed; options={"terrain_seed": s} runs field s (the evaluation's pairing); a fixed
+    terrain_seed keeps the one field."""
+    env = gym.make("CobraTerrain-v0", terrain="T2", terrain_seeds=(10, 20), episode_time=0.1)
+    drawn = [env.reset(seed=s)[1]["terrain_seed"] for s in range(8)]
+    assert all(10 <= d <= 20 for d in drawn) and len(set(drawn)) > 2
+    assert env.reset(seed=3)[1]["terrain_seed"] == drawn[3]
+    first = env.unwrapped.world.heights.copy()
+    _, info = env.reset(seed=3, options={"terrain_seed": 12345})
+    assert info["terrain_seed"] == 12345 and env.unwrapped.world.seed == 12345
+    assert not np.array_equal(env.unwrapped.world.heights, first)
+    fixed = gym.make("CobraTerrain-v0", terrain="T2", terrain_seed=7, episode_time=0.1)
+    assert {fixed.reset(seed=s)[1]["terrain_seed"] for s in range(4)} == {7}
+
+
+@pytest.mark.parametrize("seeds", [(5, 1), (-1, 3), (1.5, 2), (1, 2, 3), "0-9"])
+def test_a_bad_terrain_seed_range_is_refused(seeds):
+    with pytest.raises(ParamError, match="terrain_seeds"):
+        gym.make("CobraTerrain-v0", terrain="T1", terrain_seeds=seeds)

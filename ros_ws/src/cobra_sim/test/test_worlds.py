@@ -102,3 +102,14 @@ def test_slope_and_roughness_of_known_surfaces():
     bumps = 0.02 * ((-1.0) ** (np.add.outer(np.arange(21), np.arange(21))))
     slope, rough = score_cells(bumps, 0.1, 0.5)
     assert np.allclose(rough, 0.02, atol=2e-3)
+
+
+def test_seed_ranges_are_disjoint_and_held_out():
+    """worlds.yaml seeds: training and evaluation ranges of each kind do not overlap."""
+    from cobra_sim.worlds import seed_list, seed_range
+    for kind in ("terrain", "cave"):
+        train, held = set(seed_list(f"{kind}_train")), set(seed_list(f"{kind}_eval"))
+        assert train and held and not train & held
+    assert seed_range("cave_eval") == (0, 4)            # the report's caves
+    with pytest.raises(ParamError, match="unknown"):
+        seed_range("terrain_test")

@@ -15,11 +15,14 @@ from cobra_local_nav.policies import ScriptedSteering
 
 
 def run_episodes(env, policy, seeds) -> list[dict]:
-    """[{return, r1, r2, success, length}] of one episode per reset seed (r1, r2: the sums of
-    the two reward terms, for comparing envs whose steps differ in length)."""
+    """[{return, r1, r2, success, length, seed, terrain_seed}] of one episode per seed (r1, r2:
+    the sums of the two reward terms, for comparing envs whose steps differ in length). A seed
+    is a reset seed, or a (terrain seed, reset seed) pair: the episode then runs on that
+    heightfield (CobraTerrainEnv's reset option), so that methods meet the same episodes."""
     out = []
     for s in seeds:
-        obs, _ = env.reset(seed=int(s))
+        terrain_seed, s = (int(s[0]), int(s[1])) if isinstance(s, (tuple, list)) else (None, int(s))
+        obs, start = env.reset(seed=s, options=None if terrain_seed is None else {"terrain_seed": terrain_seed})
         reset = getattr(policy, "reset", None)
         if reset is not None:
             reset()
@@ -28,8 +31,37 @@ def run_episodes(env, policy, seeds) -> list[dict]:
             obs, r, terminated, truncated, info = env.step(policy(env, obs))
             total, n, done = total + float(r), n + 1, terminated or truncated
             r1, r2 = r1 + float(info.get("r1", 0.0)), r2 + float(info.get("r2", 0.0))
-        out.append({"return": total, "r1": r1, "r2": r2, "success": bool(info.get("success", False)), "length": n})
+        out.append({"return": total, "r1": r1, "r2": r2, "success": bool(info.get("success", False)), "length": n,
+                    "seed": s, "terrain_seed": start.get("terrain_seed")})
     return out
+
+
+def episode_pairs(first_seed: int, n: int, terrain_seeds: tuple[int, int]) -> list[tuple[int, int]]:
+    """The (terrain seed, reset seed) of n evaluation episodes: episode k on heightfield
+    first + (k mod count) of the inclusive ``terrain_seeds`` range, with reset seed first_seed + k."""
+    lo, hi = terrain_seeds
+    return [(lo + k % (hi - lo + 1), first_seed + k) for k in range(n)]
+
+
+def summary(returns) -> dict:
+    """Mean, std, standard error of the mean: std (ddof 1) / sqrt(n) and n of a cell, with its
+    per-episode returns in episode order (for paired differences)."""
+    r = np.asarray(returns, float)
+    n = len(r)
+    sem = float(r.std(ddof=1) / np.sqrt(n)) if n > 1 else float("nan")
+    return {"mean": float(r.mean()), "std": float(r.std()), "sem": sem, "n": n, "returns": [float(x) for x in r]}
+
+
+def paired(a, b) -> dict:
+    """The paired difference a - b of two methods' returns on the same episodes: its mean,
+    standard error and their ratio (a beats b only at z >= 2: DEVELOPERS' rule)."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    if a.shape != b.shape or len(a) < 2:
+        raise ValueError(f"paired: expected two equal runs of >= 2 episodes, got {a.shape} and {b.shape}")
+    d = a - b
+    sem = float(d.std(ddof=1) / np.sqrt(len(d)))
+    return {"diff": float(d.mean()), "sem": sem, "z": float(d.mean() / sem) if sem > 0 else float("nan"),
+            "ratio": float(a.mean() / b.mean()) if b.mean() else float("nan"), "n": len(d)}
 
 
 def actor_policy(actor):

@@ -13,7 +13,10 @@ import uuid
 import numpy as np
 import torch
 
-from cobra_local_nav.learning.sac import SquashedGaussianActor, act, scale_action, unscale_action
+from cobra_local_nav.learning.sac import SquashedGaussianActor, act, colored_noise, scale_action, unscale_action
+
+NOISE = {"white": 0.0, "pink": 1.0, "red": 2.0}     # exploration: the beta of colored_noise
+NOISE_STEPS = 256                                    # the noise drawn at once (then drawn afresh)
 
 
 def flatten_obs(space, obs) -> np.ndarray:
@@ -24,7 +27,8 @@ def flatten_obs(space, obs) -> np.ndarray:
 
 def make_actor(spec: dict, env):
     """The actor module that ``spec`` names, sized for ``env``'s spaces:
-    {"kind": "gaussian", "hidden": [...]}  a SAC actor (continuous actions);
+    {"kind": "gaussian", "hidden": [...]}  a SAC actor (continuous actions); an optional
+        "noise" (white, pink, red: NOISE) colours its exploration along each episode;
     {"kind": "adaptors", "arch": "dec" | "central"}  the Adaptors (cobra_local_nav.learning.adaptors)."""
     from gymnasium import spaces
     obs_dim = int(spaces.flatdim(env.observation_space))
@@ -74,6 +78,10 @@ class RolloutWorker:
         self.warmup_hold = int(warmup_hold)
         self.teacher = None
         self.gait_teachers = {}
+        noise = actor_spec.get("noise", "white")
+        if noise not in NOISE:
+            raise ValueError(f"actor spec: noise must be one of {list(NOISE)}, got {noise!r}")
+        self.beta = NOISE[noise]
         self._reset()
 
     def _reset(self) -> None:
@@ -81,6 +89,7 @@ class RolloutWorker:
         self.ep_return, self.ep_len = 0.0, 0
         self.teacher = None                       # the scripted teacher starts afresh
         self.hold_left, self.hold_gait = 0, 0     # the library warm-up starts a new segment
+        self.noise, self.noise_at = None, 0       # colored exploration noise starts afresh
 
     def _warmup_action(self, warmup: str) -> np.ndarray:
         """A warm-up action: uniform (``random``, SAC's usual start); on CobraAdaptive-v0,
@@ -92,6 +101,8 @@ class RolloutWorker:
         scripted gait steered toward the goal (evaluate.scripted, the teacher of the
         behaviour-cloning start), or a shipped library gait ``M<i>`` (the curriculum's next
         round), plus Gaussian noise of std ``warmup_noise``, in [-1, 1]."""
+        if warmup == "base":            # a residual action: the base gait, plus noise
+            return np.clip(self.rng.normal(0.0, self.warmup_noise, self.act_dim), -1.0, 1.0)
         if warmup == "random":
             if self.discrete:
                 return self.rng.integers(0, self.nvec).astype(np.float64)
@@ -140,7 +151,12 @@ class RolloutWorker:
         """The actor's action for one flat observation: in [-1, 1] (continuous), or the
         option indices (Adaptors: sampled from each head's softmax, or its most likely)."""
         if not self.discrete:
-            return act(self.actor, obs, deterministic)
+            eps = None
+            if not deterministic and self.beta > 0:        # correlated along the episode
+                if self.noise is None or self.noise_at >= len(self.noise):
+                    self.noise, self.noise_at = colored_noise(self.beta, NOISE_STEPS, self.act_dim, self.rng), 0
+                eps, self.noise_at = self.noise[self.noise_at], self.noise_at + 1
+            return act(self.actor, obs, deterministic, eps)
         with torch.no_grad():
             logits = self.actor(torch.as_tensor(obs).unsqueeze(0))[0]
         if deterministic:

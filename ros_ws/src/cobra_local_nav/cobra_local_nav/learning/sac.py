@@ -13,6 +13,10 @@ numbers below are that paper's.
 - Temperature: J(alpha) = E[-alpha (log pi(a|s) + H_target)]                    (eq. 18)
   with the usual H_target = -dim(A); optimized through log alpha.
 Actions live in [-1, 1]^d; ``scale_action`` maps them onto an env's box.
+Options for a residual action (cobra_local_nav.residual; README "Phase 1"): ``zero_mean_init``
+starts the actor's mean layer at zero, so that its deterministic action is 0 (the base gait)
+and ``init_log_std`` sets its first spread; ``layer_norm`` puts LayerNorm after each hidden
+layer of the critics (as in DroQ / CrossQ, which keeps several updates per env step stable).
 """
 
 from __future__ import annotations
@@ -40,13 +44,18 @@ class SACConfig:
     bc_loss: str = "log_prob"              # cloning loss: "log_prob" (-log pi(a|s)) or "mse"
                                            # (|tanh(mu(s)) - a|^2: the deterministic action's error)
     autotune: bool = True
+    layer_norm: bool = False               # LayerNorm in the critics' hidden layers
+    zero_mean_init: bool = False           # the actor's mean layer starts at zero (a residual's base)
+    init_log_std: float | None = None      # the actor's first log-std (its bias; weights zeroed)
 
 
-def mlp(sizes, out_act=None) -> nn.Sequential:
+def mlp(sizes, out_act=None, layer_norm: bool = False) -> nn.Sequential:
     layers = []
     for i, (a, b) in enumerate(zip(sizes[:-1], sizes[1:])):
         layers.append(nn.Linear(a, b))
         if i < len(sizes) - 2:
+            if layer_norm:
+                layers.append(nn.LayerNorm(b))
             layers.append(nn.ReLU())
     if out_act is not None:
         layers.append(out_act)
@@ -67,13 +76,16 @@ class SquashedGaussianActor(nn.Module):
         self.mu = nn.Linear(hidden[-1], act_dim)
         self.log_std = nn.Linear(hidden[-1], act_dim)
 
-    def forward(self, obs: torch.Tensor, deterministic: bool = False):
-        """(action in [-1, 1], log pi(action|obs)) per eqs. 11 and 21."""
+    def forward(self, obs: torch.Tensor, deterministic: bool = False, eps: torch.Tensor | None = None):
+        """(action in [-1, 1], log pi(action|obs)) per eqs. 11 and 21; ``eps`` is the standard
+        normal draw of eq. 11 when the caller has its own (colored_noise: correlated in time)."""
         h = self.body(obs)
         mu = self.mu(h)
         log_std = torch.clamp(self.log_std(h), LOG_STD_MIN, LOG_STD_MAX)
         std = log_std.exp()
-        u = mu if deterministic else mu + std * torch.randn_like(mu)          # eq. 11
+        if eps is None and not deterministic:
+            eps = torch.randn_like(mu)
+        u = mu if deterministic else mu + std * eps                            # eq. 11
         return torch.tanh(u), squashed_log_prob(u, mu, log_std)
 
 
@@ -87,10 +99,10 @@ class SquashedGaussianActor(nn.Module):
 
 
 class TwinQ(nn.Module):
-    def __init__(self, obs_dim: int, act_dim: int, hidden=(256, 256)):
+    def __init__(self, obs_dim: int, act_dim: int, hidden=(256, 256), layer_norm: bool = False):
         super().__init__()
-        self.q1 = mlp([obs_dim + act_dim, *hidden, 1])
-        self.q2 = mlp([obs_dim + act_dim, *hidden, 1])
+        self.q1 = mlp([obs_dim + act_dim, *hidden, 1], layer_norm=layer_norm)
+        self.q2 = mlp([obs_dim + act_dim, *hidden, 1], layer_norm=layer_norm)
 
     def forward(self, obs, act):
         x = torch.cat([obs, act], dim=-1)
@@ -104,8 +116,15 @@ class SAC:
         torch.manual_seed(seed)
         self.config, self.obs_dim, self.act_dim = config, obs_dim, act_dim
         self.actor = SquashedGaussianActor(obs_dim, act_dim, config.hidden)
-        self.critic = TwinQ(obs_dim, act_dim, config.hidden)
-        self.critic_target = TwinQ(obs_dim, act_dim, config.hidden)
+        with torch.no_grad():
+            if config.zero_mean_init:          # a = tanh(0) = 0: the residual's base exactly
+                self.actor.mu.weight.zero_()
+                self.actor.mu.bias.zero_()
+            if config.init_log_std is not None:
+                self.actor.log_std.weight.zero_()
+                self.actor.log_std.bias.fill_(float(config.init_log_std))
+        self.critic = TwinQ(obs_dim, act_dim, config.hidden, config.layer_norm)
+        self.critic_target = TwinQ(obs_dim, act_dim, config.hidden, config.layer_norm)
         self.critic_target.load_state_dict(self.critic.state_dict())
         for p in self.critic_target.parameters():
             p.requires_grad_(False)
@@ -224,11 +243,28 @@ class SAC:
             self.target_entropy = float(state["target_entropy"])
 
 
-def act(actor: SquashedGaussianActor, obs: np.ndarray, deterministic: bool = False) -> np.ndarray:
-    """One action in [-1, 1] for one observation (numpy in, numpy out)."""
+def act(actor: SquashedGaussianActor, obs: np.ndarray, deterministic: bool = False,
+        eps: np.ndarray | None = None) -> np.ndarray:
+    """One action in [-1, 1] for one observation (numpy in, numpy out); ``eps``: eq. 11's draw."""
     with torch.no_grad():
-        a, _ = actor(torch.as_tensor(obs, dtype=torch.float32).unsqueeze(0), deterministic)
+        e = None if eps is None else torch.as_tensor(eps, dtype=torch.float32).unsqueeze(0)
+        a, _ = actor(torch.as_tensor(obs, dtype=torch.float32).unsqueeze(0), deterministic, e)
     return a.squeeze(0).numpy()
+
+
+def colored_noise(beta: float, steps: int, dim: int, rng: np.random.Generator) -> np.ndarray:
+    """(steps, dim) Gaussian noise with power spectrum ~ 1/f^beta along the steps, each column
+    of zero mean and unit variance: beta 0 is white, 1 pink, 2 red (Eberhard et al., "Pink
+    Noise Is All You Need", ICLR 2023: exploration correlated in time, for actions held long)."""
+    if steps < 2:
+        return rng.standard_normal((steps, dim))
+    f = np.fft.rfftfreq(steps)
+    f[0] = f[1]                                          # no infinite power at f = 0
+    amp = f ** (-beta / 2.0)
+    spec = amp[:, None] * (rng.standard_normal((len(f), dim)) + 1j * rng.standard_normal((len(f), dim)))
+    x = np.fft.irfft(spec, n=steps, axis=0)
+    x -= x.mean(axis=0)
+    return x / np.maximum(x.std(axis=0), 1e-12)
 
 
 def scale_action(a: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:

@@ -9,11 +9,12 @@ Fig. 7), with checkpoints that a killed run resumes from.
 - A Ray worker that dies is restarted by Ray (max_restarts=-1), which re-runs the collect it
   was on; the restarted worker reports weight version -1, and the learner re-sends it the
   weights (its chunk is kept: off-policy data from an older actor is still valid data).
-- Every ``checkpoint_every`` env steps the run folder gets ``checkpoints/step_<n>/`` (SAC state
-  via torch.save, loaded back with weights_only=True; the replay as .npz without pickle;
-  counters and RNG states as JSON), written to a .tmp folder and renamed, then ``latest``
-  pointed at it (write + rename). ``resume`` picks ``latest`` up: the replay, the step and
-  update counters and the CSV carry on.
+- Every ``checkpoint_every`` env steps the run folder gets a full checkpoint
+  (``checkpoints/step_<n>/``) and a compact one (``compact/``, at most ``compact_mb`` MB of
+  the replay: one to commit); learning/checkpoint.py says what each holds. ``resume`` picks
+  the full ``latest`` up: the replay, the step and update counters and the CSV carry on.
+  ``resume_from`` (a compact checkpoint, e.g. one committed from another machine) does the
+  same into a new run folder with the replay's sample.
 - Curves go to ``progress.csv`` and TensorBoard event files in ``tb/``.
 """
 
@@ -22,7 +23,6 @@ from __future__ import annotations
 import csv
 import json
 import os
-import shutil
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from cobra_local_nav.learning.checkpoint import load_checkpoint, load_compact, save_checkpoint, save_compact  # noqa: F401
 from cobra_local_nav.learning.replay import ReplayBuffer
 from cobra_local_nav.library import LIBRARY, load_teacher
 from cobra_local_nav.learning.discrete_sac import DiscreteSAC, DiscreteSACConfig
@@ -48,7 +49,8 @@ class TrainConfig:
                                        # a shipped library gait "M<i>" (the actor starts as it too),
                                        # "auto" (scripts/train.py: the best scripted gait on the terrain),
                                        # "auto_library" (... the best shipped library gait: the next round),
-                                       # or on CobraAdaptive-v0 "library" (the whole body on one gait at a time)
+                                       # or on CobraAdaptive-v0 "library" (the whole body on one gait at a time),
+                                       # or "base": a residual action of 0 plus noise (the base gait itself)
     warmup_noise: float = 0.1          # std of the noise on the teacher's actions (in [-1, 1] units);
                                        # "library": each joint's probability of a uniform gait instead
     warmup_hold: int = 10              # "library": env steps each whole-body gait is held
@@ -65,6 +67,9 @@ class TrainConfig:
     chunk: int = 50                    # transitions per worker call
     sync_every: int = 50               # updates between weight pushes
     checkpoint_every: int = 5_000      # env steps
+    compact_mb: float = 4.0            # the compact checkpoint's replay sample (MB; <= 10 to commit)
+    exploration: str = "white"         # sac's exploration noise along an episode: white, pink or red
+                                       # (rollout.NOISE; colored_noise in sac.py)
     log_every: int = 1_000             # env steps
     eval_episodes: int = 5
     eval_every: int = 10_000           # env steps (and at the end); the best actor is kept
@@ -86,7 +91,7 @@ class TrainConfig:
             raise ValueError(f"training config: algo must be sac or discrete_sac and adaptors dec or central, "
                              f"got {cfg.algo!r}, {cfg.adaptors!r}")
         from cobra_local_nav.gaits import gait_names
-        allowed = (["random", "auto", "auto_library", "library"] + [f"scripted_{g}" for g in gait_names()]
+        allowed = (["random", "auto", "auto_library", "library", "base"] + [f"scripted_{g}" for g in gait_names()]
                    + list(LIBRARY) if cfg.algo == "sac" else ["random", "library"])
         if cfg.warmup not in allowed:
             raise ValueError(f"training config: warmup must be one of {allowed} for {cfg.algo}, got {cfg.warmup!r}")
@@ -95,6 +100,10 @@ class TrainConfig:
         if cfg.algo == "discrete_sac" and (cfg.bc_updates or cfg.warmup_entropy):
             raise ValueError("training config: bc_updates and warmup_entropy are for sac (discrete_sac's warm "
                              "start is critic_warmup, its target entropy discrete.target_entropy_fraction)")
+        if cfg.exploration not in ("white", "pink", "red"):
+            raise ValueError(f"training config: exploration must be white, pink or red, got {cfg.exploration!r}")
+        if not 0.0 <= cfg.compact_mb <= 10.0:
+            raise ValueError(f"training config: compact_mb must be in [0, 10] MB (it is committed), got {cfg.compact_mb!r}")
         if cfg.warmup_hold < 1 or not 0.0 <= cfg.warmup_noise <= (1.0 if cfg.algo == "discrete_sac" else 2.0):
             raise ValueError(f"training config: warmup_hold must be >= 1 and warmup_noise a probability "
                              f"(discrete_sac) or a std <= 2, got {cfg.warmup_hold!r}, {cfg.warmup_noise!r}")
@@ -186,7 +195,8 @@ class Workers:
 
 def actor_spec(cfg: TrainConfig) -> dict:
     if cfg.algo == "sac":
-        return {"kind": "gaussian", "hidden": list(cfg.sac.hidden)}
+        spec = {"kind": "gaussian", "hidden": list(cfg.sac.hidden)}
+        return spec if cfg.exploration == "white" else {**spec, "noise": cfg.exploration}
     return {"kind": "adaptors", "arch": cfg.adaptors}
 
 
@@ -207,48 +217,10 @@ def actor_tensors(sac) -> dict:
     return {k: v.detach().clone() for k, v in sac.actor.state_dict().items()}
 
 
-# ----------------------------------------------------------------- checkpoints
-def save_checkpoint(run: Path, sac: SAC, buf: ReplayBuffer, counters: dict, keep: int = 2) -> Path:
-    root = run / "checkpoints"
-    root.mkdir(parents=True, exist_ok=True)
-    final = root / f"step_{counters['env_steps']:09d}"
-    tmp = root / (final.name + ".tmp")
-    shutil.rmtree(tmp, ignore_errors=True)
-    tmp.mkdir()
-    torch.save(sac.state_dict(), tmp / "sac.pt")
-    state = buf.state()
-    np.savez(tmp / "replay.npz", **state["data"])
-    meta = {k: v for k, v in state.items() if k != "data"}
-    (tmp / "state.json").write_text(json.dumps({"counters": counters, "replay": meta}))
-    if final.exists():
-        shutil.rmtree(final)
-    os.replace(tmp, final)
-    latest_tmp = root / "latest.tmp"
-    latest_tmp.write_text(final.name)
-    os.replace(latest_tmp, root / "latest")
-    for old in sorted(p for p in root.glob("step_*") if p.is_dir() and not p.name.endswith(".tmp"))[:-keep]:
-        shutil.rmtree(old)
-    return final
-
-
-def load_checkpoint(run: Path, sac: SAC):
-    root = run / "checkpoints"
-    latest = root / "latest"
-    if not latest.is_file():
-        raise FileNotFoundError(f"no checkpoint to resume in {root} (start without --resume)")
-    folder = root / latest.read_text().strip()
-    state = torch.load(folder / "sac.pt", weights_only=True)
-    sac.load_state_dict(state)
-    meta = json.loads((folder / "state.json").read_text())
-    with np.load(folder / "replay.npz", allow_pickle=False) as z:
-        data = {k: z[k] for k in z.files}
-    buf = ReplayBuffer.from_state({"data": data, **meta["replay"]})
-    return buf, meta["counters"]
-
-
 # ----------------------------------------------------------------- the loop
 def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: int = 0,
-          address: str | None = None, resume: bool = False, progress: bool = True) -> dict:
+          address: str | None = None, resume: bool = False, progress: bool = True,
+          resume_from: Path | None = None) -> dict:
     run = Path(run)
     run.mkdir(parents=True, exist_ok=True)
     from gymnasium import spaces
@@ -256,7 +228,9 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
     obs_dim = int(spaces.flatdim(probe.observation_space))
     act_dim = int(np.prod(probe.action_space.shape))
     sac = make_learner(cfg, probe, seed)
-    if cfg.warmup in LIBRARY and not resume:
+    if resume and resume_from is not None:
+        raise ValueError("resume (this run's full checkpoint) or resume_from (a compact one), not both")
+    if cfg.warmup in LIBRARY and not resume and resume_from is None:
         # The curriculum's next round: the actor starts as the library gait it continues.
         sac.actor.load_state_dict(load_teacher(cfg.warmup, probe).state_dict())
     probe.close()
@@ -265,6 +239,8 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
     buf = ReplayBuffer(obs_dim, act_dim, cfg.buffer_size, seed)
     if resume:
         buf, counters = load_checkpoint(run, sac)
+    elif resume_from is not None:
+        buf, counters = load_compact(resume_from, sac, run, cfg.buffer_size)
     (run / "config.json").write_text(json.dumps({"env": env_spec, "train": asdict(cfg), "seed": seed,
                                                  "workers": workers, "obs_dim": obs_dim, "act_dim": act_dim}, indent=2))
     # Workers' episode seeds derive from the run seed and the step count, so a resumed run does
@@ -274,7 +250,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
     pool.push(actor_tensors(sac), counters["version"])
     from torch.utils.tensorboard import SummaryWriter
     tb = SummaryWriter(str(run / "tb"))
-    new_csv = not (run / "progress.csv").exists() or not resume
+    new_csv = not (run / "progress.csv").exists() or not (resume or resume_from is not None)
     csv_file = open(run / "progress.csv", "w" if new_csv else "a", newline="")
     writer = csv.DictWriter(csv_file, fieldnames=CSV_FIELDS)
     if new_csv:
@@ -304,8 +280,9 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
         return ret
 
     try:
-        if cfg.warmup in LIBRARY and counters["env_steps"] == 0:
-            evaluate(0)             # the library gait it starts from is a candidate too
+        starts_as_teacher = cfg.warmup in LIBRARY or (cfg.algo == "sac" and cfg.sac.zero_mean_init)
+        if starts_as_teacher and counters["env_steps"] == 0:
+            evaluate(0)             # the gait it starts from (library gait, residual's base) is a candidate too
         while counters["env_steps"] < cfg.total_steps:
             out = pool.next_chunk(cfg.chunk, cfg.warmup if counters["env_steps"] < cfg.start_steps else None)
             n = len(out["batch"]["rew"])
@@ -374,6 +351,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
                 last_ckpt = steps
                 counters["wall_s"] = wall0 + time.monotonic() - t0
                 save_checkpoint(run, sac, buf, counters)
+                save_compact(run, sac, buf, counters, cfg.compact_mb)
     finally:
         if bar is not None:
             bar.close()

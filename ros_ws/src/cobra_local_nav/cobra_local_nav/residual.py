@@ -1,0 +1,95 @@
+"""A residual gait: a steered scripted gait plus a learned correction (ROS-free, torch-free).
+
+The action of a residual policy is a in [-1, 1]^7. The CPG inputs it stands for are
+
+    p = base(s) + lambda * h * a[:6]            the 6 wave parameters (gaits.FIELDS)
+    c = a[6] * yaw_offset * sign                an offset on the yaw joints alone
+
+where base(s) is the scripted gait steered toward the goal (policies.ScriptedSteering: the
+preset's wave with the sign of omega chosen for the side the goal is on), h is each wave
+field's half range, and lambda = ``scale``. The corrections of omega and delta, and the yaw
+offset, are taken in the direction of travel (times sign = the sign of the base's omega), so
+that "a little faster" or "turn into the goal" means the same whichever way the steering sends
+the robot. At a = 0 the CPG inputs are exactly the base's: a residual actor whose mean layer
+starts at zero starts as its teacher. The yaw-only offset is the lever that the wave action
+cannot say (its one delta offsets yaw and pitch joints alike): README "Phase 1" measured that
+a yaw offset of c x sign(omega) straightens sidewinding. The result is clipped to the CPG
+input ranges of cpg_env.action_bounds (BRIEF's |delta| <= 0.1).
+
+The policy sees the 21-D state and ``features()``: the base's direction sign and whether it
+is moving (0 within the stop radius), the two things about the base that the state does not
+hold. CobraCPG-v0 (``action="residual"``) and /local_nav (learned.GaitPolicy) both run this
+class, so the gait trained is the gait run.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cobra_local_nav.gaits import FIELDS, wave_inputs
+
+RESIDUAL_DIM = len(FIELDS) + 1          # the 6 wave fields and the yaw offset
+FEATURES = 2                            # direction sign, moving
+
+
+class ResidualWave:
+    def __init__(self, gait: str, scale: float = 0.25, yaw_offset: float = 0.1, n: int = 11,
+                 first_is_yaw: bool = True):
+        from cobra_local_nav.cpg_env import action_bounds
+        from cobra_local_nav.gaits import get_gait
+        if not (isinstance(scale, (int, float)) and 0.0 <= scale <= 1.0):
+            raise ValueError(f"residual scale: expected a number in [0, 1], got {scale!r}")
+        if not (isinstance(yaw_offset, (int, float)) and 0.0 <= yaw_offset <= 0.1):
+            raise ValueError(f"residual yaw_offset: expected a number in [0, 0.1] rad (BRIEF's delta range), "
+                             f"got {yaw_offset!r}")
+        self.gait_name = gait
+        self.gait = get_gait(gait)                 # ValueError for an unknown preset
+        self.scale, self.yaw_offset = float(scale), float(yaw_offset)
+        self.n, self.first_is_yaw = n, first_is_yaw
+        lo = np.array([a for a, _ in FIELDS.values()])
+        hi = np.array([b for _, b in FIELDS.values()])
+        self.field_lo, self.field_hi, self.half = lo, hi, (hi - lo) / 2
+        self.omega_k, self.delta_k = list(FIELDS).index("omega"), list(FIELDS).index("delta")
+        self.full_lo, self.full_hi = action_bounds(n)
+        self.yaw = (np.arange(n) % 2 == 0) == first_is_yaw
+        self.reset()
+
+    def reset(self) -> None:
+        """A new episode: the steering's evidence of which omega goes left starts afresh."""
+        from cobra_local_nav.policies import ScriptedSteering
+        self.steer = ScriptedSteering(self.gait_name, self.n, self.first_is_yaw)
+        self.sign, self.moving = 1.0 if self.gait.omega >= 0 else -1.0, 1.0
+
+    def base(self, x: float, y: float, yaw: float, goal_x: float, goal_y: float) -> np.ndarray:
+        """The steered gait's 6 wave parameters for this pose and goal (one policy step: call
+        it once per step, as it updates the steering's evidence)."""
+        d = self.steer.act(x, y, yaw, goal_x, goal_y)
+        g = self.gait
+        self.moving = float(d.R.any())
+        omega = float(d.omega[0])
+        if self.moving:
+            self.sign = 1.0 if omega >= 0 else -1.0
+        return np.array([self.moving * g.R_yaw, self.moving * g.R_pitch, g.kappa, g.psi, omega, g.delta])
+
+    def features(self) -> np.ndarray:
+        """What the policy sees of the base beside the state: (sign, moving), float32."""
+        return np.array([self.sign, self.moving], np.float32)
+
+    def inputs(self, base: np.ndarray, a: np.ndarray):
+        """(R, omega, theta, delta) of the CPG for the base's wave and the residual ``a``."""
+        a = np.clip(np.asarray(a, float), -1.0, 1.0)
+        if a.shape != (RESIDUAL_DIM,):
+            raise ValueError(f"residual action: expected {RESIDUAL_DIM} values, got shape {a.shape}")
+        step = self.scale * self.half * a[:-1]
+        step[[self.omega_k, self.delta_k]] *= self.sign          # in the direction of travel
+        p = np.clip(base + step, self.field_lo, self.field_hi)
+        R, omega, theta, delta = wave_inputs(*p, n=self.n, first_is_yaw=self.first_is_yaw)
+        delta = delta + np.where(self.yaw, a[-1] * self.yaw_offset * self.sign, 0.0)
+        n = self.n
+        R, omega = np.clip(R, self.full_lo[:n], self.full_hi[:n]), np.clip(omega, self.full_lo[n:2 * n], self.full_hi[n:2 * n])
+        delta = np.clip(delta, self.full_lo[3 * n - 1:], self.full_hi[3 * n - 1:])
+        return R, omega, theta, delta
+
+    def step(self, x, y, yaw, goal_x, goal_y, a):
+        """base then inputs: the CPG inputs of one policy step."""
+        return self.inputs(self.base(x, y, yaw, goal_x, goal_y), a)

@@ -1,0 +1,48 @@
+"""The residual gait (cobra_local_nav.residual): base(s) + lambda * a and a yaw-only offset,
+in CobraCPG-v0 (action: residual) and in /local_nav's GaitActor alike."""
+
+import numpy as np
+import pytest
+
+from cobra_local_nav.learning.evaluate import run_episodes, scripted
+from cobra_local_nav.learning.rollout import make_env
+from cobra_local_nav.residual import FEATURES, RESIDUAL_DIM, ResidualWave
+
+KW = {"tactile": False, "terrain": "T1", "episode_time": 3.0}
+
+
+def test_a_zero_residual_is_the_steered_scripted_gait_exactly():
+    """At a = 0 the residual env gives the same episodes, to the bit, as the steered preset."""
+    res = make_env({"id": "CobraCPG-v0", "kwargs": {**KW, "action": "residual", "base_gait": "sidewinding"}})
+    full = make_env({"id": "CobraCPG-v0", "kwargs": {**KW, "action": "full"}})
+    assert res.observation_space.shape == (21 + FEATURES,) and res.action_space.shape == (RESIDUAL_DIM,)
+    episodes = [(5, 1), (6, 2)]
+    a = run_episodes(res, lambda env, obs: np.zeros(RESIDUAL_DIM), episodes)
+    b = run_episodes(full, scripted("sidewinding"), episodes)
+    assert [e["return"] for e in a] == [e["return"] for e in b]
+    c = run_episodes(res, lambda env, obs: np.r_[np.zeros(RESIDUAL_DIM - 1), 1.0], episodes)
+    assert [e["return"] for e in c] != [e["return"] for e in a]          # the offset acts
+
+
+def test_corrections_act_in_the_direction_of_travel_and_stay_in_range():
+    r = ResidualWave("sidewinding", scale=0.5, yaw_offset=0.1)
+    a = np.zeros(RESIDUAL_DIM)
+    a[4], a[6] = 1.0, 1.0                           # faster, and the yaw offset
+    for sign in (1.0, -1.0):
+        r.sign = sign
+        base = np.array([0.9, 0.4, 0.5, 1.5708, 5.0 * sign, 0.0])
+        R, omega, theta, delta = r.inputs(base, a)
+        assert np.all(np.abs(omega) <= 5.0) and np.all(np.sign(omega) == sign)   # clipped at the bound
+        assert np.allclose(delta[0::2], 0.1 * sign) and np.allclose(delta[1::2], 0.0)
+    r.sign = 1.0
+    R, *_ = r.inputs(np.array([0.9, 0.4, 0.5, 1.5708, 5.0, 0.0]), -np.ones(RESIDUAL_DIM))
+    assert np.all(R >= 0.0)
+    with pytest.raises(ValueError, match="7 values"):
+        r.inputs(np.zeros(6), np.zeros(3))
+    with pytest.raises(ValueError, match="yaw_offset"):
+        ResidualWave("sidewinding", yaw_offset=0.5)
+
+
+def test_a_residual_env_needs_no_touch():
+    with pytest.raises(ValueError, match="tactile"):
+        make_env({"id": "CobraCPG-v0", "kwargs": {**KW, "tactile": True, "action": "residual"}})
