@@ -40,7 +40,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _bootstrap import ROOT, bootstrap  # noqa: E402
-from evaluation.generalization import cell, mixing_cell, mixing_table, paired_table, table  # noqa: E402
+from evaluation.generalization import cell, mixing_cell, mixing_table, paired_table, table, winners_table  # noqa: E402
 
 LIBRARY = [f"M{i}" for i in range(1, 7)]
 LEARNED = LIBRARY + ["cpg", "dr", "rj", "tac", "sac", "adaptive", "adaptive_softmax"]
@@ -170,6 +170,9 @@ def main(argv=None) -> int:
     p.add_argument("--against", metavar="METHOD",
                    help="generalization: also print each method's paired difference from METHOD on the "
                    "same episodes (± its standard error; bold at 2 standard errors or more)")
+    p.add_argument("--winners", action="store_true",
+                   help="generalization: also print each terrain's best method and its paired lead over the "
+                   "runner-up (the terrain design's measure; COBRA_WORLDS=draft.yaml evaluates a draft worlds.yaml)")
     p.add_argument("--workers", type=int, default=2, help="parallel processes")
     p.add_argument("--cave-seeds", nargs="+", type=int, default=None,
                    help="caves: the caves (default: cave_eval of worlds.yaml seeds, caves 0-4)")
@@ -235,7 +238,7 @@ def main(argv=None) -> int:
     seeds = episode_pairs(args.seeds, args.episodes, terrain_seeds)
     jobs = [(m, t, seeds) for m in methods for t in args.terrains]
     print(f"{len(jobs)} cells x {args.episodes} episodes on {args.workers} processes "
-          f"(about {len(jobs) * args.episodes * 0.6 / args.workers / 60:.0f} min at ~0.6 s an episode)", file=sys.stderr)
+          f"(about {len(jobs) * args.episodes * 2.0 / args.workers / 60:.0f} min at ~2 s an episode)", file=sys.stderr)
     results, t0 = {}, time.monotonic()
     with mp.get_context("spawn").Pool(args.workers) as pool:
         for k, (m, t, out) in enumerate(pool.imap_unordered(cell if args.what == "generalization" else mixing_cell,
@@ -263,6 +266,9 @@ def main(argv=None) -> int:
         if args.against:
             print()
             print(paired_table(results, args.methods, args.terrains, args.against))
+        if args.winners:
+            print()
+            print(winners_table(results, methods, args.terrains))
     return 0
 
 

@@ -267,7 +267,8 @@ def main(argv=None) -> int:
                 "best_eval_return": counters.get("best_eval_return"), "selected_step": counters.get("best_step"),
                 "obs_dim": result["obs_dim"], "act_dim": result["act_dim"], "hidden": list(cfg.sac.hidden),
                 "actor": actor_spec(cfg),
-                "env": env_spec, "wall_s": round(counters["wall_s"], 1), "workers": args.workers,
+                "env": env_spec, "wall_s": round(counters["wall_s"], 1), "sessions": counters.get("sessions", 1),
+                "workers": args.workers,
                 "worker_restarts": result["worker_restarts"], "teacher": cfg.warmup,
                 "teacher_returns": teacher_returns, "test": test}
     if kind == "adaptors":                          # the gaits its one-hot choices index

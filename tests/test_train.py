@@ -113,6 +113,37 @@ def test_killed_learner_resumes_from_its_checkpoint(tmp_path, tiny_config):
     assert final["replay"]["size"] == saved_steps + 200                        # the replay kept its data
 
 
+def test_a_killed_run_goes_on_elsewhere_from_its_compact_checkpoint(tmp_path, tiny_config):
+    """The machine is lost but the committed compact/ is not: --resume-from it in a new run
+    folder carries on the counters and the curve, with a sample of the replay."""
+    run = tmp_path / "run"
+    proc = train("--steps", 100000, "--config", tiny_config, "--out", run, start_new_session=True)
+    deadline = time.monotonic() + 300
+    state = run / "compact" / "state.json"
+    while not state.exists() or json.loads(state.read_text())["counters"]["env_steps"] < 300:
+        assert proc.poll() is None and time.monotonic() < deadline, proc.stdout.read()
+        time.sleep(0.3)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait(timeout=30)
+    saved = tmp_path / "committed"
+    import shutil
+    shutil.copytree(run / "compact", saved)
+    meta = json.loads((saved / "state.json").read_text())
+    steps = meta["counters"]["env_steps"]
+    assert 0 < meta["replay"]["sample"] <= steps and meta["counters"]["sessions"] == 1
+    other = tmp_path / "elsewhere"
+    resumed = train("--steps", steps + 100, "--config", tiny_config, "--out", other, "--resume-from", saved)
+    out, _ = resumed.communicate(timeout=600)
+    assert resumed.returncode == 0, out[-3000:]
+    after = [int(r["env_steps"]) for r in rows(other)]
+    assert after[0] == 50 and after[-1] == steps + 100 and after == sorted(after)   # the curve goes on
+    manifest = json.loads((other / "policy" / "manifest.json").read_text())
+    assert manifest["steps"] == steps + 100 and manifest["sessions"] == 2
+    bad = train("--steps", 10, "--config", tiny_config, "--out", other, "--resume-from", tmp_path)
+    out, _ = bad.communicate(timeout=120)
+    assert bad.returncode == 2 and "not a compact checkpoint" in out
+
+
 def test_the_curriculum_continues_from_the_shipped_library(tmp_path):
     """warmup: auto_library (a next round of the curriculum): every shipped library gait is
     measured on the selection episodes, the best is the teacher and the starting actor, and

@@ -117,3 +117,20 @@ def mixing_table(results: dict, methods, terrains) -> str:
         mean = {k: sum(c[k] for c in cells) / len(cells) for k in ("entropy_over_log_m", "max_weight", "return")}
         lines.append(f"| {m} | {mean['entropy_over_log_m']:.3f} | {mean['max_weight']:.3f} | {mean['return']:.1f} |")
     return "\n".join(lines)
+
+
+def winners_table(results: dict, methods, terrains) -> str:
+    """Per terrain: the best method, the runner-up and the winner's paired lead over it (± its
+    standard error; 'leads' at 2 standard errors or more)."""
+    from cobra_local_nav.learning.evaluate import paired
+    lines = ["| terrain | best | runner-up | lead | z | leads |", "|---|---|---|---|---|---|"]
+    for t in terrains:
+        cells = sorted(((results[m][t]["mean"], m) for m in methods if t in results.get(m, {})), reverse=True)
+        if len(cells) < 2:
+            lines.append(f"| {t} | missing | | | | |")
+            continue
+        (ma, a), (mb, b) = cells[0], cells[1]
+        d = paired(results[a][t]["returns"], results[b][t]["returns"])
+        lines.append(f"| {t} | {a} ({ma:.1f}) | {b} ({mb:.1f}) | {d['diff']:+.1f} ± {d['sem']:.1f} | "
+                     f"{d['z']:.1f} | {'yes' if d['z'] >= 2 else 'no'} |")
+    return "\n".join(lines)

@@ -151,5 +151,6 @@ def test_a_run_resumed_from_its_compact_checkpoint_continues_counters_and_curve(
     second = tmp_path / "second"
     more = train(second, SPEC, TrainConfig.from_dict({**cfg, "total_steps": 90}), progress=False, resume_from=saved)
     assert more["counters"]["env_steps"] == 90 and more["sac"].updates == out["sac"].updates + 30
+    assert (out["counters"]["sessions"], more["counters"]["sessions"]) == (1, 2)   # README's sessions
     steps = [int(r["env_steps"]) for r in csv.DictReader(open(second / "progress.csv"))]
     assert steps == list(range(10, 100, 10))

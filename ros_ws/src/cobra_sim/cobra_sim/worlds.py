@@ -13,8 +13,10 @@ are raised ``wall_height`` above it.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass, field
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 import yaml
@@ -91,8 +93,16 @@ class World:
         return (self.origin[0] + (x0 + x1) / 2, self.origin[1] + (y0 + y1) / 2)
 
 
+WORLDS_ENV = "COBRA_WORLDS"     # a draft worlds.yaml to use instead (terrain design: README "Worlds")
+
+
 @lru_cache(maxsize=1)
 def _config_text() -> str:
+    draft = os.environ.get(WORLDS_ENV)
+    if draft:
+        if not Path(draft).is_file():
+            raise ParamError(f"{WORLDS_ENV}={draft!r}: not a file (a worlds.yaml to use instead of the package's)")
+        return Path(draft).read_text()
     return config_path("worlds.yaml").read_text()
 
 

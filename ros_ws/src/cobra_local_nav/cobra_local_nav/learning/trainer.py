@@ -235,12 +235,14 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
         sac.actor.load_state_dict(load_teacher(cfg.warmup, probe).state_dict())
     probe.close()
     batch_size = cfg.sac.batch_size if cfg.algo == "sac" else cfg.discrete.batch_size
-    counters = {"env_steps": 0, "episodes": 0, "version": 0, "wall_s": 0.0}
+    counters = {"env_steps": 0, "episodes": 0, "version": 0, "wall_s": 0.0, "sessions": 1}
     buf = ReplayBuffer(obs_dim, act_dim, cfg.buffer_size, seed)
     if resume:
         buf, counters = load_checkpoint(run, sac)
     elif resume_from is not None:
         buf, counters = load_compact(resume_from, sac, run, cfg.buffer_size)
+    if resume or resume_from is not None:     # one more process (session) on this run
+        counters["sessions"] = int(counters.get("sessions", 1)) + 1
     (run / "config.json").write_text(json.dumps({"env": env_spec, "train": asdict(cfg), "seed": seed,
                                                  "workers": workers, "obs_dim": obs_dim, "act_dim": act_dim}, indent=2))
     # Workers' episode seeds derive from the run seed and the step count, so a resumed run does
