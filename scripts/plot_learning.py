@@ -39,12 +39,12 @@ def curve(name: str):
 
 def manifest_table() -> str:
     import json
-    lines = ["| policy | trained on | steps | wall (min) | test return | success | best scripted (return) | ratio |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = ["| policy | trained on | steps | wall (min) | sessions | test return | success | best scripted (return) | ratio |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for name in LEFT + RIGHT:
         path = POLICIES / name / "manifest.json"
         if not path.is_file():
-            lines.append(f"| {name} | not shipped | | | | | | |")
+            lines.append(f"| {name} | not shipped | | | | | | | |")
             continue
         m = json.loads(path.read_text())
         test = m.get("test", {})
@@ -53,6 +53,7 @@ def manifest_table() -> str:
         best = max(scripted, key=scripted.get) if scripted else None
         ratio = f"{pol['return'] / scripted[best]:.2f}" if best and scripted[best] > 0 else ""
         lines.append(f"| {name} | {'+'.join(m['terrains'])} | {m['steps']} | {m.get('wall_s', 0) / 60:.0f} | "
+                     f"{m.get('sessions', 1)} | "
                      f"{pol.get('return', float('nan')):.1f} | {pol.get('success', float('nan')):.1f} | "
                      + (f"{best.removeprefix('scripted_')} ({scripted[best]:.1f})" if best else "n/a") + f" | {ratio} |")
     return "\n".join(lines)

@@ -13,7 +13,8 @@ Observation: a Dict
 Reward: r1 + r2 of the paper (cobra_sim.mdp.reward), d = horizontal CoM-goal distance.
 Episode: the robot starts straight, at rest, at a random position within ``start_box`` m of
 the terrain centre with a random heading; the goal is a random pose ``goal_distance`` m away
-(uniform in the range, random bearing and yaw, inside the terrain).
+(uniform in the range, random bearing and yaw, inside the terrain; a terrain with ``goal:
+downhill`` in worlds.yaml puts it within 45 degrees of straight down its tilt: a descent).
 - terminated: the robot's CoM left the terrain, or the simulation diverged (it is reset,
   and info["diverged"] is True);
 - truncated: ``episode_time`` seconds of simulated time have passed.
@@ -244,6 +245,8 @@ class CobraTerrainEnv(gym.Env):
         for _ in range(1000):
             x, y = cx + rng.uniform(-half, half), cy + rng.uniform(-half, half)
             bearing = rng.uniform(-math.pi, math.pi)
+            if self.world.meta.get("goal") == "downhill":     # a descent: the goal lies down the tilt
+                bearing = self.world.meta["tilt_direction"] + math.pi + bearing / 4
             dist = rng.uniform(*self.goal_distance)
             gx, gy = x + dist * math.cos(bearing), y + dist * math.sin(bearing)
             if self.world.contains(gx, gy, margin=1.5):

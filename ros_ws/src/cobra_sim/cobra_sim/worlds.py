@@ -111,7 +111,8 @@ def _worlds_schema() -> dict:
     layer = record({"amplitude": number(0.0, 10.0), "wavelength": number(0.0, 1000.0, exclusive_lo=True),
                     "octaves": integer(1, 10), "ridged": {"type": "boolean"}})
     terrain = record({"description": {"type": "string"}, "friction": number(0.0, 5.0, exclusive_lo=True),
-                      "tilt_deg": number(-45.0, 45.0), "layers": {"type": "array", "items": layer}})
+                      "tilt_deg": number(-45.0, 45.0), "layers": {"type": "array", "items": layer}},
+                     {"goal": {"enum": ["any", "downhill"]}})
     fraction = number(0.0, 1.0)
     return record({
         "cell": number(0.0, 10.0, exclusive_lo=True), "terrain_size": number(0.0, 1000.0, exclusive_lo=True),
@@ -210,6 +211,7 @@ def make_terrain(name: str, seed: int = 0) -> World:
     # The preset's index is mixed into the seed, so T1 and T2 with one seed still differ.
     rng = np.random.default_rng([seed, list(presets).index(name)])
     heights = _layers((n, n), cell, preset["layers"], rng)
+    direction = 0.0
     if preset["tilt_deg"]:
         direction = rng.uniform(0.0, 2.0 * math.pi)
         coords = (np.arange(n) - (n - 1) / 2) * cell
@@ -218,7 +220,8 @@ def make_terrain(name: str, seed: int = 0) -> World:
             xs * math.cos(direction) + ys * math.sin(direction))
     return World(name=name, description=preset["description"], heights=heights, cell=cell,
                  origin=(-size / 2, -size / 2), friction=float(preset["friction"]), seed=seed,
-                 meta={"tilt_deg": preset["tilt_deg"]})
+                 meta={"tilt_deg": preset["tilt_deg"], "tilt_direction": direction,
+                       "goal": preset.get("goal", "any")})
 
 
 def _largest_region(free: np.ndarray) -> np.ndarray:

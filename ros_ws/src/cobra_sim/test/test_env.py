@@ -92,3 +92,50 @@ def test_terrain_seeds_draw_a_field_per_episode_and_the_reset_option_picks_one()
 def test_a_bad_terrain_seed_range_is_refused(seeds):
     with pytest.raises(ParamError, match="terrain_seeds"):
         gym.make("CobraTerrain-v0", terrain="T1", terrain_seeds=seeds)
+
+
+@pytest.fixture
+def draft_worlds(tmp_path, monkeypatch):
+    """A draft worlds.yaml named by COBRA_WORLDS (the terrain design's way to try presets)."""
+    import yaml
+    from cobra_sim import worlds
+
+    def use(extra: dict):
+        cfg = worlds.world_config()
+        cfg["terrains"].update(extra)
+        path = tmp_path / "draft.yaml"
+        path.write_text(yaml.safe_dump(cfg))
+        monkeypatch.setenv(worlds.WORLDS_ENV, str(path))
+        worlds._config_text.cache_clear()
+        worlds._checked_config.cache_clear()
+    yield use
+    monkeypatch.delenv(worlds.WORLDS_ENV, raising=False)
+    worlds._config_text.cache_clear()
+    worlds._checked_config.cache_clear()
+
+
+def test_a_descent_puts_the_goal_down_the_slope(draft_worlds):
+    draft_worlds({"X1": {"description": "a descent", "friction": 0.9, "tilt_deg": 15.0, "goal": "downhill",
+                         "layers": []}})
+    env = gym.make("CobraTerrain-v0", terrain="X1", terrain_seeds=(0, 99))
+    for s in range(6):
+        env.reset(seed=s)
+        e = env.unwrapped
+        start, goal = e.sim.com()[:2], e.goal_pos[:2]
+        drop = e.world.height_at(*start) - e.world.height_at(*goal)
+        # within 45 degrees of straight down: at least cos(45) of the path's run is descent
+        assert drop >= np.tan(np.radians(15.0)) * np.cos(np.radians(45.0)) * np.hypot(*(goal - start)) - 0.05
+
+
+def test_a_missing_draft_worlds_file_is_named(monkeypatch):
+    from cobra_sim import worlds
+    monkeypatch.setenv(worlds.WORLDS_ENV, "/nonexistent/worlds.yaml")
+    worlds._config_text.cache_clear()
+    worlds._checked_config.cache_clear()
+    try:
+        with pytest.raises(ParamError, match="COBRA_WORLDS"):
+            worlds.world_config()
+    finally:
+        monkeypatch.delenv(worlds.WORLDS_ENV)
+        worlds._config_text.cache_clear()
+        worlds._checked_config.cache_clear()
