@@ -9,6 +9,7 @@
     python3 scripts/train.py adaptors --arch central --ship      # the centralized SAC -> "sac"
     python3 scripts/train.py adaptors --mixing softmax           # the softmax-mixture ablation
     python3 scripts/train.py baseline --method dr --ship         # CPG, DR, RJ or Tac
+    python3 scripts/train.py wave --terrain T3 --base lateral_rolling   # CMA-ES: T3's own wave
 
 Hyperparameters come from the package's config/train_<job>.yaml (or --config); the run
 folder (--out, default out/train/<name>_seed<seed>) keeps the exact config, the commit,
@@ -41,9 +42,14 @@ BASELINES = ["cpg", "dr", "rj", "tac"]
 
 def parse(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["gaits", "adaptors", "baseline"],
+    p.add_argument("what", choices=["gaits", "adaptors", "baseline", "wave"],
                    help="gaits: phase 1 (one SAC agent per curriculum terrain); adaptors: phase 2; "
-                        "baseline: the paper's baselines")
+                        "baseline: the paper's baselines; wave: CMA-ES over a steered gait's wave on a "
+                        "terrain (learning/wave_search.py: a residual gait's base_offset)")
+    p.add_argument("--base", default="sidewinding", help="wave: the scripted gait the search starts from")
+    p.add_argument("--generations", type=int, default=20, help="wave: CMA-ES generations")
+    p.add_argument("--popsize", type=int, default=10, help="wave: candidates per generation")
+    p.add_argument("--episodes", type=int, default=8, help="wave: episodes per candidate and generation")
     p.add_argument("--terrain", help="gaits: the curriculum terrain T1..T6")
     p.add_argument("--arch", choices=["dec", "central"], default="dec",
                    help="adaptors: decentralized actors (decSAC) or one centralized actor (SAC)")
@@ -66,9 +72,11 @@ def parse(argv=None):
     p.add_argument("--ship", action="store_true", help="copy the trained policy into the shipped policies folder")
     p.add_argument("--no-progress", action="store_true", help="no progress bar (log files only)")
     args = p.parse_args(argv)
-    if args.what == "gaits" and args.terrain not in CURRICULUM:
+    if args.what == "wave" and not (args.generations >= 1 and args.popsize >= 2 and args.episodes >= 1):
+        p.error("wave: --generations >= 1, --popsize >= 2, --episodes >= 1")
+    if args.what in ("gaits", "wave") and args.terrain not in CURRICULUM:
         p.error(f"--terrain: phase 1 trains on the curriculum terrains {CURRICULUM}, got {args.terrain!r}")
-    if args.what != "gaits" and args.terrain is not None:
+    if args.what not in ("gaits", "wave") and args.terrain is not None:
         p.error("--terrain is for gaits; the adaptors and baselines train on their config's terrains")
     if args.what == "baseline" and args.method is None:
         p.error(f"baseline: --method is required ({BASELINES})")
@@ -157,7 +165,7 @@ def judge(env_spec: dict, actor_spec: dict, actor, teacher: str | None = None) -
     return {"seeds": [TEST_SEEDS[0], TEST_SEEDS[-1]], **out}
 
 
-RESIDUAL_KEYS = ("base_gait", "residual_scale", "yaw_offset")
+RESIDUAL_KEYS = ("base_gait", "residual_scale", "yaw_offset", "base_offset")
 
 
 def plain_cpg_env(env_spec: dict):
@@ -182,9 +190,30 @@ def best_scripted(env_spec: dict, episodes: int) -> tuple[str, dict]:
     return max(returns, key=returns.get), returns
 
 
+def wave(parser, args) -> int:
+    """CMA-ES over the steered ``--base`` gait's wave on ``--terrain``'s training fields."""
+    from cobra_local_nav.gaits import gait_names
+    from cobra_local_nav.learning.wave_search import SearchConfig, search
+    from cobra_sim.worlds import seed_range
+    if args.base not in gait_names():
+        parser.error(f"--base: unknown gait {args.base!r}; choose one of {gait_names()}")
+    cfg = SearchConfig(terrain=args.terrain, base_gait=args.base, generations=args.generations,
+                       popsize=args.popsize, episodes=args.episodes, seed=args.seed)
+    out = args.out or ROOT / "out" / "wave" / f"{args.terrain}_{args.base}_seed{args.seed}"
+    print(f"CMA-ES over the {args.base} wave on {args.terrain}: {cfg.generations} generations x {cfg.popsize} "
+          f"candidates x {cfg.episodes} episodes (about {cfg.generations * (cfg.popsize + 1) * cfg.episodes * 2 / 60:.0f} "
+          f"min at ~2 s an episode); folder {out}", flush=True)
+    result = search(cfg, out, seed_range("terrain_train"))
+    print(json.dumps({"x": [round(v, 3) for v in result["x"]], "best_draw": round(result["best_draw"]["return"], 2),
+                      "use": "a residual run's env kwargs base_offset"}))
+    return 0
+
+
 def main(argv=None) -> int:
     parser, args = parse(argv)
     bootstrap()
+    if args.what == "wave":
+        return wave(parser, args)
     import numpy as np
     import yaml
     from cobra_local_nav.learning.policy_io import git_commit, save_policy

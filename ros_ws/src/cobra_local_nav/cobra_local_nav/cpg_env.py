@@ -69,7 +69,7 @@ def split_action(action: np.ndarray, n: int = 11):
 class CobraCPGEnv(gym.Wrapper):
     def __init__(self, env: CobraTerrainEnv, policy_dt: float = 0.5, history_time: float = 1.0,
                  tactile: bool = True, action: str = "full", base_gait: str = "sidewinding",
-                 residual_scale: float = 0.25, yaw_offset: float = 0.1):
+                 residual_scale: float = 0.25, yaw_offset: float = 0.1, base_offset=None):
         super().__init__(env)
         base: CobraTerrainEnv = env.unwrapped
         self.base = base
@@ -88,7 +88,7 @@ class CobraCPGEnv(gym.Wrapper):
         if action == "residual":
             from cobra_local_nav.residual import RESIDUAL_DIM, ResidualWave
             self.residual = ResidualWave(base_gait, residual_scale, yaw_offset, self.n,
-                                         bool(base.params.joint_is_yaw()[0]))
+                                         bool(base.params.joint_is_yaw()[0]), base_offset)
             low, high = -np.ones(RESIDUAL_DIM), np.ones(RESIDUAL_DIM)
         elif action == "full":
             low, high = self.full_low, self.full_high
@@ -154,7 +154,7 @@ class CobraCPGEnv(gym.Wrapper):
 
 def make_cpg_env(policy_dt: float = 0.5, history_time: float = 1.0, tactile: bool = True,
                  action: str = "full", base_gait: str = "sidewinding", residual_scale: float = 0.25,
-                 yaw_offset: float = 0.1, **terrain_kwargs) -> CobraCPGEnv:
+                 yaw_offset: float = 0.1, base_offset=None, **terrain_kwargs) -> CobraCPGEnv:
     """Entry point of CobraCPG-v0: CobraTerrainEnv(**terrain_kwargs) wrapped."""
     return CobraCPGEnv(CobraTerrainEnv(**terrain_kwargs), policy_dt, history_time, tactile, action,
-                       base_gait, residual_scale, yaw_offset)
+                       base_gait, residual_scale, yaw_offset, base_offset)

@@ -64,7 +64,7 @@ class GaitActor:
         if kind == "residual":                  # a correction of a steered scripted gait
             try:
                 self.residual = ResidualWave(kwargs.get("base_gait", "sidewinding"), kwargs.get("residual_scale", 0.25),
-                                             kwargs.get("yaw_offset", 0.1), n)
+                                             kwargs.get("yaw_offset", 0.1), n, offset=kwargs.get("base_offset"))
             except ValueError as exc:
                 raise PolicyFileError(f"policy {folder.name!r}: {exc}") from None
         if manifest["act_dim"] != act_dim:

@@ -2,12 +2,13 @@
 
 The action of a residual policy is a in [-1, 1]^7. The CPG inputs it stands for are
 
-    p = base(s) + lambda * h * a[:6]            the 6 wave parameters (gaits.FIELDS)
-    c = a[6] * yaw_offset * sign                an offset on the yaw joints alone
+    p = base(s) + h * (x0 + lambda * a[:6])     the 6 wave parameters (gaits.FIELDS)
+    c = (x0 + a[6]) * yaw_offset * sign         an offset on the yaw joints alone
 
 where base(s) is the scripted gait steered toward the goal (policies.ScriptedSteering: the
 preset's wave with the sign of omega chosen for the side the goal is on), h is each wave
-field's half range, and lambda = ``scale``. The corrections of omega and delta, and the yaw
+field's half range, lambda = ``scale`` and x0 = ``offset`` (0, or a per-terrain wave found by
+learning.wave_search). The corrections of omega and delta, and the yaw
 offset, are taken in the direction of travel (times sign = the sign of the base's omega), so
 that "a little faster" or "turn into the goal" means the same whichever way the steering sends
 the robot. At a = 0 the CPG inputs are exactly the base's: a residual actor whose mean layer
@@ -34,7 +35,7 @@ FEATURES = 2                            # direction sign, moving
 
 class ResidualWave:
     def __init__(self, gait: str, scale: float = 0.25, yaw_offset: float = 0.1, n: int = 11,
-                 first_is_yaw: bool = True):
+                 first_is_yaw: bool = True, offset=None):
         from cobra_local_nav.cpg_env import action_bounds
         from cobra_local_nav.gaits import get_gait
         if not (isinstance(scale, (int, float)) and 0.0 <= scale <= 1.0):
@@ -45,6 +46,11 @@ class ResidualWave:
         self.gait_name = gait
         self.gait = get_gait(gait)                 # ValueError for an unknown preset
         self.scale, self.yaw_offset = float(scale), float(yaw_offset)
+        # a fixed correction found beforehand (learning.wave_search: x in the same units at
+        # scale 1), under the learned one: the base becomes that terrain's wave
+        self.offset = np.zeros(RESIDUAL_DIM) if offset is None else np.asarray(offset, float)
+        if self.offset.shape != (RESIDUAL_DIM,) or not np.all(np.abs(self.offset) <= 1.0):
+            raise ValueError(f"residual offset: expected {RESIDUAL_DIM} numbers in [-1, 1], got {offset!r}")
         self.n, self.first_is_yaw = n, first_is_yaw
         lo = np.array([a for a, _ in FIELDS.values()])
         hi = np.array([b for _, b in FIELDS.values()])
@@ -80,11 +86,12 @@ class ResidualWave:
         a = np.clip(np.asarray(a, float), -1.0, 1.0)
         if a.shape != (RESIDUAL_DIM,):
             raise ValueError(f"residual action: expected {RESIDUAL_DIM} values, got shape {a.shape}")
-        step = self.scale * self.half * a[:-1]
+        step = self.half * (self.offset[:-1] + self.scale * a[:-1])
         step[[self.omega_k, self.delta_k]] *= self.sign          # in the direction of travel
         p = np.clip(base + step, self.field_lo, self.field_hi)
         R, omega, theta, delta = wave_inputs(*p, n=self.n, first_is_yaw=self.first_is_yaw)
-        delta = delta + np.where(self.yaw, a[-1] * self.yaw_offset * self.sign, 0.0)
+        yaw_off = (self.offset[-1] + a[-1]) * self.yaw_offset * self.sign
+        delta = delta + np.where(self.yaw, yaw_off, 0.0)
         n = self.n
         R, omega = np.clip(R, self.full_lo[:n], self.full_hi[:n]), np.clip(omega, self.full_lo[n:2 * n], self.full_hi[n:2 * n])
         delta = np.clip(delta, self.full_lo[3 * n - 1:], self.full_hi[3 * n - 1:])

@@ -46,3 +46,32 @@ def test_corrections_act_in_the_direction_of_travel_and_stay_in_range():
 def test_a_residual_env_needs_no_touch():
     with pytest.raises(ValueError, match="tactile"):
         make_env({"id": "CobraCPG-v0", "kwargs": {**KW, "tactile": True, "action": "residual"}})
+
+
+def test_an_offset_moves_the_base_and_the_residual_adds_to_it():
+    """offset x0 (a wave search's result, at scale 1) under the learned residual at scale lambda."""
+    base = np.array([0.9, 0.4, 0.5, 1.5708, 5.0, 0.0])
+    x0 = np.zeros(RESIDUAL_DIM)
+    x0[0] = -0.2                                     # R_yaw lowered by 0.2 of its half range
+    r = ResidualWave("sidewinding", scale=0.25, offset=x0)
+    a = np.zeros(RESIDUAL_DIM)
+    R, *_ = r.inputs(base, a)
+    assert np.allclose(R[0::2], 0.9 - 0.2 * 0.75)
+    a[0] = 1.0
+    R, *_ = r.inputs(base, a)
+    assert np.allclose(R[0::2], 0.9 + (-0.2 + 0.25) * 0.75)
+    with pytest.raises(ValueError, match="offset"):
+        ResidualWave("sidewinding", offset=[2.0] * RESIDUAL_DIM)
+
+
+def test_the_wave_search_writes_its_log_and_a_wave(tmp_path):
+    import json
+    from cobra_local_nav.learning.wave_search import SearchConfig, search
+    cfg = SearchConfig(terrain="T1", base_gait="sidewinding", generations=2, popsize=2, episodes=1, episode_time=1.0)
+    result = search(cfg, tmp_path, (0, 9), log=lambda *_: None)
+    rows = (tmp_path / "search.csv").read_text().splitlines()
+    assert len(rows) == 3 and rows[0].startswith("generation,best,mean,preset")
+    assert len(result["x"]) == RESIDUAL_DIM and all(-1 <= v <= 1 for v in result["x"])
+    assert json.loads((tmp_path / "result.json").read_text())["x"] == result["x"]
+    with pytest.raises(ValueError, match="popsize"):
+        SearchConfig(popsize=1).check()

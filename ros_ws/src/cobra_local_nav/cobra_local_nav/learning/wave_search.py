@@ -1,0 +1,105 @@
+"""A per-terrain wave found by CMA-ES: the steered scripted gait's 6 wave parameters and a
+yaw-only offset, searched for the best return on a terrain's training fields.
+
+Hansen, "The CMA Evolution Strategy: A Tutorial" (arXiv:1604.00772), through the ``cma``
+package. The search is over x in [-1, 1]^7, the same units as the residual action
+(cobra_local_nav.residual): the wave is ``ResidualWave(base_gait, scale=1).inputs(base, x)``,
+so x = 0 is the preset itself and x spans each wave field's whole range. Each candidate runs
+the steered wave on ``episodes`` episodes of the training fields; every generation draws new
+episodes (seeds from the generation number), the same for all its candidates (common random
+numbers: candidates are ranked on the same episodes). The result is a wave for a gaits.yaml
+entry or a residual run's base, and the search's log (one row per generation).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from cobra_local_nav.residual import RESIDUAL_DIM
+
+
+@dataclass(frozen=True)
+class SearchConfig:
+    terrain: str = "T1"
+    base_gait: str = "sidewinding"
+    generations: int = 20
+    popsize: int = 10
+    episodes: int = 8                      # per candidate and generation
+    sigma0: float = 0.3                    # first step size, in [-1, 1] units
+    episode_time: float = 30.0
+    seed: int = 0
+
+    def check(self) -> "SearchConfig":
+        if not (self.generations >= 1 and self.popsize >= 2 and self.episodes >= 1 and 0 < self.sigma0 <= 1):
+            raise ValueError(f"wave search: generations >= 1, popsize >= 2, episodes >= 1, 0 < sigma0 <= 1; got {self}")
+        return self
+
+
+class WaveEpisodes:
+    """The steered wave ``x`` as a policy on CobraCPG-v0 (the 43 CPG inputs): its mean return."""
+
+    def __init__(self, cfg: SearchConfig, terrain_seeds: tuple[int, int]):
+        from cobra_local_nav.learning.rollout import make_env
+        from cobra_local_nav.residual import ResidualWave
+        self.env = make_env({"id": "CobraCPG-v0", "kwargs": {"tactile": False, "action": "full", "terrain": cfg.terrain,
+                                                             "terrain_seeds": list(terrain_seeds),
+                                                             "episode_time": cfg.episode_time}})
+        self.wave = ResidualWave(cfg.base_gait, scale=1.0, yaw_offset=0.1)
+
+    def returns(self, x: np.ndarray, seeds) -> list[float]:
+        from cobra_local_nav.learning.evaluate import run_episodes
+        wave, base = self.wave, self.env.unwrapped
+
+        class Policy:
+            def reset(self):
+                wave.reset()
+
+            def __call__(self, env, obs):
+                sx, sy, _, yaw = base.sim.robot_frame()
+                return np.concatenate(wave.step(sx, sy, yaw, *base.goal_pos[:2], x)).astype(np.float32)
+        return [e["return"] for e in run_episodes(self.env, Policy(), seeds)]
+
+
+def search(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], log=print) -> dict:
+    """Run CMA-ES; writes ``out``/search.csv (per generation) and result.json; returns the result."""
+    import cma
+    cfg.check()
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    runner = WaveEpisodes(cfg, terrain_seeds)
+    es = cma.CMAEvolutionStrategy(np.zeros(RESIDUAL_DIM), cfg.sigma0,
+                                  {"bounds": [-1.0, 1.0], "popsize": cfg.popsize, "seed": cfg.seed + 1, "verbose": -9})
+    rows, best = [], (-np.inf, np.zeros(RESIDUAL_DIM))
+    with open(out / "search.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, ["generation", "best", "mean", "preset", "sigma", "x_mean"])
+        writer.writeheader()
+        for g in range(cfg.generations):
+            seeds = [1_000_000 * (cfg.seed + 1) + g * cfg.episodes + k for k in range(cfg.episodes)]
+            xs = es.ask()
+            scores = [float(np.mean(runner.returns(np.asarray(x), seeds))) for x in xs]
+            preset = float(np.mean(runner.returns(np.zeros(RESIDUAL_DIM), seeds)))   # the preset, same episodes
+            es.tell(xs, [-s for s in scores])
+            i = int(np.argmax(scores))
+            if scores[i] > best[0]:
+                best = (scores[i], np.asarray(xs[i]))
+            row = {"generation": g, "best": round(max(scores), 3), "mean": round(float(np.mean(scores)), 3),
+                   "preset": round(preset, 3), "sigma": round(float(es.sigma), 4),
+                   "x_mean": json.dumps([round(float(v), 4) for v in es.mean])}
+            writer.writerow(row)
+            f.flush()
+            rows.append(row)
+            log(f"generation {g + 1}/{cfg.generations}: best {row['best']:.1f}, mean {row['mean']:.1f}, "
+                f"preset {preset:.1f} on the same {cfg.episodes} episodes, sigma {es.sigma:.3f}")
+    x = np.asarray(es.mean)                         # the distribution's mean: less lucky than the best draw
+    R, omega, theta, delta = runner.wave.inputs(runner.wave.base(0, 0, 0, 0, 1), x)
+    result = {"config": asdict(cfg), "terrain_seeds": list(terrain_seeds), "x": [float(v) for v in x],
+              "best_draw": {"return": best[0], "x": [float(v) for v in best[1]]},
+              "cpg_inputs_going_left": {"R": R.tolist(), "omega": omega.tolist(), "theta": theta.tolist(),
+                                        "delta": delta.tolist()}}
+    (out / "result.json").write_text(json.dumps(result, indent=1))
+    return result
