@@ -84,6 +84,7 @@ def bench_train(args) -> dict:
     out["ray_1_over_inproc"] = round(eps["ray_1"] / eps["inproc"], 3)
     out["learner_updates_per_s"] = round(learner_updates_per_s(args.updates), 1)
     out["sb3_updates_per_s"] = round(sb3_updates_per_s(args.updates), 1)
+    out["learner_over_sb3"] = round(out["learner_updates_per_s"] / out["sb3_updates_per_s"], 3)
     out["weight_sync_ms"] = round(statistics.median(sync), 2)
     out["setup"] = {"env": SPEC, "hidden": list(HIDDEN), "batch": 256, "torch_threads": 1,
                     "seconds": args.seconds, "updates": args.updates}

@@ -134,3 +134,82 @@ def test_colored_noise_is_unit_and_correlated_in_time():
         assert np.allclose(x.mean(0), 0, atol=1e-9) and np.allclose(x.std(0), 1.0)
         lag1[beta] = float(np.mean(x[1:] * x[:-1]))
     assert abs(lag1[0.0]) < 0.05 < lag1[1.0] < lag1[2.0]
+
+
+@pytest.mark.parametrize("layer_norm,autotune", [(False, True), (True, True), (False, False)])
+def test_the_update_is_the_textbook_step(layer_norm, autotune):
+    """SAC.update (fused Adam, critics held in the actor loss, one backward for actor and
+    temperature, foreach Polyak) takes the step of the plain formulation: module calls,
+    autograd, a stock torch.optim.Adam, eqs. 3, 5, 7 and 18 as the docstring writes them."""
+    import copy
+    rng = np.random.default_rng(0)
+    buf = ReplayBuffer(5, 3, 256, seed=0)
+    buf.add_batch({"obs": rng.normal(size=(256, 5)), "act": rng.uniform(-1, 1, (256, 3)), "rew": rng.normal(size=256),
+                   "next_obs": rng.normal(size=(256, 5)), "done": (rng.random(256) < 0.2).astype(np.float32)})
+    cfg = SACConfig(hidden=(16, 16), autotune=autotune, lr=1e-3, layer_norm=layer_norm)
+    sac = SAC(5, 3, cfg, seed=4)
+    actor, critic, target = (copy.deepcopy(m) for m in (sac.actor, sac.critic, sac.critic_target))
+    log_alpha = sac.log_alpha.detach().clone().requires_grad_(True)
+    opts = [torch.optim.Adam(m.parameters(), lr=1e-3) for m in (actor, critic)] + [torch.optim.Adam([log_alpha], lr=1e-3)]
+    for i in range(5):
+        batch = buf.sample(32)
+        torch.manual_seed(i)
+        sac.update(batch)
+        torch.manual_seed(i)
+        alpha = log_alpha.detach().exp()
+        with torch.no_grad():
+            a2, logp2 = actor(batch["next_obs"])
+            y = batch["rew"] + cfg.gamma * (1 - batch["done"]) * (torch.min(*target(batch["next_obs"], a2)) - alpha * logp2)
+        q1, q2 = critic(batch["obs"], batch["act"])
+        opts[1].zero_grad()
+        (0.5 * (((q1 - y) ** 2).mean() + ((q2 - y) ** 2).mean())).backward()
+        opts[1].step()
+        a, logp = actor(batch["obs"])
+        opts[0].zero_grad()
+        (alpha * logp - torch.min(*critic(batch["obs"], a))).mean().backward()
+        opts[0].step()
+        if autotune:
+            opts[2].zero_grad()
+            (-(log_alpha * (logp.detach() + sac.target_entropy)).mean()).backward()
+            opts[2].step()
+        with torch.no_grad():
+            for pt, pc in zip(target.parameters(), critic.parameters()):
+                pt.mul_(1 - cfg.tau).add_(cfg.tau * pc)
+    for mine, theirs in ((sac.actor, actor), (sac.critic, critic), (sac.critic_target, target)):
+        for (k, p), q in zip(mine.named_parameters(), theirs.parameters()):
+            assert torch.allclose(p, q, rtol=1e-4, atol=1e-6), k
+    assert torch.allclose(sac.log_alpha, log_alpha)
+
+
+def test_state_dict_keeps_the_checkpoint_layout():
+    """Checkpoints keep their keys and shapes (q1.*/q2.* critics, actor body/mu/log_std) and
+    the optimizers' state reads as a plain torch.optim.Adam's, so runs resume across versions."""
+    sac = SAC(4, 2, SACConfig(hidden=(8, 8)))
+    buf = ReplayBuffer(4, 2, 64, seed=0)
+    rng = np.random.default_rng(0)
+    buf.add_batch({"obs": rng.normal(size=(64, 4)), "act": rng.uniform(-1, 1, (64, 2)), "rew": rng.normal(size=64),
+                   "next_obs": rng.normal(size=(64, 4)), "done": np.zeros(64)})
+    sac.update(buf.sample(16))
+    state = sac.state_dict()
+    assert set(state) == {"actor", "critic", "critic_target", "log_alpha", "actor_opt", "critic_opt", "alpha_opt",
+                          "updates", "target_entropy"}
+    assert {k: tuple(v.shape) for k, v in state["actor"].items()} == {
+        "body.0.weight": (8, 4), "body.0.bias": (8,), "body.2.weight": (8, 8), "body.2.bias": (8,),
+        "mu.weight": (2, 8), "mu.bias": (2,), "log_std.weight": (2, 8), "log_std.bias": (2,)}
+    q = {"0.weight": (8, 6), "0.bias": (8,), "2.weight": (8, 8), "2.bias": (8,), "4.weight": (1, 8), "4.bias": (1,)}
+    for key in ("critic", "critic_target"):
+        assert {k: tuple(v.shape) for k, v in state[key].items()} == {f"q{i}.{k}": s for i in (1, 2) for k, s in q.items()}
+    assert state["log_alpha"].shape == () and state["updates"] == 1
+    for key, params in (("actor_opt", sac.actor.parameters()), ("critic_opt", sac.critic.parameters()),
+                        ("alpha_opt", [sac.log_alpha])):
+        params = list(params)
+        plain = torch.optim.Adam([torch.zeros_like(p, requires_grad=True) for p in params], lr=sac.config.lr).state_dict()
+        assert state[key]["param_groups"] == plain["param_groups"]
+        assert sorted(state[key]["state"]) == list(range(len(params)))
+        for i, p in enumerate(params):
+            s = state[key]["state"][i]
+            assert set(s) == {"step", "exp_avg", "exp_avg_sq"} and s["step"].shape == ()
+            assert s["exp_avg"].shape == s["exp_avg_sq"].shape == p.shape
+    again = SAC(4, 2, SACConfig(hidden=(8, 8)), seed=5)
+    again.load_state_dict(state)
+    assert all(g["fused"] for opt in (again.actor_opt, again.critic_opt, again.alpha_opt) for g in opt.param_groups)

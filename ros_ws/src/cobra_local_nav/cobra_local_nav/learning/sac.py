@@ -17,6 +17,11 @@ Options for a residual action (cobra_local_nav.residual; README "Phase 1"): ``ze
 starts the actor's mean layer at zero, so that its deterministic action is 0 (the base gait)
 and ``init_log_std`` sets its first spread; ``layer_norm`` puts LayerNorm after each hidden
 layer of the critics (as in DroQ / CrossQ, which keeps several updates per env step stable).
+
+Implementation (speed only; the same losses and equations): Adam's fused kernel, the
+actor's loss through the critics' values without their parameters' gradients (which the
+plain version computes and throws away), one backward pass for the actor's and the
+temperature's losses, the Polyak step as one foreach lerp, one conversion of the stats.
 """
 
 from __future__ import annotations
@@ -30,6 +35,7 @@ import torch.nn.functional as F
 from torch import nn
 
 LOG_STD_MIN, LOG_STD_MAX = -5.0, 2.0
+FAST_ADAM = {"fused": True, "foreach": None}      # the Adam kernel of the learner's optimizers
 
 
 @dataclass(frozen=True)
@@ -109,6 +115,12 @@ class TwinQ(nn.Module):
         return self.q1(x).squeeze(-1), self.q2(x).squeeze(-1)
 
 
+def _plain_adam(state: dict) -> dict:
+    """An Adam state_dict with the kernel flags of a plain ``torch.optim.Adam`` (the same
+    numbers and keys), so that checkpoints read the same whichever kernel wrote them."""
+    return {**state, "param_groups": [{**g, "fused": None, "foreach": None} for g in state["param_groups"]]}
+
+
 class SAC:
     """The learner's networks and one gradient step (``update``)."""
 
@@ -130,10 +142,18 @@ class SAC:
             p.requires_grad_(False)
         self.log_alpha = torch.tensor(math.log(config.init_alpha), requires_grad=True)
         self.target_entropy = -float(act_dim) if config.target_entropy is None else config.target_entropy
-        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=config.lr)
-        self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=config.lr)
-        self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=config.lr)
+        # Adam with its fused kernel; checkpoints keep a plain Adam's param groups (state_dict).
+        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=config.lr, **FAST_ADAM)
+        self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=config.lr, **FAST_ADAM)
+        self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=config.lr, **FAST_ADAM)
         self.updates = 0
+        self._views()
+
+    def _views(self) -> None:
+        """The parameter lists of the Polyak step (updated in place by the optimizers and
+        load_state_dict, so these follow them)."""
+        self._critic_params = list(self.critic.parameters())
+        self._target_params = list(self.critic_target.parameters())
 
     @property
     def alpha(self) -> float:
@@ -165,7 +185,7 @@ class SAC:
         cloning loss (Q-filtered unless ``bc_filter`` is False)."""
         obs, act, rew = batch["obs"], batch["act"], batch["rew"]
         nxt, done = batch["next_obs"], batch["done"]
-        alpha = self.log_alpha.exp().detach()
+        alpha = self.log_alpha.detach().exp()
         gamma = self.config.gamma
         # Critic: soft Bellman target with the clipped double Q (eqs. 3, 5).
         with torch.no_grad():
@@ -174,15 +194,19 @@ class SAC:
             y = rew + gamma * (1.0 - done) * (torch.min(q1t, q2t) - alpha * logp2)
         q1, q2 = self.critic(obs, act)
         critic_loss = 0.5 * (F.mse_loss(q1, y) + F.mse_loss(q2, y))
-        self.critic_opt.zero_grad()
+        self.critic_opt.zero_grad(set_to_none=True)
         critic_loss.backward()
         self.critic_opt.step()
         if not actor:
             self._polyak()
-            return {"critic_loss": critic_loss.item(), "q": q1.mean().item(), "alpha": self.alpha}
-        # Actor (eq. 7), through the reparameterized sample (eq. 11).
+            with torch.no_grad():
+                critic_loss, q = torch.stack([critic_loss, q1.mean()]).tolist()
+            return {"critic_loss": critic_loss, "q": q, "alpha": self.alpha}
+        # Actor (eq. 7), through the reparameterized sample (eq. 11); the critics' parameters
+        # are held (their gradient would be thrown away).
         a, logp = self.actor(obs)
-        q1p, q2p = self.critic(obs, a)
+        held = {k: v.detach() for k, v in self.critic.named_parameters()}
+        q1p, q2p = torch.func.functional_call(self.critic, held, (obs, a))
         actor_loss = (alpha * logp - torch.min(q1p, q2p)).mean()
         bc_frac = 0.0
         if demo is not None and bc_weight > 0:
@@ -198,35 +222,41 @@ class SAC:
             bc = (better * self.clone_loss(demo["obs"], demo["act"])).mean()
             actor_loss = actor_loss + bc_weight * bc
             bc_frac = better.mean().item()
-        self.actor_opt.zero_grad()
-        actor_loss.backward()
-        self.actor_opt.step()
-        # Temperature (eq. 18).
+        self.actor_opt.zero_grad(set_to_none=True)
+        # Temperature (eq. 18): its loss sees log pi detached and the actor's sees alpha
+        # detached, so one backward pass gives both gradients.
         alpha_loss = torch.zeros(())
         if self.config.autotune:
             alpha_loss = -(self.log_alpha * (logp.detach() + self.target_entropy)).mean()
-            self.alpha_opt.zero_grad()
-            alpha_loss.backward()
+            self.alpha_opt.zero_grad(set_to_none=True)
+            (actor_loss + alpha_loss).backward()
             self.alpha_opt.step()
+        else:
+            actor_loss.backward()
+        self.actor_opt.step()
         self._polyak()
-        return {"critic_loss": critic_loss.item(), "actor_loss": actor_loss.item(),
-                "alpha_loss": alpha_loss.item(), "alpha": self.alpha, "entropy": -logp.mean().item(),
+        with torch.no_grad():
+            critic_loss, actor_loss, alpha_loss, entropy, q = torch.stack(
+                [critic_loss, actor_loss, alpha_loss, -logp.mean(), q1.mean()]).tolist()
+        return {"critic_loss": critic_loss, "actor_loss": actor_loss,
+                "alpha_loss": alpha_loss, "alpha": self.alpha, "entropy": entropy,
                 "bc_frac": bc_frac,
-                "q": q1.mean().item()}
+                "q": q}
 
     def _polyak(self) -> None:
-        """Polyak averaging of the target critic; counts the update."""
+        """Polyak averaging of the target critic, pt <- pt + tau (p - pt) = (1 - tau) pt + tau p;
+        counts the update."""
         with torch.no_grad():
-            for p, pt in zip(self.critic.parameters(), self.critic_target.parameters()):
-                pt.mul_(1.0 - self.config.tau).add_(self.config.tau * p)
+            torch._foreach_lerp_(self._target_params, self._critic_params, self.config.tau)
         self.updates += 1
 
     # ---------------------------------------------------------------- state
     def state_dict(self) -> dict:
         return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
                 "critic_target": self.critic_target.state_dict(), "log_alpha": self.log_alpha.detach().clone(),
-                "actor_opt": self.actor_opt.state_dict(), "critic_opt": self.critic_opt.state_dict(),
-                "alpha_opt": self.alpha_opt.state_dict(), "updates": self.updates,
+                "actor_opt": _plain_adam(self.actor_opt.state_dict()),
+                "critic_opt": _plain_adam(self.critic_opt.state_dict()),
+                "alpha_opt": _plain_adam(self.alpha_opt.state_dict()), "updates": self.updates,
                 "target_entropy": torch.tensor(self.target_entropy)}
 
     def load_state_dict(self, state: dict) -> None:
@@ -235,12 +265,14 @@ class SAC:
         self.critic_target.load_state_dict(state["critic_target"])
         with torch.no_grad():
             self.log_alpha.copy_(state["log_alpha"])
-        self.actor_opt.load_state_dict(state["actor_opt"])
-        self.critic_opt.load_state_dict(state["critic_opt"])
-        self.alpha_opt.load_state_dict(state["alpha_opt"])
+        for opt, key in ((self.actor_opt, "actor_opt"), (self.critic_opt, "critic_opt"), (self.alpha_opt, "alpha_opt")):
+            opt.load_state_dict(state[key])
+            for group in opt.param_groups:              # the saved groups name the kernel: ours again
+                group.update(FAST_ADAM)
         self.updates = int(state["updates"])
         if "target_entropy" in state:                    # set by the trainer's warm start
             self.target_entropy = float(state["target_entropy"])
+        self._views()
 
 
 def act(actor: SquashedGaussianActor, obs: np.ndarray, deterministic: bool = False,
