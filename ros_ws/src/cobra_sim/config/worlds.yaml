@@ -6,40 +6,42 @@
 # 1 - |noise|). friction is the ground's sliding friction (it wins over the shell's).
 # T1-T6 train the gait library (one gait each); T7 and T8 are held out for evaluation and
 # mix features that no single T1-T6 has.
+# Each curriculum terrain's measured winner among the scripted gaits is noted beside it
+# (results/heldout_baseline/summary.md; candidates for a redesign: results/terrain_design/).
 cell: 0.10          # m; twice the link radius, see README "Assumptions" (finer cells destabilise capsules)
 terrain_size: 16.0  # m
 terrains:
-  T1:
+  T1:  # measured (held-out fields, 40 episodes): sidewinding leads lateral rolling by 4.9 paired standard errors
     description: smooth flat ground, high friction
     friction: 1.0
     tilt_deg: 0.0
     layers:
       - {amplitude: 0.01, wavelength: 4.0, octaves: 2, ridged: false}
-  T2:
+  T2:  # measured: sidewinding leads lateral rolling by 4.4 standard errors
     description: rolling hills, long gentle waves
     friction: 0.9
     tilt_deg: 0.0
     layers:
       - {amplitude: 0.60, wavelength: 8.0, octaves: 2, ridged: false}
-  T3:
+  T3:  # measured: lateral rolling leads helical rolling by 1.6 standard errors only; sidewinding slides down the slope
     description: steep slope, a 12 degree incline with bumps
     friction: 0.9
     tilt_deg: 12.0
     layers:
       - {amplitude: 0.15, wavelength: 3.0, octaves: 3, ridged: false}
-  T4:
+  T4:  # measured: sidewinding leads lateral rolling by 6.5 standard errors
     description: fine roughness, dense small bumps
     friction: 0.9
     tilt_deg: 0.0
     layers:
       - {amplitude: 0.06, wavelength: 0.6, octaves: 2, ridged: false}
-  T5:
+  T5:  # measured: helical and lateral rolling level (0.2 standard errors); sidewinding stalls on the crests
     description: ridges and ditches, sharp crests 0.6 m above the troughs
     friction: 0.9
     tilt_deg: 0.0
     layers:
       - {amplitude: 0.30, wavelength: 2.5, octaves: 1, ridged: true}
-  T6:
+  T6:  # measured: sidewinding leads lateral rolling by 2.5 standard errors
     description: low friction, nearly flat
     friction: 0.25
     tilt_deg: 0.0
