@@ -222,7 +222,10 @@ def test_every_training_config_is_valid_and_its_env_runs(name):
     raw = yaml.safe_load((ROOT / "ros_ws" / "src" / "cobra_local_nav" / "config" / f"{name}.yaml").read_text())
     assert set(raw) == {"env", "train"}
     TrainConfig.from_dict(raw["train"])
-    env = make_env({"id": raw["env"]["id"], "kwargs": {**raw["env"]["kwargs"], "episode_time": 1.0}})
+    kwargs = dict(raw["env"]["kwargs"])
+    if kwargs.get("base_gait") == "auto":          # train.py measures it: the best scripted gait
+        kwargs["base_gait"] = "sidewinding"
+    env = make_env({"id": raw["env"]["id"], "kwargs": {**kwargs, "episode_time": 1.0}})
     env.reset(seed=0)
     _, r, *_ = env.step(env.action_space.sample())
     assert np.isfinite(r)
@@ -249,3 +252,31 @@ def test_entropy_sweep_trains_each_fraction_and_writes_the_table(tmp_path, fake_
     bad = subprocess.run([sys.executable, str(ROOT / "scripts" / "sweep_entropy.py"), "--fractions", "1.5"],
                          cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert bad.returncode == 2 and "--fractions" in bad.stderr
+
+
+def test_a_residual_gait_trains_ships_its_base_and_loads_as_a_gait(tmp_path):
+    """action: residual with base_gait auto: the best scripted gait on the selection episodes
+    is the base, the manifest keeps it and every candidate's return, the scripted gaits are
+    judged in a plain CPG env beside the policy, and the folder loads as a library gait."""
+    cfg = tmp_path / "residual.yaml"
+    cfg.write_text(yaml.safe_dump({
+        "env": {"id": "CobraCPG-v0", "kwargs": {"tactile": False, "action": "residual", "base_gait": "auto",
+                                                "episode_time": 2.0}},
+        "train": {**TINY, "warmup": "base", "warmup_noise": 0.3, "critic_warmup": 10, "eval_episodes": 2,
+                  "sac": {**TINY["sac"], "layer_norm": True, "zero_mean_init": True, "init_log_std": -1.0}}}))
+    run = tmp_path / "run"
+    proc = train("--steps", 150, "--config", cfg, "--out", run)
+    out, _ = proc.communicate(timeout=600)
+    assert proc.returncode == 0, out[-3000:]
+    m = json.loads((run / "policy" / "manifest.json").read_text())
+    assert (m["obs_dim"], m["act_dim"]) == (23, 7) and m["teacher"] == "base"
+    assert set(m["teacher_returns"]) == {f"scripted_{g}" for g in ("sidewinding", "lateral_rolling",
+                                                                    "helical_rolling", "tumbling")}
+    best = max(m["teacher_returns"], key=m["teacher_returns"].get)
+    assert m["env"]["kwargs"]["base_gait"] == best.removeprefix("scripted_")
+    assert m["env"]["kwargs"]["terrain_seeds"] == [0, 9999]                  # trained on the training fields
+    assert {"policy", "scripted_sidewinding"} <= set(m["test"])
+    sys.path.insert(0, str(ROOT / "ros_ws" / "src" / "cobra_local_nav"))
+    from cobra_local_nav.library import GaitActor
+    gait = GaitActor(run / "policy")
+    assert gait.residual is not None and gait.residual.gait_name == m["env"]["kwargs"]["base_gait"]

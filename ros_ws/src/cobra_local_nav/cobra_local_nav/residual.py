@@ -43,6 +43,9 @@ class ResidualWave:
         if not (isinstance(yaw_offset, (int, float)) and 0.0 <= yaw_offset <= 0.1):
             raise ValueError(f"residual yaw_offset: expected a number in [0, 0.1] rad (BRIEF's delta range), "
                              f"got {yaw_offset!r}")
+        if gait == "auto":
+            raise ValueError("base_gait 'auto' is resolved by scripts/train.py (the best scripted gait on the "
+                             "selection episodes); the env itself needs a gait name")
         self.gait_name = gait
         self.gait = get_gait(gait)                 # ValueError for an unknown preset
         self.scale, self.yaw_offset = float(scale), float(yaw_offset)
