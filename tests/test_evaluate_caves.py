@@ -114,3 +114,20 @@ def test_evaluate_speed_and_tactile_steps(tmp_path):
     tactile = run_script("evaluate.py", "tactile", "--quick", "--report", tmp_path)
     assert tactile.returncode == 0, tactile.stderr
     assert (tmp_path / "figures" / "tactile_patterns.png").stat().st_size > 5000
+
+
+def test_the_claims_count_only_leads_of_two_paired_standard_errors():
+    """The diagonal holds on a terrain by the mean, and counts as reproduced only where Mi
+    leads the runner-up by 2 paired standard errors over at least 40 episodes."""
+    import numpy as np
+    from cobra_local_nav.learning.evaluate import summary
+    from evaluation.report import claims
+    rng = np.random.default_rng(0)
+    noise = rng.normal(0.0, 10.0, 40)
+    returns = {}
+    for j in range(1, 7):
+        for i in range(1, 7):
+            gap = {1: 20.0, 2: 20.0, 3: 20.0, 4: 20.0, 5: 0.5, 6: -5.0}[i] if i == j else 0.0
+            returns.setdefault(f"M{j}", {})[f"T{i}"] = summary(50.0 + gap + noise + rng.normal(0.0, 1.0, 40))
+    said = "\n".join(claims(returns, None))
+    assert "5 of 6 terrains by the mean, 4 of 6 by 2 paired standard errors" in said and "not reproduced" in said

@@ -33,31 +33,59 @@ def fmt(x, digits=2):
     return "missing" if x is None else f"{x:.{digits}f}"
 
 
+MIN_EPISODES, MIN_Z = 40, 2.0      # DEVELOPERS' rule: "A beats B" at 2 paired standard errors, 40 episodes
+
+
+def lead(returns, a, b, t):
+    """The paired difference a - b on terrain t (learning.evaluate.paired), or None where a
+    cell or its per-episode returns are missing."""
+    from cobra_local_nav.learning.evaluate import paired
+    ca, cb = returns.get(a, {}).get(t), returns.get(b, {}).get(t)
+    if not ca or not cb or "returns" not in ca or "returns" not in cb or len(ca["returns"]) != len(cb["returns"]):
+        return None
+    return paired(ca["returns"], cb["returns"]) if len(ca["returns"]) > 1 else None
+
+
+def clear(d) -> bool:
+    """Whether a paired difference is a lead by the rule (>= 2 standard errors, >= 40 episodes)."""
+    return d is not None and d["n"] >= MIN_EPISODES and d["z"] >= MIN_Z
+
+
+def z_text(d) -> str:
+    return "" if d is None else f", paired {d['diff']:+.1f} ± {d['sem']:.1f} (z {d['z']:.1f}, {d['n']} episodes)"
+
+
 def claims(returns: dict, mixing: dict | None) -> list[str]:
     """The paper's claims about Table 1, each with our numbers and whether they reproduce it."""
     out = []
-    diag = []
+    diag, clearly = [], 0
     for i, m in enumerate(LIBRARY, 1):
         t = f"T{i}"
         cells = {k: mean(returns, k, t) for k in LIBRARY}
         if cells[m] is not None and all(v is not None for v in cells.values()):
             diag.append(max(cells, key=cells.get) == m)
+            runner = max((k for k in LIBRARY if k != m), key=cells.get)
+            clearly += diag[-1] and clear(lead(returns, m, runner, t))
     if len(diag) < 6:
         out.append(f"- **Diagonal of M1-M6**: {6 - len(diag)} of T1-T6 lack a cell of M1-M6, not decided.")
     else:
-        out.append(f"- **Diagonal of M1-M6** (each Mi best on its Ti): {sum(diag)} of 6 terrains (paper: 6 of 6; "
-                   f"the issue asks for 5) -> {'reproduced' if sum(diag) >= 5 else 'not reproduced'}.")
+        out.append(f"- **Diagonal of M1-M6** (each Mi best on its Ti): {sum(diag)} of 6 terrains by the mean, "
+                   f"{clearly} of 6 by {MIN_Z:.0f} paired standard errors over the runner-up (paper: 6 of 6; the "
+                   f"issue asks for 5) -> {'reproduced' if clearly >= 5 else 'not reproduced'}.")
     for t in ("T7", "T8"):
         ours, dr = mean(returns, "adaptive", t), mean(returns, "dr", t)
         mis = [mean(returns, m, t) for m in LIBRARY]
         best_mi = max((v for v in mis if v is not None), default=None)
         r_dr, r_mi = ratio(ours, dr), ratio(ours, best_mi)
-        ok = r_dr is not None and r_mi is not None and r_dr > 1 and r_mi > 1
         if r_dr is None or r_mi is None:
             out.append(f"- **{t}, Ours / DR and Ours / best Mi**: missing cells, not decided.")
             continue
-        out.append(f"- **{t}, Ours / DR** {fmt(r_dr)} (paper {paper.OURS_OVER_DR[t]}) and **Ours / best Mi** "
-                   f"{fmt(r_mi)} (paper {paper.OURS_OVER_BEST_MI[t]}) -> "
+        best_m = max((m for m in LIBRARY if mean(returns, m, t) is not None), key=lambda m: mean(returns, m, t))
+        d_dr, d_mi = lead(returns, "adaptive", "dr", t), lead(returns, "adaptive", best_m, t)
+        paired_known = d_dr is not None and d_mi is not None
+        ok = clear(d_dr) and clear(d_mi) if paired_known else r_dr > 1 and r_mi > 1
+        out.append(f"- **{t}, Ours / DR** {fmt(r_dr)}{z_text(d_dr)} (paper {paper.OURS_OVER_DR[t]}) and **Ours / best Mi** "
+                   f"({best_m}) {fmt(r_mi)}{z_text(d_mi)} (paper {paper.OURS_OVER_BEST_MI[t]}) -> "
                    f"{'reproduced (Ours ahead of both)' if ok else 'not reproduced'}.")
     terrains = sorted({t for m in returns.values() for t in m})
     r = mean_ratio(returns, "adaptive", "sac", terrains)
