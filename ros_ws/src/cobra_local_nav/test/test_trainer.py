@@ -152,5 +152,8 @@ def test_a_run_resumed_from_its_compact_checkpoint_continues_counters_and_curve(
     more = train(second, SPEC, TrainConfig.from_dict({**cfg, "total_steps": 90}), progress=False, resume_from=saved)
     assert more["counters"]["env_steps"] == 90 and more["sac"].updates == out["sac"].updates + 30
     assert (out["counters"]["sessions"], more["counters"]["sessions"]) == (1, 2)   # README's sessions
+    again = train(tmp_path / "export", SPEC, TrainConfig.from_dict({**cfg, "total_steps": 90}), progress=False,
+                  resume_from=second / "compact")                  # nothing left to train: an export
+    assert again["counters"]["env_steps"] == 90 and again["counters"]["sessions"] == 2
     steps = [int(r["env_steps"]) for r in csv.DictReader(open(second / "progress.csv"))]
     assert steps == list(range(10, 100, 10))

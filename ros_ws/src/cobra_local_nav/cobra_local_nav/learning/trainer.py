@@ -241,8 +241,8 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
         buf, counters = load_checkpoint(run, sac)
     elif resume_from is not None:
         buf, counters = load_compact(resume_from, sac, run, cfg.buffer_size)
-    if resume or resume_from is not None:     # one more process (session) on this run
-        counters["sessions"] = int(counters.get("sessions", 1)) + 1
+    if (resume or resume_from is not None) and counters["env_steps"] < cfg.total_steps:
+        counters["sessions"] = int(counters.get("sessions", 1)) + 1     # one more session of training
     (run / "config.json").write_text(json.dumps({"env": env_spec, "train": asdict(cfg), "seed": seed,
                                                  "workers": workers, "obs_dim": obs_dim, "act_dim": act_dim}, indent=2))
     # Workers' episode seeds derive from the run seed and the step count, so a resumed run does
