@@ -44,9 +44,14 @@ def _read_state(folder: Path, sac):
 
 
 def _swap_in(tmp: Path, final: Path) -> None:
+    """``tmp`` becomes ``final``: the old one is renamed aside first and removed after, so a
+    kill leaves a whole folder under one of the two names (the gap is two renames)."""
+    old = final.with_name(final.name + ".old")
+    shutil.rmtree(old, ignore_errors=True)
     if final.exists():
-        shutil.rmtree(final)
+        os.replace(final, old)
     os.replace(tmp, final)
+    shutil.rmtree(old, ignore_errors=True)
 
 
 def save_checkpoint(run: Path, sac, buf: ReplayBuffer, counters: dict, keep: int = 2) -> Path:
