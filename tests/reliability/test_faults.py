@@ -105,7 +105,10 @@ def test_a_diverging_simulation_is_reported_put_back_and_counted(tmp_path):
 def test_local_nav_holds_the_posture_when_waypoints_stop_and_resumes_when_they_return(tmp_path):
     from cobra_joint_ctrl.spin_ros import TICK_QOS, WAYPOINT_QOS
     dom = domain(42)
-    nav = start_node("local_nav", dom, tmp_path / "nav.log", lockstep=False, input_timeout=0.5)
+    # The scripted gait reads the pose alone, which is all this test feeds (/odom, /joint_states);
+    # the default, a learned gait, also waits for /imu/data.
+    nav = start_node("local_nav", dom, tmp_path / "nav.log", lockstep=False, input_timeout=0.5,
+                     policy="scripted_sidewinding")
     probe = Probe(dom)
     posture = np.linspace(-0.2, 0.2, 11)
     try:
