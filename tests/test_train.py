@@ -104,9 +104,10 @@ def test_killed_learner_resumes_from_its_checkpoint(tmp_path, tiny_config):
     assert resumed.returncode == 0, out[-3000:]
     after = rows(run)
     steps = [int(r["env_steps"]) for r in after]
-    assert steps[:len(before)] == [int(r["env_steps"]) for r in before]      # the CSV carries on
+    logged = [int(r["env_steps"]) for r in before if int(r["env_steps"]) <= saved_steps]
+    assert steps[:len(logged)] == logged and steps == sorted(set(steps))  # the CSV carries on from the checkpoint
     assert steps[-1] == saved_steps + 200
-    resumed_rows = [r for r in after[len(before):] if int(r["env_steps"]) > saved_steps]
+    resumed_rows = [r for r in after[len(logged):] if int(r["env_steps"]) > saved_steps]
     assert resumed_rows and int(resumed_rows[0]["updates"]) > int(before[-1]["updates"]) - 200
     final = json.loads((run / "checkpoints" / (run / "checkpoints" / "latest").read_text().strip()
                         / "state.json").read_text())

@@ -253,6 +253,13 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
     from torch.utils.tensorboard import SummaryWriter
     tb = SummaryWriter(str(run / "tb"))
     new_csv = not (run / "progress.csv").exists() or not (resume or resume_from is not None)
+    if not new_csv:        # rows logged after the checkpoint (a killed run) are collected again
+        with open(run / "progress.csv", newline="") as f:
+            kept = [r for r in csv.DictReader(f) if int(r["env_steps"]) <= counters["env_steps"]]
+        with open(run / "progress.csv", "w", newline="") as f:
+            out = csv.DictWriter(f, fieldnames=CSV_FIELDS)
+            out.writeheader()
+            out.writerows(kept)
     csv_file = open(run / "progress.csv", "w" if new_csv else "a", newline="")
     writer = csv.DictWriter(csv_file, fieldnames=CSV_FIELDS)
     if new_csv:
