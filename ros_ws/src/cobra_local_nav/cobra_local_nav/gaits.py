@@ -39,6 +39,11 @@ class Gait:
         """(R, omega, theta, delta) for an n-channel CPG (see config/gaits.yaml)."""
         return wave_inputs(self.R_yaw, self.R_pitch, self.kappa, self.psi, self.omega, self.delta, n, first_is_yaw)
 
+    def wave(self, omega: float, moving: float = 1.0) -> np.ndarray:
+        """The 6 wave parameters (FIELDS' order) with this omega (the steering's sign), the
+        amplitudes times ``moving`` (0 stops the gait)."""
+        return np.array([moving * self.R_yaw, moving * self.R_pitch, self.kappa, self.psi, omega, self.delta])
+
     def action(self, n: int = 11) -> np.ndarray:
         """The same inputs as one CobraCPG-v0 action vector [R, omega, theta, delta]."""
         return np.concatenate(self.cpg_inputs(n))

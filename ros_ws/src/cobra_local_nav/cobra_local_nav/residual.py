@@ -73,12 +73,11 @@ class ResidualWave:
         """The steered gait's 6 wave parameters for this pose and goal (one policy step: call
         it once per step, as it updates the steering's evidence)."""
         d = self.steer.act(x, y, yaw, goal_x, goal_y)
-        g = self.gait
         self.moving = float(d.R.any())
         omega = float(d.omega[0])
         if self.moving:
             self.sign = 1.0 if omega >= 0 else -1.0
-        return np.array([self.moving * g.R_yaw, self.moving * g.R_pitch, g.kappa, g.psi, omega, g.delta])
+        return self.gait.wave(omega, self.moving)
 
     def features(self) -> np.ndarray:
         """What the policy sees of the base beside the state: (sign, moving), float32."""

@@ -95,6 +95,5 @@ class scripted:
         gx, gy = base.goal_pos[:2]
         d = self.steer.act(x, y, yaw, gx, gy)
         if env.get_wrapper_attr("action_kind") == "wave":
-            g, on = self.steer.gait, float(d.R.any())
-            return np.array([on * g.R_yaw, on * g.R_pitch, g.kappa, g.psi, d.omega[0], g.delta], np.float32)
+            return self.steer.gait.wave(float(d.omega[0]), float(d.R.any())).astype(np.float32)
         return np.concatenate([d.R, d.omega, d.theta, d.delta]).astype(np.float32)
