@@ -5,6 +5,7 @@
     python3 scripts/run_stack.py --goal far               # a goal across the cave
     python3 scripts/run_stack.py --goal 40 30 --policy scripted_lateral_rolling
     python3 scripts/run_stack.py --mode realtime --rtf 1
+    python3 scripts/run_stack.py --serve                  # stay up; goals from /goal_pose
 
 On a fresh clone it first bootstraps .venv, the pinned requirements and the colcon build.
 Then /cobra_sim, /joint_ctrl, /local_nav and /planner run as separate processes (launch is not
@@ -17,6 +18,15 @@ the plan and the CoM path), the nodes' logs and, with --record, bag/ (rosbag2, M
 The trajectory is written as the run goes, and summary.json says "interrupted" until the run
 ends, so a killed run leaves both readable. The nodes die with run_stack.py, even on SIGKILL
 (scripts/stack_processes.py); --restart-policy restart starts a crashed /local_nav or /planner again.
+A stalled lockstep stack (a node waiting past its lockstep_warn_after) shows "stalled: waiting
+for X" on the progress line, and summary.json counts the stalls and their wall time.
+
+--serve keeps the stack up until Ctrl-C or SIGTERM (no --timeout unless given) and takes goals
+from /goal_pose, from `ros2 topic pub` or a node of the user's own. Each goal's outcome is on
+/navigation/status and a line of goals.jsonl in the run folder: a goal that is reached, fails
+(in a wall, out of the map, unreachable) or is replaced by the next ends, and the robot holds;
+a malformed one (not finite, not in the "map" frame) is refused and the current goal stays.
+The stack never ends on a goal; exit status 0 means it was stopped by Ctrl-C or SIGTERM.
 """
 
 from __future__ import annotations
@@ -35,14 +45,18 @@ from _bootstrap import ROOT, bootstrap  # noqa: E402
 def parse_args(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--cave-seed", type=int, default=0)
-    p.add_argument("--goal", nargs="+", default=["near"], metavar="X Y | near | far",
-                   help="goal position (m) in the cave, or 'near' (a few blocks away) or 'far' (across the cave)")
+    p.add_argument("--goal", nargs="+", default=None, metavar="X Y | near | far",
+                   help="goal position (m) in the cave, or 'near' (a few blocks away, the default) or 'far' "
+                        "(across the cave); with --serve, a first goal (default: none)")
+    p.add_argument("--serve", action="store_true",
+                   help="stay up until Ctrl-C or SIGTERM and take goals from /goal_pose (see above)")
     p.add_argument("--start", nargs=2, type=float, default=None, metavar=("X", "Y"),
                    help="start CoM position (m) in the cave (default: the cave's start near its centre)")
     p.add_argument("--policy", default=None, help="local policy (default: local_nav.yaml's)")
     p.add_argument("--mode", choices=["lockstep", "realtime"], default="lockstep")
     p.add_argument("--rtf", type=float, default=1.0, help="realtime mode: real-time factor")
-    p.add_argument("--timeout", type=float, default=600.0, help="wall seconds before giving up")
+    p.add_argument("--timeout", type=float, default=None,
+                   help="wall seconds before giving up (default 600; with --serve, none)")
     p.add_argument("--sim-time", type=float, default=None, help="stop after this much sim time (s)")
     p.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID (default: one of the run's own)")
     p.add_argument("--out", type=Path, default=None, help="run folder (default out/runs/<date-time>)")
@@ -56,7 +70,13 @@ def parse_args(argv=None):
                    help="at the goal, go back to the start, and so on, until --sim-time or --timeout (an endurance run)")
     p.add_argument("--quiet", action="store_true", help="no live progress line")
     args = p.parse_args(argv)
-    if len(args.goal) == 1 and args.goal[0] in ("near", "far"):
+    if args.goal is None and not args.serve:
+        args.goal = ["near"]
+    if args.timeout is None and not args.serve:
+        args.timeout = 600.0
+    if args.goal is None:                # --serve without a first goal
+        pass
+    elif len(args.goal) == 1 and args.goal[0] in ("near", "far"):
         args.goal = args.goal[0]
     elif len(args.goal) == 2:
         try:
@@ -67,7 +87,9 @@ def parse_args(argv=None):
         p.error(f"--goal: expected X Y in metres, 'near' or 'far', got {' '.join(args.goal)}")
     if args.domain_id is not None and not 0 <= args.domain_id <= 101:
         p.error("--domain-id: expected 0..101")
-    if not (args.rtf > 0 and args.timeout > 0):           # (also refuses nan)
+    if args.serve and args.patrol:
+        p.error("--serve takes its goals from /goal_pose: --patrol is for a run without it")
+    if not (args.rtf > 0 and (args.timeout is None or args.timeout > 0)):           # (also refuses nan)
         p.error("--rtf and --timeout must be positive")
     if args.sim_time is not None and not args.sim_time > 0:
         p.error("--sim-time must be positive")

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import rclpy
 import yaml
-from diagnostic_msgs.msg import DiagnosticStatus
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry, Path as PathMsg
 from rclpy.node import Node
@@ -25,6 +25,7 @@ from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, executor_kind, make
 from _bootstrap import WS
 from stack_processes import NodeProcesses
 from stack_recorder import CONTRACT_TOPICS, BagRecorder  # noqa: F401  (CONTRACT_TOPICS: the tests read it here)
+from stack_watch import GoalBook, StallMeter, choose_goal
 
 LOCALIZATION_LOST = "214"        # cobra_planner's PlanError: not the end of a run (the sim is watched itself)
 TRAJECTORY_COLUMNS = ["time", "com_x", "com_y", "com_z", "yaw", "waypoint_x", "waypoint_y", "waypoint", "gait_selection"]
@@ -47,36 +48,14 @@ def node_parameter_files(package: str) -> list[Path]:
     return files
 
 
-def choose_goal(world, which, start_xy=None) -> tuple[float, float]:
-    """'near': the closest free block at least 4 blocks of path away from the start (default:
-    the world's); 'far': the farthest one."""
-    from cobra_planner.grid_astar import astar
-    if not isinstance(which, str):
-        return which
-    start = world.block_of(*(start_xy or world.default_start()))
-    free = world.blocks == 0
-    # Breadth-first distances over the 4-connected free blocks (what the cave's flood fill keeps).
-    dist = {start: 0}
-    queue = collections.deque([start])
-    while queue:
-        r, c = queue.popleft()
-        for nr, nc in ((r + 1, c), (r - 1, c), (r, c + 1), (r, c - 1)):
-            if 0 <= nr < free.shape[0] and 0 <= nc < free.shape[1] and free[nr, nc] and (nr, nc) not in dist:
-                dist[(nr, nc)] = dist[(r, c)] + 1
-                queue.append((nr, nc))
-    cells = sorted(dist, key=lambda cell: (dist[cell], cell))
-    cell = next(c for c in cells if dist[c] >= 4) if which == "near" else cells[-1]
-    astar(np.where(free, 1.0, np.inf), start, cell)      # reachable by the planner's moves too
-    return world.block_center(*cell)
-
-
 def format_row(row: list) -> list:
     return [row[0]] + [f"{v:.12g}" if isinstance(v, float) else v for v in row[1:]]
 
 
 class Observer(Node):
-    def __init__(self):
+    def __init__(self, goals: GoalBook):
         super().__init__("run_stack", parameter_overrides=[])
+        self.stalls, self.goals = StallMeter(), goals
         self.rows, self.status, self.plan, self.waypoints = [], None, [], []
         self.status_code = "0"
         self.waypoint, self.gaits, self.sim_time, self.k_of_n = None, "", 0.0, ""
@@ -90,6 +69,8 @@ class Observer(Node):
         self.create_subscription(PoseStamped, "/waypoint", guard("/waypoint", self.on_waypoint), TICK_QOS)
         self.create_subscription(UInt8MultiArray, "/local_nav/gait_selection", guard("/local_nav/gait_selection",
                                                                                      self.on_gaits), TICK_QOS)
+        self.create_subscription(DiagnosticArray, "/diagnostics", guard("/diagnostics", self.on_diagnostics), 50)
+        self.create_subscription(PoseStamped, "/goal_pose", guard("/goal_pose", self.on_goal), TICK_QOS)
         self.goal_pub = self.create_publisher(PoseStamped, "/goal_pose", TICK_QOS)
         self.last_row_ns = -1
         self.trajectory = None                # a csv.writer: rows go to disk as they come
@@ -110,8 +91,20 @@ class Observer(Node):
                 self.trajectory.writerow(format_row(self.rows[-1]))
         self.pose = (p.x, p.y)
 
+    def on_diagnostics(self, msg):
+        for s in msg.status:
+            self.stalls.update(s.name, s.level[0] if isinstance(s.level, bytes) else s.level, s.message)
+
+    def on_goal(self, msg):
+        p, q = msg.pose.position, msg.pose.orientation
+        self.goals.goal(p.x, p.y, msg.header.frame_id, (p.x, p.y, q.z, q.w), self.sim_time)
+
     def on_status(self, msg):
         self.status = msg
+        closed = self.goals.status(msg.level[0] if isinstance(msg.level, bytes) else msg.level, msg.message,
+                                   self.sim_time)
+        if closed is not None and closed["outcome"] != "reached":
+            print(f"\ngoal ({closed['goal'][0]:.1f}, {closed['goal'][1]:.1f}): {closed['reason']}", flush=True)
         values = {kv.key: kv.value for kv in msg.values}
         self.status_code = values.get("error_code", "0")
         self.k_of_n = values.get("progress", self.k_of_n)
@@ -143,10 +136,12 @@ class StackRun:
         start = getattr(args, "start", None)
         if start is not None and (not self.world.contains(*start) or self.world.blocks[self.world.block_of(*start)] != 0):
             raise ValueError(f"--start: {tuple(start)} is not in a free block of cave {args.cave_seed}")
-        self.goal = choose_goal(self.world, args.goal, start)
+        self.serve = bool(getattr(args, "serve", False))
+        # --serve: goals come from /goal_pose (a first one from --goal, if given)
+        self.goal = None if args.goal is None else choose_goal(self.world, args.goal, start)
         self.other_end = tuple(start) if start is not None else self.world.default_start()   # --patrol
         self.legs, self.leg_switched = 0, -1e9
-        if self.world.blocks[self.world.block_of(*self.goal)] != 0:
+        if self.goal is not None and self.world.blocks[self.world.block_of(*self.goal)] != 0:
             raise ValueError(f"--goal: {self.goal} lies in a wall block of cave {args.cave_seed}")
         self.out.mkdir(parents=True, exist_ok=True)
         (self.out / "logs").mkdir(exist_ok=True)
@@ -207,14 +202,15 @@ class StackRun:
         # Our own signal handling (run_stack.py): rclpy's would shut the context down under us
         # and leave the children running.
         rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
-        self.obs = Observer()
+        self.obs = Observer(GoalBook(self.out / "goals.jsonl" if self.serve else None))
         self.recorder = BagRecorder(self.obs, self.out / "bag") if getattr(self.args, "record", False) else None
         # The nodes' executor (cobra_joint_ctrl.spin_ros): with --record this process takes
         # every message of every contract topic, which only the EventsExecutor keeps up with.
         self.executor = make_executor(executor_kind())
         self.executor.add_node(self.obs)
+        goal = "goals from /goal_pose" if self.goal is None else f"goal ({self.goal[0]:.1f}, {self.goal[1]:.1f})"
         print(f"run folder {self.out}; ROS_DOMAIN_ID={os.environ['ROS_DOMAIN_ID']}; cave {self.args.cave_seed}, "
-              f"goal ({self.goal[0]:.1f}, {self.goal[1]:.1f})", flush=True)
+              f"{goal}{'; serving until Ctrl-C or SIGTERM' if self.serve else ''}", flush=True)
         self.open_outputs()
         try:
             self.start_nodes()
@@ -238,14 +234,17 @@ class StackRun:
             ready = self.obs.count_publishers("/odom") > 0 and self.obs.count_subscribers("/goal_pose") > 0
             if ready and self.ready_since is None:
                 self.ready_since = now
-            if self.ready_since is not None and now - self.ready_since > 0.5 \
+            if self.goal is not None and self.ready_since is not None and now - self.ready_since > 0.5 \
                     and (status is None or status.message.startswith(("waiting", "planning: waiting"))) \
                     and now - last_goal > 1.0:
                 self.obs.send_goal(*self.goal)
                 last_goal = now
             dead = self.nodes.poll()
+            self.obs.stalls.tick(now, active=self.obs.first_tick_wall is not None)
             if dead:
                 self.request_stop(f"/{dead[0]} died (exit {dead[1]})")
+            elif self.serve:
+                pass                             # goals end (goals.jsonl), the stack does not
             elif status is not None and status.message == "goal reached" and now - self.leg_switched > 3.0:
                 self.legs += 1
                 if getattr(self.args, "patrol", False):
@@ -259,7 +258,7 @@ class StackRun:
             elif status is not None and status.level == DiagnosticStatus.ERROR \
                     and self.obs.status_code != LOCALIZATION_LOST:
                 self.request_stop(f"planner: {status.message}")
-            elif now - self.wall_start > self.args.timeout:
+            elif self.args.timeout is not None and now - self.wall_start > self.args.timeout:
                 self.request_stop(f"timeout after {self.args.timeout:.0f} s")
             elif self.args.sim_time is not None and self.obs.sim_time >= self.args.sim_time:
                 self.request_stop(f"sim time limit {self.args.sim_time:.0f} s")
@@ -278,9 +277,15 @@ class StackRun:
     def progress_line(self) -> str:
         o = self.obs
         pose = getattr(o, "pose", None)
-        d = math.hypot(self.goal[0] - pose[0], self.goal[1] - pose[1]) if pose else math.nan
+        goal = o.goals.current["goal"] if self.serve and o.goals.current else None if self.serve else self.goal
+        d = math.hypot(goal[0] - pose[0], goal[1] - pose[1]) if pose and goal else math.nan
+        stalled = o.stalls.stalled() if o.first_tick_wall is not None else None
+        pace = f"stalled: {stalled}" if stalled else f"RTF {self.mean_rtf():5.2f}"
+        status = o.status.message if o.status else "starting"
+        if self.serve and o.goals.current is None:
+            status = f"idle, waiting for a goal on /goal_pose; last: {status}"
         return (f"waypoint {o.k_of_n or '-':>7}  goal in {d:6.1f} m  sim {o.sim_time:7.1f} s  "
-                f"RTF {self.mean_rtf():5.2f}  [{o.status.message if o.status else 'starting'}]   ")
+                f"{pace}  [{status}]   ")
 
     def finish(self) -> int:
         reason = self.stop_reason or "stopped"
@@ -294,7 +299,8 @@ class StackRun:
             print(f"last lines of /{dead[0]}:\n{self.last_log_lines(dead[0])}", file=sys.stderr, flush=True)
         # A patrol ends on a limit: it succeeded if it completed a leg and no node died.
         success = reason == "goal reached" or (getattr(self.args, "patrol", False) and self.legs > 0
-                                               and not reason.startswith("/"))
+                                               and not reason.startswith("/")) \
+            or (self.serve and reason in ("Ctrl-C", "SIGTERM"))
         if hasattr(self, "obs"):
             if getattr(self, "recorder", None) is not None:
                 self.drain_recorder()
@@ -323,7 +329,10 @@ class StackRun:
         xy = np.array([[r[1], r[2]] for r in rows]) if rows else np.zeros((0, 2))
         path_m = float(np.linalg.norm(np.diff(xy, axis=0), axis=1).sum()) if len(xy) > 1 else 0.0
         a = self.args
-        return {"cave_seed": a.cave_seed, "goal": list(self.goal), "policy": a.policy or "default (local_nav.yaml)",
+        now = time.monotonic()
+        return {"cave_seed": a.cave_seed, "goal": None if self.goal is None else list(self.goal),
+                "serve": self.serve, **({"goals": self.obs.goals.summary()} if self.serve else {}),
+                **self.obs.stalls.summary(now), "policy": a.policy or "default (local_nav.yaml)",
                 "mode": a.mode, "success": success, "reason": reason, "interrupted": interrupted,
                 "sim_time_s": round(self.obs.sim_time, 3), "wall_time_s": round(time.monotonic() - self.wall_start, 1),
                 "path_m": round(path_m, 2), "mean_rtf": round(rtf, 3), "ros_domain_id": int(os.environ["ROS_DOMAIN_ID"]),
@@ -365,7 +374,9 @@ class StackRun:
         if len(xy):
             ax.plot(xy[:, 0], xy[:, 1], "-", color="tab:red", lw=1.5, label="CoM trajectory")
             ax.plot(*xy[0], "wo", mec="k", label="start")
-        ax.plot(*self.goal, "*", color="gold", ms=16, mec="k", label="goal")
+        goals = [g["goal"] for g in self.obs.goals.closed if g["outcome"] != "refused"] if self.serve else [self.goal]
+        for i, g in enumerate(goals):
+            ax.plot(*g, "*", color="gold", ms=16, mec="k", label="goal" if i == 0 else None)
         ax.set_xlabel("x (m)")
         ax.set_ylabel("y (m)")
         ax.set_title(f"cave {self.args.cave_seed}: {self.stop_reason}")

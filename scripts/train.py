@@ -289,8 +289,8 @@ def main(argv=None) -> int:
     if (run / "best_actor.safetensors").is_file():
         from safetensors.torch import load_file
         actor.load_state_dict(load_file(str(run / "best_actor.safetensors")))
-    from cobra_local_nav.library import LIBRARY
-    test = judge(env_spec, actor_spec(cfg), actor, cfg.warmup if cfg.warmup in LIBRARY else None)
+    from cobra_local_nav.library import gait_teachers
+    test = judge(env_spec, actor_spec(cfg), actor, cfg.warmup if cfg.warmup in gait_teachers() else None)
     manifest = {"name": name, "kind": kind, "terrains": terrains, "steps": counters["env_steps"],
                 "seed": args.seed, "final_eval_return": result["final_eval_return"],
                 "best_eval_return": counters.get("best_eval_return"), "selected_step": counters.get("best_step"),

@@ -29,6 +29,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.clock import Clock, ClockType
 
 from cobra_joint_ctrl.msg_checks import BadMessage
+from cobra_joint_ctrl.tick_sync import StallClock
 
 OK, WARN, ERROR = DiagnosticStatus.OK, DiagnosticStatus.WARN, DiagnosticStatus.ERROR
 LEVEL_NAMES = {OK: "OK", WARN: "WARN", ERROR: "ERROR"}
@@ -101,6 +102,30 @@ class Health:
             self.log.info(text)
         self.publish()
         return True
+
+    def stall_clock(self, waits_for: str) -> StallClock:
+        """The node's lockstep wait (cobra_joint_ctrl.tick_sync.StallClock), with its two
+        thresholds declared as parameters (changeable at run time; read by ``report_stall``)."""
+        from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+        for name, default, top, what in (
+                ("lockstep_warn_after", 2.0, 600.0, f"WARN (stalled) after waiting this long for {waits_for}"),
+                ("lockstep_error_after", 30.0, 3600.0, "ERROR after waiting this long")):
+            self.node.declare_parameter(name, default, ParameterDescriptor(
+                description=f"lockstep: {what} (wall s)",
+                floating_point_range=[FloatingPointRange(from_value=0.1, to_value=top, step=0.0)]))
+        return StallClock()
+
+    def report_stall(self, stall: StallClock, now: float) -> None:
+        """A lockstep node's wait on /diagnostics: its counters, WARN then ERROR while it is
+        stalled, naming what it waits for, and OK again ("running") once the stall is over."""
+        stall.warn_after = self.node.get_parameter("lockstep_warn_after").value
+        stall.error_after = self.node.get_parameter("lockstep_error_after").value
+        self.counters.update(stall.counters(now))
+        state = stall.status(now)
+        if state is not None:
+            self.set((OK, WARN, ERROR)[state[0]], state[1])
+        elif self.message.startswith("stalled"):
+            self.set(OK, "running")
 
     def status(self) -> DiagnosticStatus:
         values = {"dropped_messages": sum(self.dropped.values()), "callback_errors": sum(self.errors.values())}

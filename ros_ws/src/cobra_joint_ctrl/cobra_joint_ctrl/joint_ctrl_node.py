@@ -12,8 +12,12 @@ Watchdog (ros2_control's behaviour on timeout, README "Failure behaviour"):
   posture they had when the targets went stale (status WARN) until fresh targets come;
 - either mode: no /joint_states for ``state_timeout`` (wall s; the lockstep sim republishes a
   waiting tick every 0.2 s, so a waiting stack is not a silent one) means the sensors are gone:
-  it commands zero effort at 10 Hz and reports ERROR, and goes back to OK by itself when they
-  return.
+  it reports ERROR and (realtime; a lockstep sim steps only on an answer) commands zero effort
+  at 10 Hz, and goes back to OK by itself when they return;
+- lockstep, lost messages: a /joint_states tick that comes again (the sim re-publishes a tick
+  nobody answered) is answered again with the /joint_commands sent the first time (a run is
+  the same whether or not messages were lost); targets that do not come are waited for, and
+  a wait past ``lockstep_warn_after`` is WARN (stalled), past ``lockstep_error_after`` ERROR.
 The state is on /diagnostics (cobra_joint_ctrl.health_ros). Messages are validated
 (cobra_joint_ctrl.msg_checks): joints are taken by name, and a non-finite or wrong-size field
 or a stamp that goes back or lies ahead of the clock drops the message with a throttled
@@ -33,7 +37,7 @@ from cobra_joint_ctrl.health_ros import ERROR, OK, WARN, Health
 from cobra_joint_ctrl.msg_checks import StampGate, joint_array, joint_order
 from cobra_joint_ctrl.spin_ros import JOINT_NAMES, TICK_QOS, run
 from cobra_joint_ctrl.pid import GAIN_RANGES, JointPID, check_gain, load_gains
-from cobra_joint_ctrl.tick_sync import StampBuffer, split_ns, stamp_ns
+from cobra_joint_ctrl.tick_sync import AnswerCache, StampBuffer, split_ns, stamp_ns
 
 N = 11
 
@@ -68,13 +72,19 @@ class JointCtrlNode(Node):
         self.lockstep = self.get_parameter("lockstep").value
         self.delay = self.get_parameter("target_delay_ticks").value
         self.buffer = StampBuffer(["states", "targets"])
+        self.answers = AnswerCache()             # lockstep: what each recent tick was answered with
+        self.first_seen: dict[int, float] = {}   # lockstep: stamp -> when its /joint_states came first
+                                                 # (when its wait began)
         self.last_tick = -1
         self.targets_ns = None
         self.targets = None
         self.holding = False
         self.states_wall = None                  # monotonic time of the last /joint_states
-        self.stamps = StampGate()
+        # (lockstep: the sim re-publishes the tick before the current one after it, and /local_nav
+        # its last two answers: a stamp one tick back is no replay)
+        self.stamps = StampGate(backwards_tolerance_ns=100_000_000 if self.lockstep else 0)
         self.health = Health(self)
+        self.stall = self.health.stall_clock("a tick's /joint_targets")
         self.pub = self.create_publisher(JointState, "/joint_commands", TICK_QOS)
         self.create_subscription(JointState, "/joint_states", self.health.guard("/joint_states", self.on_states),
                                  TICK_QOS)
@@ -128,27 +138,36 @@ class JointCtrlNode(Node):
         self.try_answer(ns)
 
     def watchdog(self) -> None:
-        """No /joint_states for state_timeout: zero effort, ERROR (see the module docstring)."""
+        """No /joint_states for state_timeout: zero effort, ERROR; a lockstep tick waiting for
+        its targets: stalled (see the module docstring)."""
+        if self.stall.since is not None:
+            self.health.report_stall(self.stall, time.monotonic())
         if self.states_wall is None:
             return
         timeout = self.get_parameter("state_timeout").value
         if time.monotonic() - self.states_wall < timeout:
             return
-        self.health.set(ERROR, f"no /joint_states for over {timeout:g} s: commanding zero effort")
-        out = JointState()
         if self.lockstep:
-            # Stamped with the last tick answered, which the lockstep sim has stepped past: a sim
-            # that was only stalled ignores it, and the run stays what it would have been.
-            out.header.stamp.sec, out.header.stamp.nanosec = split_ns(max(self.last_tick, 0))
-        else:
-            self.pid.reset()                     # no integral wound up while blind
-            out.header.stamp = self.get_clock().now().to_msg()
+            # The lockstep sim steps only on an answer to its tick: nothing to command. (A zero
+            # effort stamped with the last tick answered would be taken for that tick's answer
+            # when the first one was lost, and the run would depend on the loss.)
+            self.health.set(ERROR, f"no /joint_states for over {timeout:g} s")
+            return
+        self.health.set(ERROR, f"no /joint_states for over {timeout:g} s: commanding zero effort")
+        self.pid.reset()                         # no integral wound up while blind
+        out = JointState()
+        out.header.stamp = self.get_clock().now().to_msg()
         out.name = JOINT_NAMES
         out.effort = [0.0] * N
         self.pub.publish(out)
 
     def try_answer(self, ns: int) -> None:
-        if ns <= self.last_tick or self.buffer.get("states", ns) is None:
+        if ns <= self.last_tick:
+            again = self.answers.get(ns) if self.lockstep and ns == self.last_tick else None
+            if again is not None:                # the tick came again: its answer was lost
+                self.pub.publish(again)
+            return
+        if self.buffer.get("states", ns) is None:
             return
         q, qd = self.buffer.get("states", ns)
         if self.lockstep:
@@ -157,13 +176,12 @@ class JointCtrlNode(Node):
             key = ns if (self.delay == 0 or self.last_tick < 0) else self.last_tick
             paired = self.buffer.get("targets", key)
             if paired is None:
-                # /local_nav publishes its targets in stamp order, so targets newer than key (up to
-                # t) mean that those of key are lost for good (a /local_nav that crashed and was
-                # started again): go on with the newest. Otherwise wait for those stamped key.
-                newer = self.buffer.stamps("targets", after=key, upto=ns)
-                if not newer:
-                    return
-                paired = self.buffer.get("targets", newer[-1])
+                # Wait for the targets stamped key. When they were lost on the way, the sim
+                # re-publishes this tick and the one before, and /local_nav sends them again (or,
+                # started again after a crash, answers the tick before for the first time).
+                self.stall.wait(f"/joint_targets stamped t={key / 1e9:.2f} s",
+                                self.first_seen.setdefault(ns, time.monotonic()))
+                return
             target, target_velocity = paired
         else:
             target, target_velocity = self.current_targets(ns, q)
@@ -178,6 +196,13 @@ class JointCtrlNode(Node):
         out.name = JOINT_NAMES
         out.effort = [float(v) for v in effort]
         self.pub.publish(out)
+        if self.lockstep:
+            self.answers.put(ns, out)
+            if self.first_seen:
+                self.first_seen = {k: v for k, v in self.first_seen.items() if k > ns}
+            if self.stall.since is not None:
+                self.stall.done(time.monotonic())
+                self.health.report_stall(self.stall, time.monotonic())
 
     def current_targets(self, ns: int, q: np.ndarray):
         timeout_ns = self.get_parameter("command_timeout").value * 1e9

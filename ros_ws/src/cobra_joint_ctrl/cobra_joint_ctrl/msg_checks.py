@@ -96,11 +96,14 @@ class StampGate:
         self.newest: dict[str, int] = {}
 
     def check(self, topic: str, ns: int, now_ns: int | None) -> int:
-        """``ns`` if it passes; BadMessage otherwise. ``now_ns`` None or 0: the node has no
-        clock yet (no /clock under use_sim_time), and only the order is checked."""
+        """``ns`` if it passes; BadMessage otherwise. ``now_ns`` None: the node has no clock,
+        and only the order is checked. 0 is a clock too (use_sim_time before the first /clock:
+        a stamp far ahead of it would otherwise pass, and every later one would go back from it;
+        a node started mid-run takes its stamps from its first /clock on, which the lockstep sim
+        re-publishes with a waiting tick)."""
         if ns < 0:
             raise BadMessage(topic, "header.stamp", f"negative stamp {ns} ns")
-        if now_ns and ns > now_ns + self.max_future_ns:
+        if now_ns is not None and ns > now_ns + self.max_future_ns:
             raise BadMessage(topic, "header.stamp", f"t={ns / 1e9:.3f} s lies {(ns - now_ns) / 1e9:.3f} s "
                              f"ahead of the clock (limit {self.max_future_ns / 1e9:g} s)")
         last = self.newest.get(topic)

@@ -50,7 +50,9 @@ def test_stamps_that_go_back_or_lie_ahead_are_refused():
     assert gate.check("/b", 5, None) == 5                # per topic
     with pytest.raises(BadMessage, match="ahead of the clock"):
         gate.check("/a", 3_000_000_000, 1_000_000_000)
-    assert gate.check("/a", 3_000_000_000, 0) == 3_000_000_000   # no clock yet: order only
+    with pytest.raises(BadMessage, match="ahead of the clock"):
+        gate.check("/d", 3_000_000_000, 0)                  # sim time 0 (no /clock yet) is a clock
+    assert gate.check("/d", 3_000_000_000, None) == 3_000_000_000   # no clock at all: order only
     with pytest.raises(BadMessage, match="negative"):
         gate.check("/c", -1, None)
 

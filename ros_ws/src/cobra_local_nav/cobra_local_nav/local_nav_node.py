@@ -24,7 +24,12 @@ Faults (README "Failure behaviour"), reported on /diagnostics (cobra_joint_ctrl.
   and the joints hold the posture measured then (status WARN, naming the inputs); the gait
   resumes at the first policy step that has them all again. It never runs on with the last action;
 - lockstep: the stack waits at that tick (the sim does not step without this node's answer,
-  so the robot is held); after 2 s of wall time the wait is reported as WARN.
+  so the robot is held); a wait past ``lockstep_warn_after`` (wall s) is WARN (stalled, naming
+  the inputs), past ``lockstep_error_after`` ERROR;
+- lockstep, lost messages: a /joint_states tick that comes again (the sim re-publishes a tick
+  nobody answered) is answered again with the /joint_targets sent the first time, its own and
+  the tick's before (what /joint_ctrl pairs it with), so a run is the same whether or not
+  messages were lost.
 """
 
 from __future__ import annotations
@@ -44,13 +49,14 @@ from std_msgs.msg import UInt8MultiArray
 from cobra_joint_ctrl.health_ros import OK, WARN, Health
 from cobra_joint_ctrl.msg_checks import BadMessage, StampGate, finite_values, joint_array, joint_order
 from cobra_joint_ctrl.spin_ros import JOINT_NAMES, TICK_QOS, WAYPOINT_QOS, run
-from cobra_joint_ctrl.tick_sync import StampBuffer, split_ns, stamp_ns
+from cobra_joint_ctrl.tick_sync import AnswerCache, StampBuffer, split_ns, stamp_ns
 from cobra_sim.ros_io import cloud_points
 from cobra_local_nav.local_nav import LocalNav
 from cobra_local_nav.observation import N_TAXELS, NavObservation
 from cobra_local_nav.policies import PolicyError, policy_names
 
 N = 11
+REPLAY_NS = 100_000_000 # lockstep: a stamp up to this far back is a re-published tick, not a replay
 
 
 def yaw_of(q) -> float:
@@ -81,10 +87,13 @@ class LocalNavNode(Node):
         self.add_on_set_parameters_callback(self.on_set_parameters)
         self.buffer = StampBuffer(["states", "odom", "waypoint"])
         self.last_tick = -1
-        self.stamps = StampGate()
+        # (lockstep: the sim re-publishes the tick before the current one after it, see on_states)
+        self.stamps = StampGate(backwards_tolerance_ns=REPLAY_NS if self.lockstep else 0)
         self.health = Health(self)
+        self.stall = self.health.stall_clock("a tick's inputs")   # lockstep: a tick waiting for them
         self.hold_posture = None                 # free running: the posture held while inputs are missing
-        self.waiting = None                      # lockstep: (wall time, what) a policy step waits for
+        self.answers = AnswerCache()             # lockstep: the targets each recent tick was answered with
+        self.tick_ns, self.gap_since = None, None  # lockstep: the control tick (learned), a missing tick
         guard = self.health.guard
         self.pub_targets = self.create_publisher(JointState, "/joint_targets", TICK_QOS)
         self.pub_gaits = self.create_publisher(UInt8MultiArray, "/local_nav/gait_selection", TICK_QOS)
@@ -152,7 +161,7 @@ class LocalNavNode(Node):
                 except BadMessage as exc:
                     self.health.drop(exc)
                     continue
-                store[ns] = value
+                store.setdefault(ns, value)       # (the first one of a stamp: StampBuffer)
                 while len(store) > 64:
                     del store[min(store)]
 
@@ -181,6 +190,12 @@ class LocalNavNode(Node):
         position = joint_array("/joint_states", "position", msg.position, order, N)
         # (the sim's /clock of t follows its /joint_states of t: within the 1 s that the gate allows)
         ns = self.stamps.check("/joint_states", stamp_ns(msg.header.stamp), self.clock_ns())
+        # Lockstep: a tick that comes again (the sim re-publishes the tick before and the current
+        # one when nobody answered) means that answers were lost: the last two (what /joint_ctrl
+        # pairs the current tick with) go out again as they were first sent.
+        if self.lockstep and (ns == self.last_tick or (ns > self.last_tick and self.buffer.get("states", ns) is not None)):
+            for again in self.answers.upto(ns, 2):
+                self.pub_targets.publish(again)
         if ns > self.last_tick:
             self.buffer.put("states", ns, position)
         self.try_tick()
@@ -189,8 +204,21 @@ class LocalNavNode(Node):
         """Answer every buffered tick that is complete, oldest first."""
         while True:
             pending = self.buffer.stamps("states", after=self.last_tick)
-            if not pending or not self.tick(pending[0]):
+            if not pending or self.missing_tick(pending[0]) or not self.tick(pending[0]):
                 return
+
+    def missing_tick(self, ns: int) -> bool:
+        """Lockstep: a tick between the last one answered and ``ns`` has not come (lost on the
+        way: /joint_ctrl answered it, so the sim stepped past it). Wait for it (the sim
+        re-publishes the tick before the current one too): answering ``ns`` first would
+        integrate the CPG over two ticks at once, and the run would depend on the loss. The
+        tick is the smallest step between the stamps answered so far."""
+        if not self.lockstep or self.last_tick < 0 or self.tick_ns is None or ns - self.last_tick <= self.tick_ns:
+            self.gap_since = None
+            return False
+        self.gap_since = self.gap_since or time.monotonic()
+        self.stall.wait(f"/joint_states stamped t={(self.last_tick + self.tick_ns) / 1e9:.2f} s", self.gap_since)
+        return True
 
     def tick(self, ns: int) -> bool:
         if self.core.due(ns):
@@ -199,14 +227,15 @@ class LocalNavNode(Node):
                 self.parse_sensors()
             missing = self.missing_inputs(ns, odom, waypoint)
             if missing and self.lockstep:
-                if self.waiting is None or self.waiting[1] != missing:
-                    self.waiting = (time.monotonic(), missing)
+                self.stall.wait(f"{' and '.join(missing)} stamped t={ns / 1e9:.2f} s", time.monotonic())
                 self.get_logger().info(
                     f"policy step at t={ns / 1e9:.2f} s waits for {' and '.join(missing)} stamped t "
                     "(a goal must be set, and /cobra_sim's odom_rate and tactile_rate must put an /odom "
                     "and a /tactile on every policy step)", throttle_duration_sec=10.0)
                 return False                     # wait for them
-            self.waiting = None
+            if self.stall.since is not None:
+                self.stall.done(time.monotonic())
+                self.health.report_stall(self.stall, time.monotonic())
             if missing:                          # free running: stop the gait, hold the posture
                 if self.hold_posture is None:
                     self.hold_posture = self.buffer.get("states", ns).copy()
@@ -226,6 +255,10 @@ class LocalNavNode(Node):
         out.name = JOINT_NAMES
         out.position = [float(v) for v in x]
         self.pub_targets.publish(out)
+        if self.lockstep:
+            self.answers.put(ns, out)
+        if self.last_tick >= 0:
+            self.tick_ns = ns - self.last_tick if self.tick_ns is None else min(self.tick_ns, ns - self.last_tick)
         self.last_tick = ns
         self.buffer.drop_before(ns - self.period_ns)
         return True
@@ -233,14 +266,17 @@ class LocalNavNode(Node):
     def stamped(self, key):
         """Lockstep: the message stamped t, or, when one stamped later is in, the earliest of
         those: the planner answers every /odom in order, so a later /waypoint means that the one
-        of t is lost for good (a /planner that crashed and was started again; the sim then
-        republishes only its current tick)."""
+        of t is lost for good (a /planner that crashed and was started again)."""
         topic, ns = key
         msg = self.buffer.get(topic, ns)
         if msg is None:
             later = self.buffer.stamps(topic, after=ns)
             if later:
                 msg = self.buffer.get(topic, later[0])
+            elif not self.core.started:
+                # This node's first policy step, at a tick that need not be a policy tick (it
+                # was started again mid-run): the newest before t, which the sim re-publishes.
+                msg = self.buffer.latest(topic)[1]
         return msg
 
     def missing_inputs(self, ns: int, odom, waypoint) -> list[str]:
@@ -261,9 +297,10 @@ class LocalNavNode(Node):
         return [topic for topic, t in newest.items() if t is None or t < oldest]
 
     def watchdog(self) -> None:
-        """Lockstep: a policy step that has waited 2 s of wall time is reported (WARN)."""
-        if self.waiting is not None and time.monotonic() - self.waiting[0] > 2.0:
-            self.health.set(WARN, f"waiting for {' and '.join(self.waiting[1])} stamped t")
+        """Lockstep: a policy step that has waited past lockstep_warn_after is reported (WARN,
+        then ERROR), naming the inputs it waits for."""
+        if self.stall.since is not None:
+            self.health.report_stall(self.stall, time.monotonic())
 
     def inputs_for(self, ns: int):
         if self.lockstep:

@@ -58,8 +58,31 @@ def test_a_library_gait_teaches_only_an_env_of_its_own_observation_and_action(tm
     assert same_weights(load_teacher("M4", cpg_env("wave"), tmp_path), actor)
     with pytest.raises(PolicyFileError, match="'wave' action, this env has 21-D and 'full'"):
         load_teacher("M4", cpg_env("full"), tmp_path)
-    with pytest.raises(PolicyFileError, match="not a library gait"):
+    with pytest.raises(PolicyFileError, match="not a shipped gait"):
         load_teacher("cpg", cpg_env("wave"), tmp_path)
+
+
+def test_a_residual_gait_teaches_only_a_residual_of_the_same_base(tmp_path):
+    """A residual action means something only over its base: residual_T1 (over sidewinding)
+    starts a gait for another terrain over the same base, never over another."""
+    import gymnasium as gym
+    from cobra_local_nav.library import gait_teachers
+    kwargs = {"action": "residual", "base_gait": "sidewinding", "residual_scale": 0.25, "yaw_offset": 0.1}
+    env = gym.make("CobraCPG-v0", tactile=False, terrain="T2", episode_time=2.0, **kwargs)
+    obs_dim, act_dim = env.observation_space.shape[0], env.action_space.shape[0]
+    actor = SquashedGaussianActor(obs_dim, act_dim, (8, 8))
+    save_policy(tmp_path / "residual_T1", actor.state_dict(),
+                {**BASE, "name": "residual_T1", "obs_dim": obs_dim, "act_dim": act_dim,
+                 "env": {"kwargs": {**kwargs, "terrain": "T1"}}})
+    ship(tmp_path, "cpg", 6, "wave")
+    (tmp_path / "cpg" / "manifest.json").write_text((tmp_path / "cpg" / "manifest.json").read_text()
+                                                    .replace('"kind": "gait"', '"kind": "cpg"'))
+    assert gait_teachers(tmp_path) == ("residual_T1",)
+    assert same_weights(load_teacher("residual_T1", env, tmp_path), actor)
+    other = gym.make("CobraCPG-v0", tactile=False, terrain="T3", episode_time=2.0,
+                     **{**kwargs, "base_gait": "lateral_rolling"})
+    with pytest.raises(PolicyFileError, match="another base .*base_gait 'sidewinding' vs 'lateral_rolling'"):
+        load_teacher("residual_T1", other, tmp_path)
 
 
 def test_the_curriculum_starts_from_a_library_gait_and_its_warmup_follows_it(tmp_path, monkeypatch):

@@ -8,6 +8,12 @@ stamped t with the /waypoint stamped t (what /local_nav waits for in lockstep). 
 published when it changes and once a second of sim time (of wall time while no /odom is answered). Bad messages are dropped with a
 warning; a goal that cannot be reached gives ERROR and the robot holds; the node keeps running.
 
+A /goal_pose that is not finite or not in the "map" frame is refused at the subscription: its
+reason goes on /navigation/status (WARN, error_code 213) and the current goal stays. In
+lockstep an /odom that comes again (the sim re-publishes a tick nobody answered: the /waypoint
+was lost) is answered with the /waypoint sent the first time, not planned again, so a run is
+the same whether or not messages were lost.
+
 Faults (README "Failure behaviour"): every subscription is validated
 (cobra_joint_ctrl.msg_checks; nothing raises out of a callback, and the drops are counted
 on /diagnostics); a goal in a wall or out of the map is ERROR with its PlanError code; no
@@ -29,10 +35,11 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy.node import Node
 
 from cobra_joint_ctrl.health_ros import Health
-from cobra_joint_ctrl.msg_checks import StampGate, finite_values
+from cobra_joint_ctrl.msg_checks import BadMessage, StampGate, finite_values
 from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, WAYPOINT_QOS, run
 from cobra_joint_ctrl.tick_sync import stamp_ns
 from cobra_planner.costmap import Costmap
+from cobra_planner.grid_astar import PlanError
 from cobra_planner.navigator import ERROR, OK, NavConfig, Navigator
 
 LEVELS = {OK: DiagnosticStatus.OK, "WARN": DiagnosticStatus.WARN, ERROR: DiagnosticStatus.ERROR}
@@ -105,6 +112,7 @@ class PlannerNode(Node):
         self.health.wall_timer(0.5, self.watchdog)
         self.odom_wall = None                 # monotonic time of the last /odom
         self.last_odom = None
+        self.answered = None                  # (stamp, /waypoint or None) of the last /odom answered
         self.route = None                     # the route last published on /plan
         self.last_status = None
         self.last_status_ns = -1
@@ -124,16 +132,28 @@ class PlannerNode(Node):
         try:
             costmap = Costmap.from_occupancy(info.resolution, (info.origin.position.x, info.origin.position.y),
                                              info.width, info.height, msg.data)
-        except ValueError as exc:
-            self.get_logger().error(f"/map: {exc}; ignored")
-            return
+        except ValueError as exc:             # dropped, counted, and said at most every 5 s (Health)
+            raise BadMessage("/map", "data", str(exc)) from None
         self.get_logger().info(f"map {info.width}x{info.height} cells of {info.resolution} m")
         self.after(self.nav.set_map(costmap), stamp_ns(msg.header.stamp))
 
     def on_goal(self, msg: PoseStamped) -> None:
-        p = msg.pose.position
+        p, q = msg.pose.position, msg.pose.orientation
+        try:
+            if msg.header.frame_id != "map":
+                raise BadMessage("/goal_pose", "header.frame_id", f"expected 'map', got {msg.header.frame_id!r}")
+            finite_values("/goal_pose", **{"pose.position.x": p.x, "pose.position.y": p.y,
+                                           "pose.orientation.z": q.z, "pose.orientation.w": q.w})
+        except BadMessage as exc:             # refused: said on /navigation/status, the goal stays
+            out = DiagnosticStatus(level=DiagnosticStatus.WARN, name="planner", hardware_id="cobra",
+                                   message=f"refused a goal ({exc.field}: {exc.why}); the current goal stays",
+                                   values=[KeyValue(key="error_code", value=str(int(PlanError.INVALID_GOAL)))])
+            self.pub_status.publish(out)
+            self.last_status = None           # the current status goes out again with the next /odom
+            raise                             # (counted and logged by Health.guard)
         self.get_logger().info(f"goal ({p.x:.2f}, {p.y:.2f})")
         self.after(self.nav.set_goal(p.x, p.y, yaw_of(msg.pose.orientation)), stamp_ns(msg.header.stamp))
+        self.answered = None                  # a new goal: the newest /odom gets a new answer
         if self.last_odom is not None:
             self.on_odom(self.last_odom)      # answer the newest /odom at once (lockstep waits for it)
 
@@ -141,15 +161,22 @@ class PlannerNode(Node):
         p = msg.pose.pose
         finite_values("/odom", **{"pose.position.x": p.position.x, "pose.position.y": p.position.y,
                                   "pose.orientation.z": p.orientation.z, "pose.orientation.w": p.orientation.w})
-        if msg is not self.last_odom:         # (on_goal answers the last one again)
-            self.stamps.check("/odom", stamp_ns(msg.header.stamp), self.get_clock().now().nanoseconds)
-        self.last_odom, self.odom_wall = msg, time.monotonic()
-        waypoint, status = self.nav.update(p.position.x, p.position.y, yaw_of(p.orientation))
-        if waypoint is None:
-            return
         ns = stamp_ns(msg.header.stamp)
+        if msg is not self.last_odom:         # (on_goal answers the last one again)
+            self.stamps.check("/odom", ns, self.get_clock().now().nanoseconds)
+        self.odom_wall = time.monotonic()
+        if self.answered is not None and self.answered[0] == ns:
+            if self.answered[1] is not None:  # the tick came again: its /waypoint was lost
+                self.pub_waypoint.publish(self.answered[1])
+            return
+        self.last_odom = msg
+        waypoint, status = self.nav.update(p.position.x, p.position.y, yaw_of(p.orientation))
+        out = None if waypoint is None else pose(msg.header.stamp, *waypoint)
+        self.answered = (ns, out)
+        if out is None:
+            return
         self.after(status, ns)
-        self.pub_waypoint.publish(pose(msg.header.stamp, *waypoint))
+        self.pub_waypoint.publish(out)
 
     def watchdog(self) -> None:
         """Localization lost: no /odom for odom_timeout (wall s) while a goal is active. And

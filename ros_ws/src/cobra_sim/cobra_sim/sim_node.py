@@ -67,7 +67,8 @@ class SimNode(Node):
         return {"mode": self.mode, "ticks": self.ticks, "late_ticks": self.late_ticks,
                 "deadline_miss_ratio": self.late_ticks / max(self.ticks, 1),
                 "latency_ms_p50": float(np.percentile(lat, 50)), "latency_ms_p99": float(np.percentile(lat, 99)),
-                "bad_commands": self.bad_commands}
+                "bad_commands": self.bad_commands, "republished_ticks": self.republished,
+                **(self.stall.counters(time.monotonic()) if self.mode == "lockstep" else {})}
 
     def record_latency(self, sent: float) -> None:
         self.latencies_ms[self.latency_count % LATENCY_WINDOW] = (time.monotonic() - sent) * 1e3
@@ -99,8 +100,6 @@ class SimNode(Node):
         dp("odom_rate", 20.0, _float("/odom rate (Hz); must divide the control rate", 0.1, 1000.0))
         dp("viewer", False, ParameterDescriptor(description="open MuJoCo's passive viewer (needs a display)",
                                                 read_only=True))
-        dp("lockstep_warn_after", 2.0, _float("lockstep: warn after waiting this long (wall s)", 0.1, 600.0,
-                                                 read_only=False))
         robot = load_robot_params()
         dp("max_qacc", float(robot.simulation["max_qacc"]), _float(
             "a tick with |qacc| above this (rad/s² or m/s²) counts as diverged (default: robot.yaml's)", 10.0, 1e9))
@@ -140,6 +139,9 @@ class SimNode(Node):
         self.command_ns = None          # stamp of the command being held (realtime)
         self.stale_reported = False
         self.bad_commands = 0
+        self.republished = 0             # lockstep: ticks after t = 0 published again (nobody answered)
+        self.sent = []                   # lockstep: what the last two ticks published, to re-publish
+        self.last_odom = None            # the newest /odom published
         self.waiting_since = time.monotonic()
         self.published_at = {}           # stamp -> wall time /joint_states went out
         # sim-to-effort latency of the last LATENCY_WINDOW answered ticks, in a preallocated ring
@@ -156,6 +158,7 @@ class SimNode(Node):
         self.get_logger().info(
             f"{self.world.name} ({self.world.description}), start {self.start}, mode {self.mode}, "
             f"tick {self.sim.control_dt * 1e3:.1f} ms, /tactile every {self.tactile_every} ticks")
+        self.stall = self.health.stall_clock("a tick's /joint_commands")
         if self.mode == "lockstep":
             self.warned_at = 0.0
             self.publish_state()
@@ -170,24 +173,42 @@ class SimNode(Node):
         return self.ticks * self.tick_ns
 
     def publish_state(self, republish: bool = False) -> None:
+        """Publish tick t. ``republish`` (lockstep, nobody answered): the tick before and this
+        one again, as they were sent (/clock of this one only: time never runs back). The
+        tick before too, because /local_nav, off the tick's critical path, may have lost it
+        while /joint_ctrl answered it; every node answers a tick that comes again with what it
+        sent the first time."""
+        if republish:
+            for k, sent in enumerate(self.sent):
+                for pub, msg in sent:
+                    if pub is not self.pub_clock or k == len(self.sent) - 1:
+                        pub.publish(msg)
+            if self.last_odom is not None and not any(pub is self.pub_odom for sent in self.sent for pub, _ in sent):
+                self.pub_odom.publish(self.last_odom)   # the newest /odom, for a /local_nav started again
+            return
         ns, sim = self.now_ns, self.sim
         # /joint_states first: it is what the controllers answer, so it starts the tick's
         # critical path; the rest of the tick's messages follow while they compute.
-        self.pub_joints.publish(ros_io.joint_state_msg(ns, sim.joint_positions(), sim.joint_velocities(),
-                                                       sim.joint_efforts()))
-        if not republish:
-            self.waiting_since = time.monotonic()
-            self.published_at[ns] = self.waiting_since
-            if len(self.published_at) > 200:
-                del self.published_at[min(self.published_at)]
-        self.pub_clock.publish(ros_io.clock_msg(ns))
-        if self.ticks % self.odom_every == 0 or republish:
+        sent = [(self.pub_joints, ros_io.joint_state_msg(ns, sim.joint_positions(), sim.joint_velocities(),
+                                                         sim.joint_efforts()))]
+        self.pub_joints.publish(sent[0][1])
+        self.waiting_since = time.monotonic()
+        self.published_at[ns] = self.waiting_since
+        if len(self.published_at) > 200:
+            del self.published_at[min(self.published_at)]
+        sent.append((self.pub_clock, ros_io.clock_msg(ns)))
+        if self.ticks % self.odom_every == 0:
             pos, yaw = sim.robot_pose()
             lin, rate = sim.robot_velocity()
-            self.pub_odom.publish(ros_io.odom_msg(ns, pos, yaw, lin, rate))
-        self.pub_imu.publish(ros_io.imu_msg(ns, sim.imu()))
+            self.last_odom = ros_io.odom_msg(ns, pos, yaw, lin, rate)
+            sent.append((self.pub_odom, self.last_odom))
+        sent.append((self.pub_imu, ros_io.imu_msg(ns, sim.imu())))
         if self.ticks % self.tactile_every == 0:
-            self.pub_tactile.publish(ros_io.tactile_msg(ns, sim.taxel_positions(), sim.tactile(), self.links))
+            sent.append((self.pub_tactile, ros_io.tactile_msg(ns, sim.taxel_positions(), sim.tactile(), self.links)))
+        for pub, msg in sent[1:]:
+            pub.publish(msg)
+        if self.mode == "lockstep":
+            self.sent = self.sent[-1:] + [sent]
 
     def open_viewer(self) -> None:
         import os
@@ -236,6 +257,9 @@ class SimNode(Node):
             sent = self.published_at.pop(ns, None)
             if sent is not None:
                 self.record_latency(sent)
+            if self.stall.since is not None:  # the tick had waited: the stall (if it was one) is over
+                self.stall.done(time.monotonic())
+                self.health.report_stall(self.stall, time.monotonic())
             self.advance(effort)
             self.publish_state()
         else:
@@ -252,13 +276,21 @@ class SimNode(Node):
 
     def watchdog(self) -> None:
         """Lockstep: re-publish tick t while nobody answers it (a subscriber that joined late
-        missed it; every node handles a stamp once), and say so now and then."""
-        waited = time.monotonic() - self.waiting_since
+        missed it, or an answer was lost: every node answers a tick that comes again with what
+        it sent the first time), and report the wait on /diagnostics: WARN (stalled) after
+        lockstep_warn_after, ERROR after lockstep_error_after, naming the stamp it waits for."""
+        now = time.monotonic()
+        waited = now - self.waiting_since
         if waited < 0.2:
             return
         self.publish_state(republish=True)
-        if waited > self.get_parameter("lockstep_warn_after").value and time.monotonic() - self.warned_at > 10:
-            self.warned_at = time.monotonic()
+        if self.ticks > 0:                    # (t = 0 waits for a goal: not a lost message)
+            self.republished += 1
+            self.health.counters["republished_ticks"] = self.republished
+        self.stall.wait(f"/joint_commands stamped t={self.now_ns / 1e9:.2f} s", self.waiting_since)
+        self.health.report_stall(self.stall, now)
+        if waited > self.stall.warn_after and now - self.warned_at > 10:
+            self.warned_at = now
             self.get_logger().warn(f"lockstep: waiting {waited:.0f} s for /joint_commands stamped "
                                    f"t={self.now_ns / 1e9:.2f} s (are /joint_ctrl and /local_nav up, "
                                    "and has a goal been sent?)")

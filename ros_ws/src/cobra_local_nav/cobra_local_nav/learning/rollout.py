@@ -130,8 +130,8 @@ class RolloutWorker:
 
     def _teacher(self, warmup: str):
         """The warm-up teacher as obs -> action in [-1, 1]: ``scripted_<gait>`` steered toward
-        the goal (stateful: a fresh one per episode), or a shipped library gait ``M<i>`` (its
-        deterministic actor, loaded once: the curriculum's next round starts from it)."""
+        the goal (stateful: a fresh one per episode), or a shipped gait (library.gait_teachers:
+        its deterministic actor, loaded once: the curriculum's next round starts from it)."""
         if warmup.startswith("scripted_"):
             from cobra_local_nav.learning.evaluate import scripted
             gait = scripted(warmup.removeprefix("scripted_"))

@@ -42,6 +42,8 @@ FAST_ADAM = {"fused": True, "foreach": None}      # the Adam kernel of the learn
 class SACConfig:
     hidden: tuple = (256, 256)
     lr: float = 3e-4
+    actor_lr: float | None = None          # the actor's own step (None: lr); smaller when it starts
+                                           # as a trained gait whose critics are new (a fine-tune)
     gamma: float = 0.99
     tau: float = 0.005
     batch_size: int = 256
@@ -132,9 +134,7 @@ class SAC:
             if config.zero_mean_init:          # a = tanh(0) = 0: the residual's base exactly
                 self.actor.mu.weight.zero_()
                 self.actor.mu.bias.zero_()
-            if config.init_log_std is not None:
-                self.actor.log_std.weight.zero_()
-                self.actor.log_std.bias.fill_(float(config.init_log_std))
+            self.reset_log_std()
         self.critic = TwinQ(obs_dim, act_dim, config.hidden, config.layer_norm)
         self.critic_target = TwinQ(obs_dim, act_dim, config.hidden, config.layer_norm)
         self.critic_target.load_state_dict(self.critic.state_dict())
@@ -143,11 +143,20 @@ class SAC:
         self.log_alpha = torch.tensor(math.log(config.init_alpha), requires_grad=True)
         self.target_entropy = -float(act_dim) if config.target_entropy is None else config.target_entropy
         # Adam with its fused kernel; checkpoints keep a plain Adam's param groups (state_dict).
-        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=config.lr, **FAST_ADAM)
+        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=config.lr if config.actor_lr is None
+                                          else config.actor_lr, **FAST_ADAM)
         self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=config.lr, **FAST_ADAM)
         self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=config.lr, **FAST_ADAM)
         self.updates = 0
         self._views()
+
+    def reset_log_std(self) -> None:
+        """The actor's spread to ``init_log_std`` (if set): its first one, and again after it
+        was loaded from a trained gait (the trainer), whose own spread is too narrow to explore."""
+        if self.config.init_log_std is not None:
+            with torch.no_grad():
+                self.actor.log_std.weight.zero_()
+                self.actor.log_std.bias.fill_(float(self.config.init_log_std))
 
     def _views(self) -> None:
         """The parameter lists of the Polyak step (updated in place by the optimizers and

@@ -32,7 +32,7 @@ import torch
 
 from cobra_local_nav.learning.checkpoint import load_checkpoint, load_compact, save_checkpoint, save_compact  # noqa: F401
 from cobra_local_nav.learning.replay import ReplayBuffer
-from cobra_local_nav.library import LIBRARY, load_teacher
+from cobra_local_nav.library import gait_teachers, load_teacher
 from cobra_local_nav.learning.discrete_sac import DiscreteSAC, DiscreteSACConfig
 from cobra_local_nav.learning.rollout import RolloutWorker, make_actor, make_env, ray_worker_class
 from cobra_local_nav.learning.sac import SAC, SACConfig
@@ -46,7 +46,8 @@ class TrainConfig:
     total_steps: int = 100_000
     start_steps: int = 2_000           # warm-up actions before the policy acts
     warmup: str = "random"             # "random" (uniform), "scripted_<gait>" (a teacher, + noise),
-                                       # a shipped library gait "M<i>" (the actor starts as it too),
+                                       # a shipped gait "M<i>" or "residual_T<i>" (library.gait_teachers:
+                                       # the actor starts as it too; a residual one needs the same base),
                                        # "auto" (scripts/train.py: the best scripted gait on the terrain),
                                        # "auto_library" (... the best shipped library gait: the next round),
                                        # or on CobraAdaptive-v0 "library" (the whole body on one gait at a time),
@@ -92,7 +93,7 @@ class TrainConfig:
                              f"got {cfg.algo!r}, {cfg.adaptors!r}")
         from cobra_local_nav.gaits import gait_names
         allowed = (["random", "auto", "auto_library", "library", "base"] + [f"scripted_{g}" for g in gait_names()]
-                   + list(LIBRARY) if cfg.algo == "sac" else ["random", "library"])
+                   + list(gait_teachers()) if cfg.algo == "sac" else ["random", "library"])
         if cfg.warmup not in allowed:
             raise ValueError(f"training config: warmup must be one of {allowed} for {cfg.algo}, got {cfg.warmup!r}")
         if cfg.sac.bc_loss not in ("log_prob", "mse"):
@@ -230,9 +231,12 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
     sac = make_learner(cfg, probe, seed)
     if resume and resume_from is not None:
         raise ValueError("resume (this run's full checkpoint) or resume_from (a compact one), not both")
-    if cfg.warmup in LIBRARY and not resume and resume_from is None:
-        # The curriculum's next round: the actor starts as the library gait it continues.
+    teacher = cfg.warmup in gait_teachers()
+    if teacher and not resume and resume_from is None:
+        # The curriculum's next round, or a gait started from another terrain's: the actor
+        # starts as the shipped gait it continues.
         sac.actor.load_state_dict(load_teacher(cfg.warmup, probe).state_dict())
+        sac.reset_log_std()                   # its mean, and sac.init_log_std's spread (if set)
     probe.close()
     batch_size = cfg.sac.batch_size if cfg.algo == "sac" else cfg.discrete.batch_size
     counters = {"env_steps": 0, "episodes": 0, "version": 0, "wall_s": 0.0, "sessions": 1}
@@ -289,7 +293,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
         return ret
 
     try:
-        starts_as_teacher = cfg.warmup in LIBRARY or (cfg.algo == "sac" and cfg.sac.zero_mean_init)
+        starts_as_teacher = teacher or (cfg.algo == "sac" and cfg.sac.zero_mean_init)
         if starts_as_teacher and counters["env_steps"] == 0:
             evaluate(0)             # the gait it starts from (library gait, residual's base) is a candidate too
         while counters["env_steps"] < cfg.total_steps:
@@ -304,7 +308,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
             if counters["env_steps"] >= cfg.start_steps and not counters.get("warm_started"):
                 # The warm start, once, on the warm-up data: clone the teacher (sac), then let
                 # the critics learn its values before the actor follows them.
-                for _ in range(0 if cfg.warmup in LIBRARY else cfg.bc_updates):   # a copy needs no cloning
+                for _ in range(0 if teacher else cfg.bc_updates):   # a copy needs no cloning
                     stats = {"bc_loss": sac.clone_update(buf.sample(batch_size))}
                 for _ in range(cfg.critic_warmup):
                     stats = sac.update(buf.sample(batch_size), actor=False)
@@ -314,7 +318,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
                     sac.target_entropy = counters["target_entropy"] = -float(logp.mean())
                 counters["warm_started"] = True
                 since_sync = cfg.sync_every
-                if cfg.algo == "sac" and cfg.bc_updates and cfg.warmup not in LIBRARY:
+                if cfg.algo == "sac" and cfg.bc_updates and not teacher:
                     evaluate(counters["env_steps"])     # the clone of the teacher is a candidate
             if buf.size >= batch_size and counters["env_steps"] >= cfg.start_steps:
                 clone = cfg.bc_weight > 0 and cfg.warmup != "random" and not buf.wrapped

@@ -1,0 +1,142 @@
+"""What run_stack.py watches besides the robot (plain Python, fed by its observer node):
+
+- ``StallMeter``: the stack's health from /diagnostics. A lockstep node that has waited past
+  its ``lockstep_warn_after`` for a tick's inputs says "stalled: waiting for X"
+  (cobra_joint_ctrl.tick_sync.StallClock); the progress line shows that instead of a sinking
+  real-time factor, and summary.json counts the stalls and their wall time.
+- ``GoalBook``: the goals of a serve-mode run (``run_stack.py --serve``), taken from /goal_pose
+  whoever sent them, each closed by the planner's /navigation/status ("goal reached", a
+  failure), by the next goal, or refused at once when malformed, as the planner refuses it.
+  Each closed goal is a line of goals.jsonl in the run folder.
+"""
+
+from __future__ import annotations
+
+import collections
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+def choose_goal(world, which, start_xy=None) -> tuple[float, float]:
+    """'near': the closest free block at least 4 blocks of path away from the start (default:
+    the world's); 'far': the farthest one."""
+    from cobra_planner.grid_astar import astar
+    if not isinstance(which, str):
+        return which
+    start = world.block_of(*(start_xy or world.default_start()))
+    free = world.blocks == 0
+    # Breadth-first distances over the 4-connected free blocks (what the cave's flood fill keeps).
+    dist = {start: 0}
+    queue = collections.deque([start])
+    while queue:
+        r, c = queue.popleft()
+        for nr, nc in ((r + 1, c), (r - 1, c), (r, c + 1), (r, c - 1)):
+            if 0 <= nr < free.shape[0] and 0 <= nc < free.shape[1] and free[nr, nc] and (nr, nc) not in dist:
+                dist[(nr, nc)] = dist[(r, c)] + 1
+                queue.append((nr, nc))
+    cells = sorted(dist, key=lambda cell: (dist[cell], cell))
+    cell = next(c for c in cells if dist[c] >= 4) if which == "near" else cells[-1]
+    astar(np.where(free, 1.0, np.inf), start, cell)      # reachable by the planner's moves too
+    return world.block_center(*cell)
+
+
+STALLED = "stalled"
+OK, WARN, ERROR = 0, 1, 2
+
+
+class StallMeter:
+    def __init__(self):
+        self.nodes: dict[str, tuple[int, str]] = {}   # node -> (level, message), the newest
+        self.since: float | None = None               # when the current stall began (wall s)
+        self.count, self.total_s = 0, 0.0
+
+    def update(self, node: str, level: int, message: str) -> None:
+        self.nodes[node] = (int(level), message)
+
+    def stalled(self) -> str | None:
+        """'waiting for X (/node)' of the first node that says it is stalled, or None."""
+        for node, (level, message) in sorted(self.nodes.items()):
+            if level != OK and message.startswith(STALLED):
+                return f"{message.split(': ', 1)[-1]} (/{node})"
+        return None
+
+    def tick(self, now: float, active: bool = True) -> str | None:
+        """Account for the time up to ``now``; only an ``active`` stack's stalls count (the
+        stack at rest before its first tick, while the nodes start, is not stalled)."""
+        what = self.stalled() if active else None
+        if what is not None and self.since is None:
+            self.since, self.count = now, self.count + 1
+        elif what is None and self.since is not None:
+            self.total_s += now - self.since
+            self.since = None
+        return what
+
+    def summary(self, now: float) -> dict:
+        going = now - self.since if self.since is not None else 0.0
+        return {"stalls": self.count, "stall_time_s": round(self.total_s + going, 1)}
+
+
+def goal_problem(frame_id: str, values) -> str | None:
+    """Why the planner refuses this /goal_pose (cobra_planner.planner_node), or None."""
+    if frame_id != "map":
+        return f"header.frame_id: expected 'map', got {frame_id!r}"
+    if not all(math.isfinite(v) for v in values):
+        return "the pose is not finite"
+    return None
+
+
+class GoalBook:
+    TERMINAL = ("goal reached", "failed")
+
+    def __init__(self, path: Path | None = None):
+        self.path = Path(path) if path is not None else None
+        self.closed: list[dict] = []
+        self.current: dict | None = None
+        self.armed = False             # a status of the current goal's own has come
+        self.last_terminal = None      # (level, message) of the last terminal status
+
+    def goal(self, x: float, y: float, frame_id: str, values, sim_time: float) -> None:
+        """A /goal_pose came (``values``: the fields the planner checks for finiteness)."""
+        entry = {"goal": [x, y], "sent_sim_time_s": round(sim_time, 3)}
+        why = goal_problem(frame_id, values)
+        if why is not None:
+            self._close(dict(entry, outcome="refused", reason=why, sim_time_s=round(sim_time, 3)))
+            return
+        if self.current is not None and self.current["goal"] == [x, y]:
+            return                     # the same goal again (sent until the planner listens)
+        if self.current is not None:
+            self._close(dict(self.current, outcome="replaced", reason="a new goal came", sim_time_s=round(sim_time, 3)))
+        self.current, self.armed = entry, False
+
+    def status(self, level: int, message: str, sim_time: float) -> dict | None:
+        """The planner's /navigation/status; the goal it closes, if it does."""
+        if message.startswith("refused"):
+            return None                # about a malformed goal (closed when it came), not the current one
+        terminal = message == "goal reached" or (level == ERROR and not message.startswith("localization lost"))
+        if not terminal:
+            self.armed = self.armed or self.current is not None
+            return None
+        key = (int(level), message)
+        if self.current is None or (not self.armed and key == self.last_terminal):
+            self.last_terminal = key   # (the planner says its last outcome again once a second)
+            return None
+        self.last_terminal = key
+        closed = dict(self.current, outcome="reached" if message == "goal reached" else "failed",
+                      reason=message, sim_time_s=round(sim_time, 3))
+        self.current = None
+        self._close(closed)
+        return closed
+
+    def _close(self, entry: dict) -> None:
+        self.closed.append(entry)
+        if self.path is not None:
+            with open(self.path, "a") as f:
+                f.write(json.dumps(entry) + "\n")
+
+    def summary(self) -> dict:
+        outcomes = [g["outcome"] for g in self.closed]
+        return {"goals": len(self.closed) + (self.current is not None),
+                **{k: outcomes.count(k) for k in ("reached", "failed", "refused", "replaced")},
+                "current_goal": self.current}

@@ -1,0 +1,50 @@
+"""run_stack.py's view of stalls and of a serve-mode run's goals (scripts/stack_watch.py)."""
+
+import json
+import math
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+from stack_watch import ERROR, OK, WARN, GoalBook, StallMeter  # noqa: E402
+
+
+def test_a_stall_is_what_a_node_says_and_it_is_counted_with_its_wall_time():
+    meter = StallMeter()
+    meter.update("cobra_sim", OK, "running")
+    assert meter.tick(0.0) is None
+    meter.update("cobra_sim", WARN, "stalled: waiting for /joint_commands stamped t=1.00 s")
+    assert meter.tick(1.0, active=False) is None                      # the stack at rest before its first tick
+    assert meter.tick(2.0) == "waiting for /joint_commands stamped t=1.00 s (/cobra_sim)"
+    meter.update("cobra_sim", ERROR, "stalled: waiting for /joint_commands stamped t=1.00 s")
+    assert meter.tick(5.0) is not None
+    assert meter.summary(6.0) == {"stalls": 1, "stall_time_s": 4.0}    # the one going on counts too
+    meter.update("cobra_sim", OK, "running")
+    meter.tick(7.0)
+    meter.update("local_nav", WARN, "holding the posture: no fresh /odom")   # a WARN that is no stall
+    assert meter.tick(8.0) is None and meter.summary(9.0) == {"stalls": 1, "stall_time_s": 5.0}
+
+
+def test_goals_close_on_their_outcome_the_next_goal_or_at_once_when_malformed(tmp_path):
+    book = GoalBook(tmp_path / "goals.jsonl")
+    assert book.status(OK, "goal reached", 0.0) is None                # no goal yet
+    book.goal(10.0, 5.0, "map", (10.0, 5.0, 0.0, 1.0), 1.0)
+    book.goal(10.0, 5.0, "map", (10.0, 5.0, 0.0, 1.0), 1.1)            # the same goal again: no new one
+    assert book.status(OK, "goal reached", 1.2) is None                 # the last outcome, said again
+    assert book.status(OK, "following 1/3", 2.0) is None
+    closed = book.status(OK, "goal reached", 30.0)
+    assert closed["outcome"] == "reached" and closed["goal"] == [10.0, 5.0] and closed["sim_time_s"] == 30.0
+    book.goal(math.nan, 5.0, "map", (math.nan, 5.0, 0.0, 1.0), 31.0)   # refused; no goal starts
+    book.goal(1.0, 1.0, "odom", (1.0, 1.0, 0.0, 1.0), 31.0)
+    assert book.current is None
+    book.goal(99.0, 99.0, "map", (99.0, 99.0, 0.0, 1.0), 32.0)         # in a wall: the planner fails it
+    assert book.status(WARN, "refused a goal (...)", 32.0) is None
+    assert book.status(ERROR, "localization lost: no /odom for 2 s", 32.0) is None   # not an outcome
+    assert book.status(ERROR, "failed: the goal cell (20, 20) is lethal", 32.1)["outcome"] == "failed"
+    book.goal(3.0, 3.0, "map", (3.0, 3.0, 0.0, 1.0), 33.0)
+    book.goal(4.0, 4.0, "map", (4.0, 4.0, 0.0, 1.0), 34.0)             # replaces the one before
+    lines = [json.loads(line) for line in (tmp_path / "goals.jsonl").read_text().splitlines()]
+    assert [g["outcome"] for g in lines] == ["reached", "refused", "refused", "failed", "replaced"]
+    assert "not finite" in lines[1]["reason"] and "frame_id" in lines[2]["reason"]
+    assert book.summary() == {"goals": 6, "reached": 1, "failed": 1, "refused": 2, "replaced": 1,
+                              "current_goal": {"goal": [4.0, 4.0], "sent_sim_time_s": 34.0}}
