@@ -21,6 +21,7 @@ from rclpy.node import Node
 from std_msgs.msg import UInt8MultiArray
 
 from cobra_joint_ctrl.health_ros import Health
+from cobra_joint_ctrl.msg_checks import StampGate, finite_values
 from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, executor_kind, make_executor
 from _bootstrap import WS
 from stack_processes import NodeProcesses
@@ -73,9 +74,17 @@ class Observer(Node):
         self.create_subscription(PoseStamped, "/goal_pose", guard("/goal_pose", self.on_goal), TICK_QOS)
         self.goal_pub = self.create_publisher(PoseStamped, "/goal_pose", TICK_QOS)
         self.last_row_ns = -1
+        self.odom_gate = StampGate(max_future_ns=60_000_000_000)   # (the observer may lag; a stray stamp is 2^30 s)
         self.trajectory = None                # a csv.writer: rows go to disk as they come
 
     def on_odom(self, msg):
+        p = msg.pose.pose
+        finite_values("/odom", x=p.position.x, y=p.position.y, z=p.position.z,
+                      qz=p.orientation.z, qw=p.orientation.w)
+        # (stamps from the sim only go forward, and never a minute past the last one: a stray
+        # one would end a --sim-time run or write a row out of time)
+        self.odom_gate.check("/odom", msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec,
+                             self.odom_gate.newest.get("/odom", 0))
         t = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
         if t > 0 and self.first_tick_wall is None:
             self.first_tick_wall, self.first_sim_time = time.monotonic(), t
@@ -113,6 +122,9 @@ class Observer(Node):
         self.plan = [(p.pose.position.x, p.pose.position.y) for p in msg.poses]
 
     def on_waypoint(self, msg):
+        finite_values("/waypoint", x=msg.pose.position.x, y=msg.pose.position.y)
+        self.odom_gate.check("/waypoint", msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec,
+                             self.odom_gate.newest.get("/odom", 0))
         self.waypoint = (msg.pose.position.x, msg.pose.position.y)
         if not self.waypoints or self.waypoints[-1] != self.waypoint:
             self.waypoints.append(self.waypoint)

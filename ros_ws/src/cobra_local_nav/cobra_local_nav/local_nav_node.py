@@ -6,8 +6,10 @@ policy (cobra_local_nav.policies, through cobra_local_nav.local_nav.LocalNav) fo
 inputs, from /odom and /waypoint (the learned policies also read /joint_states, /imu/data and
 the last 1 s of /tactile), and publishes /local_nav/gait_selection. In lockstep it waits at a
 policy tick until the /odom, /waypoint and (for a learned policy) /imu/data and /tactile
-stamped t are in, so the run is deterministic whatever order the topics arrive in (the stack
-therefore rests at t = 0 until a goal gives the planner a waypoint to publish).
+stamped t are in, and at every other tick with an /odom (once the planner answers them) for the
+planner's /waypoint of it, so the run is deterministic whatever order the topics arrive in, and
+whatever was lost on the way (the stack therefore rests at t = 0 until a goal gives the planner
+a waypoint to publish).
 
 ``ros2 param set /local_nav policy <name>`` swaps the policy at the next policy step; an
 unknown name, or a trained policy whose weights are missing, corrupt or mismatched, is
@@ -245,6 +247,16 @@ class LocalNavNode(Node):
                     self.hold_posture = None
                     self.health.set(OK, f"running {self.core.policy_name}")
                 self.policy_step(ns, odom, waypoint)
+        elif self.lockstep and self.core.started and self.buffer.get("odom", ns) is not None \
+                and self.buffer.get("waypoint", ns) is None:
+            # An odom tick between policy steps: wait for the planner's answer to it too. Its route
+            # moves on with every /odom, so it must have seen each one, lost or not, for the
+            # waypoint of the next policy step to be the same.
+            self.stall.wait(f"/waypoint stamped t={ns / 1e9:.2f} s", time.monotonic())
+            return False
+        elif self.stall.since is not None:
+            self.stall.done(time.monotonic())
+            self.health.report_stall(self.stall, time.monotonic())
         if self.hold_posture is not None:
             x = self.hold_posture
         else:
