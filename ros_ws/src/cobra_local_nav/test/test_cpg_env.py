@@ -22,7 +22,7 @@ def test_policy_step_and_reward():
     obs, info = env.reset(seed=1)
     t0 = info.get("time", 0.0)
     obs, reward, terminated, truncated, info = env.step(get_gait("sidewinding").action())
-    assert info["time"] - t0 == np.float64(info["time"]) and abs(info["time"] - 0.5) < 1e-9
+    assert t0 == 0.0 and abs(info["time"] - 0.5) < 1e-9             # one policy step: 0.5 s of sim time
     assert reward == info["r1"] + info["r2"]
     assert obs["tactile"].shape == (50, 207) and obs["tactile"][-25:].sum() > 0
 

@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from hypothesis.extra.numpy import arrays
 
-from cobra_planner.grid_astar import PlanError, PlanningFailed, astar, dijkstra
+from cobra_planner.grid_astar import SLICE, PlanError, PlanningFailed, astar, dijkstra
 
 
 def path_cost(trav, cells):
@@ -98,7 +98,10 @@ def test_iteration_and_time_limits():
         astar(trav, (0, 0), (299, 299), max_iterations=50)
     assert err.value.code == PlanError.MAX_ITERATIONS
     trav[1:, 150] = np.inf
-    trav[0, 150] = np.inf                   # cut off: the search must exhaust 45k cells
-    with pytest.raises(PlanningFailed) as err:
+    trav[0, 150] = np.inf                   # cut off: the search must exhaust 45k cells, more than
+    with pytest.raises(PlanningFailed) as err:  # one slice of SLICE expansions between clock checks
         astar(trav, (0, 0), (299, 299), max_time=0.0)
-    assert err.value.code in (PlanError.TIMEOUT, PlanError.NO_VALID_PATH)
+    assert SLICE < 300 * 150 and err.value.code == PlanError.TIMEOUT
+    with pytest.raises(PlanningFailed) as err:  # and with time enough, it finds there is no path
+        astar(trav, (0, 0), (299, 299))
+    assert err.value.code == PlanError.NO_VALID_PATH

@@ -42,7 +42,9 @@ def test_divergence_is_detected_and_reset(flat_world, caplog):
     assert sim.divergences == 1 and "diverged" in caplog.text
     assert np.all(np.isfinite(sim.data.qpos)) and np.abs(sim.data.qvel).max() == 0
     assert sim.com()[:2] == pytest.approx([1.0, 1.0], abs=0.01)
+    t = sim.data.time
     sim.step(np.zeros(11))                                        # it runs on after the reset
+    assert sim.divergences == 1 and sim.data.time > t and np.all(np.isfinite(sim.data.qpos))
 
 
 def test_divergence_goes_back_to_the_last_safe_second_and_time_runs_on(flat_world):
