@@ -73,10 +73,12 @@ def test_lockstep_is_deterministic(tmp_path):
         out, _ = proc.communicate(timeout=200)
         assert "sim time limit" in out, out
         rows = list(csv.reader(open(tmp_path / f"run{k}" / "trajectory.csv")))[1:]
-        runs.append({r[0]: np.array([float(v) for v in r[1:5]]) for r in rows})   # sim time -> CoM, yaw
+        runs.append({r[0]: r for r in rows})             # sim time -> the whole row, as written
+        assert json.loads((tmp_path / f"run{k}" / "summary.json").read_text())["path_m"] > 0.5   # it moved
+    # Each run stops when run_stack sees 5 s of sim time, so one may hold a row more than the other.
     common = sorted(set(runs[0]) & set(runs[1]), key=float)
-    assert len(common) >= 40                          # 10 Hz over 5 s of sim time
-    assert max(np.abs(runs[0][t] - runs[1][t]).max() for t in common) <= 1e-9
+    assert len(common) >= 40 and max(len(r) for r in runs) - len(common) <= 1   # 10 Hz over 5 s
+    assert [runs[0][t] for t in common] == [runs[1][t] for t in common]          # every column, every row
 
 
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
