@@ -58,12 +58,26 @@ def test_state_dict_round_trip_continues_identically():
                    "next_obs": rng.normal(size=(64, 3)), "done": np.zeros(64)})
     a.update(buf.sample(16))
     b.load_state_dict(a.state_dict())
+
+    def same(x, y):                          # every network, target, optimizer moment and the temperature
+        nets = all(torch.equal(p, q) for m in ("actor", "critic", "critic_target")
+                   for p, q in zip(getattr(x, m).state_dict().values(), getattr(y, m).state_dict().values()))
+        moments = all(torch.equal(sx[k], sy[k]) for opt in ("actor_opt", "critic_opt", "alpha_opt")
+                      for sx, sy in zip(getattr(x, opt).state_dict()["state"].values(),
+                                        getattr(y, opt).state_dict()["state"].values())
+                      for k in ("exp_avg", "exp_avg_sq", "step"))
+        return nets and moments and torch.equal(x.log_alpha, y.log_alpha) and x.updates == y.updates
+
+    assert same(a, b) and b.updates == 1
     batch = buf.sample(16)
     torch.manual_seed(5)
     sa = a.update(batch)
     torch.manual_seed(5)
     sb = b.update(batch)
     assert sa == pytest.approx(sb, rel=1e-3) and b.updates == a.updates == 2
+    # and the step after it is the same step, up to BLAS rounding (whose kernels depend on where
+    # the tensors lie in memory; Adam's first steps, about lr a weight, magnify it)
+    assert all(torch.allclose(p, q, atol=1e-3) for p, q in zip(a.actor.parameters(), b.actor.parameters()))
 
 
 def test_replay_ring_and_state():
