@@ -34,14 +34,16 @@ for t, mi in (("T3", "M3"), ("T5", "M5")):
     evals = {int(r["env_steps"]): float(r["eval_return"]) for r in rows if r["eval_return"] not in ("", "nan")}
     print(f"{t}, over sidewinding: {rows[-1]['env_steps']} env steps, {float(rows[-1]['wall_s']) / 3600:.2f} h")
     print("  selection: " + ", ".join(f"{s // 1000}k {v:.1f}" for s, v in sorted(evals.items())))
-    held = HERE / "heldout_T3_T5.json"
-    if not held.is_file():
-        continue
-    data = json.loads(held.read_text())
-    cell = data["returns"][mi][t]
-    print(f"  held-out {t} (actor of the best selection step, {cell['n']} paired episodes): "
-          f"{cell['mean']:.1f} ± {cell['sem']:.1f}")
-    refs = [(s.removeprefix("scripted_"), base[s][t]) for s in base if s.startswith("scripted_")]
-    for name, ref in refs + [("residual_T1", across["residual_T1"][t])]:
-        d = paired(cell["returns"], ref["returns"])
-        print(f"    against {name} {ref['mean']:.1f}: ratio {d['ratio']:.2f}, {d['diff']:+.1f} ± {d['sem']:.1f} (z {d['z']:.1f})")
+    # (the best actor when each was measured: T3 at 100k steps (its 90k actor), again at 120k
+    # (heldout_T3_120k.json, the same command for M3 alone); T5 at 40k (its 30k actor))
+    for held in (HERE / "heldout_T3_T5.json", HERE / f"heldout_{t}_120k.json"):
+        if not held.is_file():
+            continue
+        data = json.loads(held.read_text())
+        cell = data["returns"][mi][t]
+        print(f"  held-out {t}, {held.name} ({cell['n']} paired episodes): {cell['mean']:.1f} ± {cell['sem']:.1f}")
+        refs = [(s.removeprefix("scripted_"), base[s][t]) for s in base if s.startswith("scripted_")]
+        for name, ref in refs + [("residual_T1", across["residual_T1"][t])]:
+            d = paired(cell["returns"], ref["returns"])
+            print(f"    against {name} {ref['mean']:.1f}: ratio {d['ratio']:.2f}, {d['diff']:+.1f} ± {d['sem']:.1f} "
+                  f"(z {d['z']:.1f})")
