@@ -192,8 +192,8 @@ def test_messages_lost_in_a_flood_change_nothing_in_a_lockstep_run(tmp_path):
                 while proc.poll() is None and time.monotonic() < end:
                     s = max((m.header.stamp.sec, m.header.stamp.nanosec) for _, m in probe.got["/joint_states"])
                     for topic in flooded_topics:
-                        for msg in hostile(topic, s):
-                            probe.pubs[topic].publish(msg)
+                        for msg in hostile(topic, s) * 5:        # bursts of 15-30: more than a
+                            probe.pubs[topic].publish(msg)       # keep-last-10 queue holds
                             sent += 1
                     probe.executor.spin_once(timeout_sec=0)
                 assert sent > 5000, sent
