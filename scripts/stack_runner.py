@@ -21,6 +21,7 @@ from std_msgs.msg import UInt8MultiArray
 
 from cobra_joint_ctrl.health_ros import Health
 from cobra_joint_ctrl.msg_checks import StampGate, finite_values
+from cobra_joint_ctrl.tick_sync import stamp_ns
 from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, executor_kind, make_executor
 from _bootstrap import WS
 from stack_processes import NodeProcesses
@@ -82,15 +83,13 @@ class Observer(Node):
                       qz=p.orientation.z, qw=p.orientation.w)
         # (stamps from the sim only go forward, and never a minute past the last one: a stray
         # one would end a --sim-time run or write a row out of time)
-        self.odom_gate.check("/odom", msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec,
-                             self.odom_gate.newest.get("/odom", 0))
+        ns = self.odom_gate.check("/odom", stamp_ns(msg.header.stamp), self.odom_gate.newest.get("/odom", 0))
         t = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
         if t > 0 and self.first_tick_wall is None:
             self.first_tick_wall, self.first_sim_time = time.monotonic(), t
         self.sim_time = t
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
         yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
-        ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
         if ns % 100_000_000 == 0 and (not self.rows or ns > self.last_row_ns):   # 10 Hz of sim time
             self.last_row_ns = ns
             w = self.waypoint or (math.nan, math.nan)
@@ -122,8 +121,7 @@ class Observer(Node):
 
     def on_waypoint(self, msg):
         finite_values("/waypoint", x=msg.pose.position.x, y=msg.pose.position.y)
-        self.odom_gate.check("/waypoint", msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec,
-                             self.odom_gate.newest.get("/odom", 0))
+        self.odom_gate.check("/waypoint", stamp_ns(msg.header.stamp), self.odom_gate.newest.get("/odom", 0))
         self.waypoint = (msg.pose.position.x, msg.pose.position.y)
         if not self.waypoints or self.waypoints[-1] != self.waypoint:
             self.waypoints.append(self.waypoint)
