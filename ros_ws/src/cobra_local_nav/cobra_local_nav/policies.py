@@ -5,9 +5,9 @@ follows, given the robot's pose and the waypoint. Names (BRIEF §3):
 - ``scripted_<gait>`` for the four gaits of config/gaits.yaml: the preset, steered toward the
   waypoint (``ScriptedSteering``);
 - ``adaptive`` (gait library + tactile Adaptors; BRIEF's default, not yet config/local_nav.yaml's),
-  ``sac``, ``cpg``, ``dr``, ``tac``, the library's gaits ``M1``..``M6`` and ``residual_T1`` (a
+  ``sac``, ``cpg``, ``dr``, ``tac``, the library's gaits ``M1``..``M6``, ``residual_T1`` (a
   residual correction of steered sidewinding, trained on T1: docs/residual_gaits.md; the
-  stack's default): the trained policies (cobra_local_nav.learned), loaded
+  stack's default) and ``residual_T3`` (the same recipe trained on T3's slope): the trained policies (cobra_local_nav.learned), loaded
   from the shipped policies folder. A missing, corrupt or mismatched file is refused with the
   reason (and /local_nav keeps its running policy). ``rj`` answers joint targets (no CPG)
   every 0.1 s, its own policy step (a policy's ``period``, where it has one).
@@ -23,7 +23,8 @@ import numpy as np
 
 from cobra_local_nav.gaits import gait_names, get_gait
 
-TRAINED = ("adaptive", "sac", "cpg", "dr", "rj", "tac", "M1", "M2", "M3", "M4", "M5", "M6", "residual_T1")
+TRAINED = ("adaptive", "sac", "cpg", "dr", "rj", "tac", "M1", "M2", "M3", "M4", "M5", "M6", "residual_T1",
+           "residual_T3")
 
 
 class PolicyError(ValueError):
