@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""The training curves of the shipped policies, paper Fig. 9: left, phase 1 (M1-M6 on their
-terrains); right, phase 2 and the baselines (decSAC = adaptive, SAC, CPG, DR, Tac, RJ and the
+"""The training curves of the shipped policies, paper Fig. 9: left, phase 1 (M1-M6 and the
+residual gaits on their terrains); right, phase 2 and the baselines (decSAC = adaptive, SAC, CPG, DR, Tac, RJ and the
 softmax ablation). Read from each policy folder's progress.csv (the trainers' CSV: the mean
 return of the last 20 training episodes, and the deterministic evaluations).
 
@@ -23,7 +23,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _bootstrap import ROOT  # noqa: E402
 
 POLICIES = ROOT / "ros_ws" / "src" / "cobra_local_nav" / "policies"
-LEFT = [f"M{i}" for i in range(1, 7)]
+LEFT = [f"M{i}" for i in range(1, 7)] + sorted(d.name for d in POLICIES.glob("residual_*") if d.is_dir())
 RIGHT = ["adaptive", "sac", "cpg", "dr", "tac", "rj", "adaptive_softmax"]
 LABEL = {"adaptive": "decSAC (ours)", "sac": "SAC (centralized)", "adaptive_softmax": "softmax mixture",
          "rj": "RJ (summed over 0.1 s steps: 5x the r1 terms)"}
