@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -53,6 +54,9 @@ def main() -> int:
     train.add_argument("--seconds", type=float, default=20.0, help="seconds of collection per configuration")
     train.add_argument("--updates", type=int, default=300, help="gradient steps timed per learner")
     train.add_argument("--repeats", type=int, default=10, help="weight syncs timed (median reported)")
+    train.add_argument("--address", help="HOST:PORT of an existing Ray cluster: its steps/s and weight sync too")
+    train.add_argument("--cluster-workers", type=int, default=2, help="rollout workers on that cluster (default 2)")
+    train.add_argument("--worker-resource", metavar="NAME", help="place them on nodes with this custom resource")
     args = parser.parse_args()
     if args.what == "gaits" and args.seconds <= 2.5:
         parser.error("--seconds must exceed 2.5 (speeds are taken after the first 2 s)")
@@ -62,8 +66,13 @@ def main() -> int:
         parser.error("--repeats and --updates must be >= 1")
     if getattr(args, "seed", 0) < 0:
         parser.error("--seed must be >= 0")
+    if args.what == "train" and not 1 <= args.cluster_workers <= 256:
+        parser.error("--cluster-workers must be in 1..256")
+    if args.what == "train" and args.address and not re.fullmatch(r"[\w.\-]+:\d{1,5}", args.address):
+        parser.error(f"--address: expected HOST:PORT, got {args.address!r}")
     bootstrap()
     from benchmarks import planner as bp, sim as bs, stack as bk, train as bt
+    from cobra_local_nav.learning.cluster import ClusterError
     from cobra_sim.params import ParamError
     run, show = {"sim": (bs.bench_sim, bs.print_sim), "gaits": (bs.bench_gaits, bs.print_gaits),
                  "stack": (bk.bench_stack, bk.print_stack), "planner": (bp.bench_planner, bp.print_planner),
@@ -75,6 +84,9 @@ def main() -> int:
             out = run(args)
     except ParamError as exc:
         parser.error(str(exc))
+    except ClusterError as exc:
+        print(f"bench.py: error: {exc}", file=sys.stderr)
+        return 2
     if args.json:
         print(json.dumps(out, indent=2))
     else:

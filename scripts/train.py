@@ -3,6 +3,7 @@
 
     python3 scripts/train.py gaits --terrain T1                  # M1: SAC on T1 (phase 1)
     python3 scripts/train.py gaits --terrain T3 --workers 2      # two Ray rollout workers
+    python3 scripts/train.py gaits --terrain T3 --workers 8 --address 10.0.0.5:6379   # on a cluster
     python3 scripts/train.py gaits --terrain T3 --resume         # carry on a killed run
     python3 scripts/train.py gaits --terrain T1 --ship           # and install it as M1
     python3 scripts/train.py adaptors --arch dec --ship          # phase 2: decSAC -> "adaptive"
@@ -18,7 +19,10 @@ progress.csv, TensorBoard events (tb/), checkpoints/ and, at the end, policy/
 copies policy/ and the curves into the shipped policies folder
 (ros_ws/src/cobra_local_nav/policies/<name>/). --workers 0 collects in
 this process; N > 0 starts N Ray actors on this machine (bound to 127.0.0.1), and --address
-HOST:PORT joins an existing Ray cluster instead (the only case where traffic leaves loopback).
+HOST:PORT joins an existing Ray cluster instead (the only case where traffic leaves loopback):
+the job ships the workspace's code to it, sends the Ray token if one is set up, and places
+the workers on nodes with --worker-resource NAME if given (README "Training on a cluster").
+A cluster that can't run the job ends the run with exit 2 and a message that says why.
 """
 
 from __future__ import annotations
@@ -61,7 +65,10 @@ def parse(argv=None):
                         "used 0); default: a fresh field per episode from worlds.yaml seeds.terrain_train")
     p.add_argument("--steps", type=int, help="env steps (default: the config's total_steps)")
     p.add_argument("--workers", type=int, default=0, help="Ray rollout workers (0: in this process)")
-    p.add_argument("--address", help="HOST:PORT of an existing Ray cluster to join")
+    p.add_argument("--address", help="HOST:PORT of an existing Ray cluster to join (README \"Training on a cluster\")")
+    p.add_argument("--worker-resource", metavar="NAME",
+                   help="place each Ray rollout worker on a node that offers one unit of this custom resource "
+                        "(ray start --resources '{\"NAME\": K}')")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", type=Path, help="run folder")
     p.add_argument("--config", type=Path, help="training YAML (default: the package's config/train_<job>.yaml)")
@@ -91,6 +98,10 @@ def parse(argv=None):
         p.error("--workers must be in 0..64")
     if args.address and not re.fullmatch(r"[\w.\-]+:\d{1,5}", args.address):
         p.error(f"--address: expected HOST:PORT, got {args.address!r}")
+    if (args.address or args.worker_resource) and args.workers == 0:
+        p.error("--address and --worker-resource are for Ray rollout workers: give --workers N (N >= 1)")
+    if args.worker_resource is not None and not re.fullmatch(r"[A-Za-z_][\w\-]{0,63}", args.worker_resource):
+        p.error(f"--worker-resource: a Ray resource name (letters, digits, _ and -), got {args.worker_resource!r}")
     if args.seed < 0 or (args.terrain_seed is not None and args.terrain_seed < 0):
         p.error("--seed and --terrain-seed must be >= 0")
     return p, args
@@ -220,6 +231,13 @@ def main(argv=None) -> int:
     from cobra_local_nav.learning.trainer import TrainConfig, actor_spec, train
     from cobra_joint_ctrl.share import share_file
     name, kind, cfg_name = job(args)
+    from cobra_local_nav.learning.cluster import ClusterError, connect
+    if args.workers:
+        try:            # before anything is measured or written: a cluster that can't run the job fails fast
+            connect(args.address, args.workers, args.worker_resource)
+        except ClusterError as exc:
+            print(f"train.py: error: {exc}", file=sys.stderr)
+            return 2
     cfg_path = args.config or share_file("cobra_local_nav", "config", cfg_name)
     try:
         from cobra_joint_ctrl.yaml_config import load, record
@@ -278,9 +296,15 @@ def main(argv=None) -> int:
           f"run folder {run}", flush=True)
     try:
         result = train(run, env_spec, cfg, seed=args.seed, workers=args.workers, address=args.address,
-                       resume=args.resume, progress=not args.no_progress, resume_from=args.resume_from)
+                       resume=args.resume, progress=not args.no_progress, resume_from=args.resume_from,
+                       resource=args.worker_resource)
     except FileNotFoundError as exc:
         parser.error(str(exc))
+    except ClusterError as exc:
+        kept = (f"; its last checkpoint is whole: --resume --out {run} carries on"
+                if (run / "checkpoints").is_dir() else "")
+        print(f"train.py: error: {exc}{kept}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print(f"\ninterrupted: resume with --resume --out {run}", file=sys.stderr)
         return 130

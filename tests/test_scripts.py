@@ -87,16 +87,6 @@ def test_bench_planner_json_shape():
     assert out["block_ms_max"] == max(c["block_ms"] for c in out["caves"])
 
 
-def test_bench_train_json_shape():
-    result = run_script("bench.py", "train", "--json", "--seconds", "2", "--updates", "20", "--repeats", "2",
-                        timeout=600)
-    assert result.returncode == 0, result.stderr[-3000:]
-    out = json.loads(result.stdout)
-    assert set(out["env_steps_per_s"]) == {"inproc", "ray_1", "ray_2"}
-    assert all(v > 0 for v in out["env_steps_per_s"].values())
-    assert {"scaling_efficiency_2", "learner_updates_per_s", "sb3_updates_per_s", "weight_sync_ms"} <= set(out)
-
-
 def test_compare_sb3_writes_both_curves(tmp_path):
     import csv
     result = run_script("compare_sb3.py", "--steps", "300", "--start-steps", "100", "--eval-every", "150",

@@ -1,7 +1,8 @@
 """Distributed training throughput: env steps/s in process and with 1 and 2 Ray rollout
 workers (scaling efficiency), learner updates/s beside Stable-Baselines3's SAC on the same
 network sizes, and the weight-sync latency. All on the phase-1 env (CobraCPG-v0, 21-D state,
-43-D action, T1), side by side in one run."""
+43-D action, T1), side by side in one run. With --address, the same steps/s and weight sync
+against an existing Ray cluster (--cluster-workers, --worker-resource), beside the local ones."""
 
 from __future__ import annotations
 
@@ -18,6 +19,17 @@ def steps_per_s(workers, seconds: float, chunk: int = 25) -> float:
     while time.perf_counter() - t0 < seconds:
         n += len(workers.next_chunk(chunk, None)["batch"]["rew"])
     return n / (time.perf_counter() - t0)
+
+
+def sync_ms(pool, weights, repeats: int) -> list[float]:
+    """Wall ms of one weight push to every worker of ``pool`` (put + set_weights on each)."""
+    out = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        ref = pool.ray.put(weights)
+        pool.ray.get([a.set_weights.remote(ref, 1) for a in pool.actors])
+        out.append(1e3 * (time.perf_counter() - t0))
+    return out
 
 
 def learner_updates_per_s(updates: int) -> float:
@@ -58,7 +70,7 @@ def sb3_updates_per_s(updates: int) -> float:
 def bench_train(args) -> dict:
     import torch
     from cobra_local_nav.learning.sac import SquashedGaussianActor
-    from cobra_local_nav.learning.trainer import Workers
+    from cobra_local_nav.learning.cluster import Workers
     torch.set_num_threads(1)
     weights = SquashedGaussianActor(21, 43, HIDDEN).state_dict()
     out = {"env_steps_per_s": {}}
@@ -71,14 +83,20 @@ def bench_train(args) -> dict:
         pool.push(weights, 0)
         out["env_steps_per_s"][f"ray_{n}"] = round(steps_per_s(pool, args.seconds), 2)
         if n == 2:
-            for _ in range(args.repeats):
-                t0 = time.perf_counter()
-                ref = pool.ray.put(weights)
-                pool.ray.get([a.set_weights.remote(ref, 1) for a in pool.actors])
-                sync.append(1e3 * (time.perf_counter() - t0))
+            sync = sync_ms(pool, weights, args.repeats)
         pool.close()
     import ray
     ray.shutdown()
+    if args.address:                 # the same measurements against an existing cluster
+        pool = Workers(SPEC, {"kind": "gaussian", "hidden": list(HIDDEN)}, 0, args.cluster_workers, args.address,
+                       resource=args.worker_resource)
+        pool.push(weights, 0)
+        out["cluster"] = {"address": args.address, "workers": args.cluster_workers,
+                          "env_steps_per_s": round(steps_per_s(pool, args.seconds), 2),
+                          "weight_sync_ms": round(statistics.median(sync_ms(pool, weights, args.repeats)), 2),
+                          "nodes": len({w["node_id"] for w in pool.placement()})}
+        pool.close()
+        ray.shutdown()
     eps = out["env_steps_per_s"]
     out["scaling_efficiency_2"] = round(eps["ray_2"] / (2 * eps["ray_1"]), 3)
     out["ray_1_over_inproc"] = round(eps["ray_1"] / eps["inproc"], 3)
@@ -100,3 +118,8 @@ def print_train(out: dict) -> None:
           f"Stable-Baselines3 SAC {out['sb3_updates_per_s']:.0f} "
           f"(ratio {out['learner_updates_per_s'] / out['sb3_updates_per_s']:.2f})")
     print(f"weight sync to 2 workers (put + set_weights, median): {out['weight_sync_ms']:.1f} ms")
+    if "cluster" in out:
+        c = out["cluster"]
+        print(f"cluster {c['address']}: {c['workers']} Ray workers on {c['nodes']} node(s) {c['env_steps_per_s']:.1f} "
+              f"env steps/s ({c['env_steps_per_s'] / e['ray_2']:.2f}x the 2 local workers), weight sync "
+              f"{c['weight_sync_ms']:.1f} ms ({c['weight_sync_ms'] / out['weight_sync_ms']:.2f}x local)")

@@ -1,9 +1,11 @@
 """Locate files a package installs under share/<package>/ (config YAML, models).
 
 colcon installs each package's ``config/`` into ``share/<package>/config``. The ament index
-(``AMENT_PREFIX_PATH``, set by the scripts and by ``install/setup.bash``) finds it. When the
-index is not set up, for example when a module is run from the source tree, the package's
-source folder is used instead.
+(``AMENT_PREFIX_PATH``, set by the scripts and by ``install/setup.bash``) finds it. A package
+shipped to a Ray cluster carries its share/ folders inside it, as ``<package>/_share/``
+(cobra_local_nav.learning.cluster): those come first, so that shipped code reads the files
+shipped with it. When the index is not set up, for example when a module is run from the
+source tree, the package's source folder is used instead.
 """
 
 from __future__ import annotations
@@ -12,7 +14,15 @@ import importlib.util
 from pathlib import Path
 
 
+SHIPPED = "_share"
+
+
 def share_file(package: str, *parts: str) -> Path:
+    spec = importlib.util.find_spec(package)
+    if spec is not None and spec.origin is not None:
+        shipped = Path(spec.origin).resolve().parent / SHIPPED
+        if shipped.is_dir() and shipped.joinpath(*parts).exists():
+            return shipped.joinpath(*parts)
     try:
         from ament_index_python.packages import PackageNotFoundError, get_package_share_directory
         try:
@@ -23,7 +33,6 @@ def share_file(package: str, *parts: str) -> Path:
             pass
     except ImportError:  # ament_index_python comes with the ros-jazzy wheels
         pass
-    spec = importlib.util.find_spec(package)
     if spec is not None and spec.origin is not None:
         candidate = Path(spec.origin).resolve().parent.parent.joinpath(*parts)
         if candidate.exists():

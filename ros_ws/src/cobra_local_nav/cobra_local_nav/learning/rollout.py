@@ -1,6 +1,6 @@
 """Rollout workers: each runs its own simulator with a copy of the actor and returns chunks
 of transitions to the learner (paper Fig. 7). The same class runs in the learner's process
-(``--workers 0``) or as a Ray actor (``ray_worker_class``), so both paths share one code.
+(``--workers 0``) or as a Ray actor (``cluster.ray_worker_class``), so both paths share one code.
 
 A worker tags every chunk with the version of the weights that produced it, so the learner
 can measure staleness (learner version - chunk version).
@@ -8,6 +8,7 @@ can measure staleness (learner version - chunk version).
 
 from __future__ import annotations
 
+import sys
 import uuid
 
 import numpy as np
@@ -55,6 +56,14 @@ def make_env(spec: dict):
     return gym.make(spec["id"], **spec.get("kwargs", {}))
 
 
+def _ray_node_id() -> str | None:
+    """The id of the Ray node this process runs on, or None outside a Ray worker or driver."""
+    if "ray" not in sys.modules:
+        return None
+    import ray
+    return ray.get_runtime_context().get_node_id() if ray.is_initialized() else None
+
+
 class RolloutWorker:
     def __init__(self, env_spec: dict, actor_spec: dict, seed: int, worker_id: int = 0,
                  warmup_noise: float = 0.1, warmup_hold: int = 10):
@@ -72,6 +81,7 @@ class RolloutWorker:
         self.version = -1
         self.incarnation = uuid.uuid4().hex     # new each time Ray re-runs the constructor
         self.worker_id = worker_id
+        self.node = _ray_node_id()
         self.rng = np.random.default_rng([seed, worker_id])
         self.episode_seed = int(self.rng.integers(2**31))
         self.warmup_noise = float(warmup_noise)
@@ -191,11 +201,12 @@ class RolloutWorker:
                           "rew": np.asarray(rew_l, np.float32), "next_obs": np.asarray(nxt_l, np.float32),
                           "done": np.asarray(done_l, np.float32)},
                 "episodes": episodes, "version": self.version, "worker": self.worker_id,
-                "incarnation": self.incarnation}
+                "incarnation": self.incarnation, "node": self.node}
 
-    def identity(self) -> str:
-        """This instance's incarnation id (another one after Ray restarts the process)."""
-        return self.incarnation
+    def identity(self) -> tuple[str, str | None]:
+        """This instance's incarnation id (another one after Ray restarts the process) and the
+        Ray node it runs on (None outside Ray)."""
+        return self.incarnation, self.node
 
     def evaluate(self, seeds: list[int]) -> list[float]:
         """Deterministic-actor returns on episodes with these reset seeds (a separate env)."""
@@ -212,10 +223,3 @@ class RolloutWorker:
             returns.append(total)
         self._reset()                                               # back to collecting
         return returns
-
-
-def ray_worker_class():
-    """RolloutWorker as a Ray actor that Ray restarts when its process dies, re-running the
-    task it was on (a collect has no side effect but the env's state, so at-least-once is fine)."""
-    import ray
-    return ray.remote(num_cpus=1, max_restarts=-1, max_task_retries=-1)(RolloutWorker)

@@ -1,14 +1,13 @@
 """The off-policy training loop: rollout workers -> central replay -> SAC learner (paper
 Fig. 7), with checkpoints that a killed run resumes from.
 
-- Workers (rollout.RolloutWorker) run in this process (``workers=0``) or as Ray actors. Each
+- Workers (learning/cluster.py) run in this process (``workers=0``) or as Ray actors, on
+  this machine or an existing cluster (``address``, ``resource``). Each
   is asked for ``chunk`` transitions at a time; the learner adds every chunk to its one replay
   buffer, does ``updates_per_step`` gradient steps per transition, and pushes the actor to all
   workers every ``sync_every`` updates with a version number (chunks report the version they
   were collected with: the staleness in the CSV).
-- A Ray worker that dies is restarted by Ray (max_restarts=-1), which re-runs the collect it
-  was on; the restarted worker reports weight version -1, and the learner re-sends it the
-  weights (its chunk is kept: off-policy data from an older actor is still valid data).
+- A Ray worker that dies is restarted by Ray and sent the weights again (cluster.py).
 - Every ``checkpoint_every`` env steps the run folder gets a full checkpoint
   (``checkpoints/step_<n>/``) and a compact one (``compact/``, at most ``compact_mb`` MB of
   the replay: one to commit); learning/checkpoint.py says what each holds. ``resume`` picks
@@ -34,7 +33,8 @@ from cobra_local_nav.learning.checkpoint import load_checkpoint, load_compact, s
 from cobra_local_nav.learning.replay import ReplayBuffer
 from cobra_local_nav.library import gait_teachers, load_teacher
 from cobra_local_nav.learning.discrete_sac import DiscreteSAC, DiscreteSACConfig
-from cobra_local_nav.learning.rollout import RolloutWorker, make_actor, make_env, ray_worker_class
+from cobra_local_nav.learning.cluster import Workers
+from cobra_local_nav.learning.rollout import make_actor, make_env
 from cobra_local_nav.learning.sac import SAC, SACConfig
 
 CSV_FIELDS = ["env_steps", "updates", "wall_s", "episodes", "return_mean", "success_rate", "alpha",
@@ -111,89 +111,6 @@ class TrainConfig:
         return cfg
 
 
-class Workers:
-    """N rollout workers behind one interface: in this process (n = 0) or Ray actors."""
-
-    def __init__(self, env_spec, actor_spec: dict, seed, n: int, address: str | None = None,
-                 warmup_noise: float = 0.1, warmup_hold: int = 10):
-        self.ray = None
-        if n == 0:
-            self.local = RolloutWorker(env_spec, actor_spec, seed, 0, warmup_noise, warmup_hold)
-            return
-        import ray
-        if not ray.is_initialized():
-            if address:
-                ray.init(address=address, log_to_driver=False)
-            else:
-                ray.init(num_cpus=max(n, 1) + 1, include_dashboard=False, log_to_driver=False,
-                         configure_logging=False)
-        self.ray = ray
-        self.weights = None                      # (object ref, version) of the last push
-        cls = ray_worker_class()
-        self.actors = [cls.remote(env_spec, actor_spec, seed, i, warmup_noise, warmup_hold) for i in range(n)]
-        self.pending = {}
-        self.restarts = 0
-        # worker index -> the incarnation last heard from; asked now, so that a worker killed
-        # before its first chunk is still seen to come back as another
-        self.incarnations: dict[int, str] = dict(enumerate(ray.get([a.identity.remote() for a in self.actors])))
-
-    def push(self, tensors, version) -> None:
-        if self.ray is None:
-            self.local.set_weights(tensors, version)
-            return
-        self.weights = (self.ray.put(tensors), version)
-        for a in self.actors:                    # queued before each actor's next collect
-            a.set_weights.remote(*self.weights)
-
-    def next_chunk(self, n: int, warmup: str | None) -> dict:
-        if self.ray is None:
-            return self.local.collect(n, warmup)
-        errors = (self.ray.exceptions.RayActorError, self.ray.exceptions.ActorUnavailableError)
-        for i, a in enumerate(self.actors):
-            if i not in self.pending.values():
-                self.pending[a.collect.remote(n, warmup)] = i
-        while True:
-            ready, _ = self.ray.wait(list(self.pending), num_returns=1)
-            i = self.pending.pop(ready[0])
-            try:
-                out = self.ray.get(ready[0])
-            except errors:                       # died for good, or still restarting: ask again
-                self.pending[self.actors[i].collect.remote(n, warmup)] = i
-                continue
-            self._count_restart(i, out)
-            if out["version"] < 0 and self.weights is not None:
-                # A restarted worker (Ray re-ran its constructor) lost the weights.
-                self.actors[i].set_weights.remote(*self.weights)
-            self.pending[self.actors[i].collect.remote(n, warmup)] = i
-            return out
-
-    def _count_restart(self, i: int, out: dict) -> None:
-        """A new incarnation of worker i is a restart. Its weights version cannot tell: Ray may
-        replay a set_weights queued during the restart before the retried collect."""
-        seen = self.incarnations.get(i)
-        if seen is not None and seen != out["incarnation"]:
-            self.restarts += 1
-        self.incarnations[i] = out["incarnation"]
-
-    def evaluate(self, seeds) -> list[float]:
-        if self.ray is None:
-            return self.local.evaluate(seeds)
-        return self.ray.get(self.actors[0].evaluate.remote(seeds))
-
-    def close(self) -> None:
-        if self.ray is not None:
-            try:                                 # let the chunks in flight finish (< 1 s):
-                outs = self.ray.get(list(self.pending), timeout=90)   # a killed task is retried (a
-                # restarted worker process takes 10-40 s to import and build its env on a loaded machine)
-                # A worker restarted near the end answers only now: count it as next_chunk does.
-                for i, out in zip(self.pending.values(), outs):
-                    self._count_restart(i, out)
-            except Exception:   # noqa: BLE001  a dead or restarting worker: kill it anyway
-                pass
-            for a in self.actors:
-                self.ray.kill(a, no_restart=True)
-
-
 def actor_spec(cfg: TrainConfig) -> dict:
     if cfg.algo == "sac":
         spec = {"kind": "gaussian", "hidden": list(cfg.sac.hidden)}
@@ -221,7 +138,7 @@ def actor_tensors(sac) -> dict:
 # ----------------------------------------------------------------- the loop
 def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: int = 0,
           address: str | None = None, resume: bool = False, progress: bool = True,
-          resume_from: Path | None = None) -> dict:
+          resume_from: Path | None = None, resource: str | None = None) -> dict:
     run = Path(run)
     run.mkdir(parents=True, exist_ok=True)
     from gymnasium import spaces
@@ -252,7 +169,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
     # Workers' episode seeds derive from the run seed and the step count, so a resumed run does
     # not replay the episodes it already collected.
     pool = Workers(env_spec, actor_spec(cfg), seed + 1000 * (counters["env_steps"] + 1), workers, address,
-                   cfg.warmup_noise, cfg.warmup_hold)
+                   cfg.warmup_noise, cfg.warmup_hold, resource)
     pool.push(actor_tensors(sac), counters["version"])
     from torch.utils.tensorboard import SummaryWriter
     tb = SummaryWriter(str(run / "tb"))
@@ -372,6 +289,9 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
         tb.close()
         pool.close()
         restarts = getattr(pool, "restarts", 0)
+        if workers:                  # where each worker ran last (workers.json: README "Training on a cluster")
+            (run / "workers.json").write_text(json.dumps({"address": address, "resource": resource,
+                                                          "restarts": restarts, "workers": pool.placement()}, indent=2))
     return {"sac": sac, "counters": counters, "worker_restarts": restarts,
             "final_eval_return": counters.get("last_eval_return", float("nan")),
             "obs_dim": obs_dim, "act_dim": act_dim}
