@@ -83,6 +83,8 @@ def test_two_ray_workers_loss_falls_and_a_killed_worker_is_restarted(tmp_path, t
     losses = [float(r["critic_loss"]) for r in rows(run) if r["critic_loss"] not in ("", "nan")]
     assert len(losses) >= 4 and min(losses[-2:]) < losses[0]
     assert all(float(r["staleness"]) >= 0 for r in rows(run))
+    placed = json.loads((run / "workers.json").read_text())          # the run's own cluster, on loopback
+    assert placed["address"] is None and [w["node_ip"] for w in placed["workers"]] == ["127.0.0.1"] * 2
 
 
 def test_killed_learner_resumes_from_its_checkpoint(tmp_path, tiny_config):
