@@ -3,7 +3,7 @@
 
     python3 scripts/bench.py sim            # simulator speed table (README "Simulator speed")
     python3 scripts/bench.py sim --json     # the same figures as JSON
-    python3 scripts/bench.py gaits          # speed of each scripted gait (README "Gaits")
+    python3 scripts/bench.py gaits          # speed of each scripted gait (README "Joint control and gaits")
     python3 scripts/bench.py stack          # the ROS 2 stack (README "The ROS 2 stack")
     python3 scripts/bench.py planner        # A* across five caves (README "Planner")
     python3 scripts/bench.py train          # rollout workers, learner, weight sync (README "Learning")

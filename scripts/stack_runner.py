@@ -108,11 +108,15 @@ class Observer(Node):
 
     def on_status(self, msg):
         self.status = msg
+        values = {kv.key: kv.value for kv in msg.values}
+        try:
+            about = (float(values["goal_x"]), float(values["goal_y"]))
+        except (KeyError, ValueError):
+            about = None
         closed = self.goals.status(msg.level[0] if isinstance(msg.level, bytes) else msg.level, msg.message,
-                                   self.sim_time)
+                                   self.sim_time, about)
         if closed is not None and closed["outcome"] != "reached":
             print(f"\ngoal ({closed['goal'][0]:.1f}, {closed['goal'][1]:.1f}): {closed['reason']}", flush=True)
-        values = {kv.key: kv.value for kv in msg.values}
         self.status_code = values.get("error_code", "0")
         self.k_of_n = values.get("progress", self.k_of_n)
 

@@ -94,6 +94,7 @@ class GoalBook:
         self.path = Path(path) if path is not None else None
         self.closed: list[dict] = []
         self.current: dict | None = None
+        self.previous: dict | None = None   # the goal a new one replaced, until its fate is known
         self.armed = False             # a status of the current goal's own has come
         self.last_terminal = None      # (level, message) of the last terminal status
 
@@ -106,15 +107,29 @@ class GoalBook:
             return
         if self.current is not None and self.current["goal"] == [x, y]:
             return                     # the same goal again (sent until the planner listens)
+        self._replaced()
         if self.current is not None:
-            self._close(dict(self.current, outcome="replaced", reason="a new goal came", sim_time_s=round(sim_time, 3)))
+            # Its outcome may still be on its way (the planner's status and the next goal come on
+            # two topics, in either order): the planner's next status tells.
+            self.previous = dict(self.current, replaced_sim_time_s=round(sim_time, 3))
         self.current, self.armed = entry, False
 
-    def status(self, level: int, message: str, sim_time: float) -> dict | None:
-        """The planner's /navigation/status; the goal it closes, if it does."""
+    def status(self, level: int, message: str, sim_time: float, goal=None) -> dict | None:
+        """The planner's /navigation/status, about ``goal`` (x, y) when it names one; the goal it
+        closes, if it does."""
         if message.startswith("refused"):
             return None                # about a malformed goal (closed when it came), not the current one
         terminal = message == "goal reached" or (level == ERROR and not message.startswith("localization lost"))
+        if goal is not None and self.previous is not None and list(goal) == self.previous["goal"] and (
+                self.current is None or list(goal) != self.current["goal"]):
+            if terminal:               # the replaced goal's own outcome, which came after the next goal
+                prev, self.previous = self.previous, None
+                prev.pop("replaced_sim_time_s")
+                return self._outcome(prev, message, sim_time)
+            return None
+        if goal is not None and (self.current is None or list(goal) != self.current["goal"]):
+            return None                # about a goal that is over
+        self._replaced()       # the planner is on the current goal: the one before was replaced
         if not terminal:
             self.armed = self.armed or self.current is not None
             return None
@@ -123,11 +138,24 @@ class GoalBook:
             self.last_terminal = key   # (the planner says its last outcome again once a second)
             return None
         self.last_terminal = key
-        closed = dict(self.current, outcome="reached" if message == "goal reached" else "failed",
+        closed, self.current = self.current, None
+        return self._outcome(closed, message, sim_time)
+
+    def _outcome(self, entry: dict, message: str, sim_time: float) -> dict:
+        closed = dict(entry, outcome="reached" if message == "goal reached" else "failed",
                       reason=message, sim_time_s=round(sim_time, 3))
-        self.current = None
         self._close(closed)
         return closed
+
+    def _replaced(self) -> None:
+        if self.previous is not None:
+            prev, self.previous = self.previous, None
+            when = prev.pop("replaced_sim_time_s")
+            self._close(dict(prev, outcome="replaced", reason="a new goal came", sim_time_s=when))
+
+    def finish(self) -> None:
+        """At the end of a run: a replaced goal whose outcome never came was replaced."""
+        self._replaced()
 
     def _close(self, entry: dict) -> None:
         self.closed.append(entry)
@@ -136,6 +164,7 @@ class GoalBook:
                 f.write(json.dumps(entry) + "\n")
 
     def summary(self) -> dict:
+        self.finish()
         outcomes = [g["outcome"] for g in self.closed]
         return {"goals": len(self.closed) + (self.current is not None),
                 **{k: outcomes.count(k) for k in ("reached", "failed", "refused", "replaced")},

@@ -13,6 +13,15 @@ from test_stack import domain, start_stack
 WS = ROOT / "ros_ws" / "install"
 
 
+def wait_for_lines(*logs_and_lines, timeout: float = 90.0) -> None:
+    """Until each (log file, line) pair shows the line, up to ``timeout`` s (a loaded machine
+    starts the nodes slowly): an event, not a fixed time."""
+    deadline = time.monotonic() + timeout
+    while not all(line in path.read_text() for path, line in logs_and_lines):
+        assert time.monotonic() < deadline, [(p.name, p.read_text()[-2000:]) for p, _ in logs_and_lines]
+        time.sleep(0.25)
+
+
 def test_realtime_stack_moves_the_robot(tmp_path):
     # The scripted gait, which reads the pose alone: a learned default also waits for /imu/data
     # and holds when it comes late, which on a loaded 2-core machine took a 6 s run's path
@@ -39,8 +48,11 @@ def test_stale_commands_hold_position(tmp_path):
     sim = subprocess.Popen([str(WS / "cobra_sim" / "lib" / "cobra_sim" / "cobra_sim_node"), "--ros-args",
                             "-p", "mode:=realtime", "-p", "world:=terrain", "-p", "terrain:=T1"],
                            stdout=log, stderr=subprocess.STDOUT, env=env)
-    time.sleep(12)
-    sim.send_signal(signal.SIGINT)
+    try:
+        wait_for_lines((tmp_path / "sim.log", "holding position"))
+        time.sleep(3.0)                  # and it does not say so again
+    finally:
+        sim.send_signal(signal.SIGINT)
     assert sim.wait(timeout=20) == 0
     text = (tmp_path / "sim.log").read_text()
     assert text.count("holding position") == 1, text
@@ -59,7 +71,9 @@ def test_joint_ctrl_holds_posture_when_targets_go_stale(tmp_path):
         procs.append(subprocess.Popen(args, stdout=open(tmp_path / f"{name}.log", "w"),
                                       stderr=subprocess.STDOUT, env=env))
     try:
-        time.sleep(14)
+        wait_for_lines((tmp_path / "ctrl.log", "/joint_targets stale: holding the measured posture"),
+                       (tmp_path / "sim.log", "commands fresh again"))
+        time.sleep(3.0)                  # and neither says so again
         for p in procs:
             p.send_signal(signal.SIGINT)
         assert [p.wait(timeout=20) for p in procs] == [0, 0]

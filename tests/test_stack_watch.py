@@ -43,8 +43,30 @@ def test_goals_close_on_their_outcome_the_next_goal_or_at_once_when_malformed(tm
     assert book.status(ERROR, "failed: the goal cell (20, 20) is lethal", 32.1)["outcome"] == "failed"
     book.goal(3.0, 3.0, "map", (3.0, 3.0, 0.0, 1.0), 33.0)
     book.goal(4.0, 4.0, "map", (4.0, 4.0, 0.0, 1.0), 34.0)             # replaces the one before
+    assert book.status(OK, "planning: 3 waypoints", 34.1, goal=(4.0, 4.0)) is None   # the planner is on it
     lines = [json.loads(line) for line in (tmp_path / "goals.jsonl").read_text().splitlines()]
     assert [g["outcome"] for g in lines] == ["reached", "refused", "refused", "failed", "replaced"]
     assert "not finite" in lines[1]["reason"] and "frame_id" in lines[2]["reason"]
     assert book.summary() == {"goals": 6, "reached": 1, "failed": 1, "refused": 2, "replaced": 1,
                               "current_goal": {"goal": [4.0, 4.0], "sent_sim_time_s": 34.0}}
+
+
+def test_a_goals_outcome_that_comes_after_the_next_goal_is_its_own(tmp_path):
+    """The planner fails a goal, and the next goal reaches run_stack's observer before that
+    status does (two topics: either order). The planner names the goal each status is about."""
+    book = GoalBook(tmp_path / "goals.jsonl")
+    book.goal(1e4, -1e4, "map", (1e4, -1e4, 0.0, 1.0), 10.0)                  # off the map
+    book.goal(5.0, 5.0, "map", (5.0, 5.0, 0.0, 1.0), 10.5)                    # the next goal, first
+    failed = book.status(ERROR, "failed: goal cell (-1, 310) is outside the map", 10.6, goal=(1e4, -1e4))
+    assert failed["outcome"] == "failed" and failed["goal"] == [1e4, -1e4]
+    assert book.status(ERROR, "failed: goal cell (-1, 310) is outside the map", 11.6, goal=(1e4, -1e4)) is None
+    assert book.current["goal"] == [5.0, 5.0]                                 # said again: still the next goal's
+    assert book.status(OK, "planning: 4 waypoints", 11.7, goal=(5.0, 5.0)) is None
+    assert book.status(OK, "goal reached", 40.0, goal=(5.0, 5.0))["outcome"] == "reached"
+    book.goal(6.0, 6.0, "map", (6.0, 6.0, 0.0, 1.0), 41.0)
+    book.goal(7.0, 7.0, "map", (7.0, 7.0, 0.0, 1.0), 42.0)                    # 6, 6 never heard of again
+    assert book.summary()["replaced"] == 1
+    lines = [json.loads(line) for line in (tmp_path / "goals.jsonl").read_text().splitlines()]
+    assert [(g["goal"], g["outcome"]) for g in lines] == [([1e4, -1e4], "failed"), ([5.0, 5.0], "reached"),
+                                                         ([6.0, 6.0], "replaced")]
+    assert lines[2]["sim_time_s"] == 42.0

@@ -118,12 +118,16 @@ def assert_healthy(probe, pids, out):
             open(f"/proc/{pids[n]}/stat").read().rsplit(")", 1)[1].split()[0] == "Z"]
     assert not dead, (dead, [(out / "logs" / f"{n}.log").read_text()[-3000:] for n in dead])
     probe.spin(1.0)                                     # (recovery: a hostile stamp < 1 s ahead ages out)
-    for topic in ("/joint_states", "/joint_targets", "/joint_commands"):
+    topics = ("/joint_states", "/joint_targets", "/joint_commands")
+    for topic in topics:
         probe.got[topic].clear()
-    probe.spin(3.0)
-    for topic in ("/joint_states", "/joint_targets", "/joint_commands"):
-        legit = [m for _, m in probe.got[topic] if list(m.name) == NAMES and len(m.position or m.effort) == 11]
-        assert len(legit) >= 100, (topic, len(legit))   # 100 Hz nominal at real time, over 3 s: at least a third
+
+    def legit(topic):
+        return [m for _, m in probe.got[topic] if list(m.name) == NAMES and len(m.position or m.effort) == 11]
+    # the stack flows again: 100 well-formed messages on each topic (1 s at the nominal 100 Hz),
+    # waited for as an event, so that a loaded machine is slower, not failing
+    assert probe.spin_until(lambda: all(len(legit(t)) >= 100 for t in topics), 60), \
+        {t: len(legit(t)) for t in topics}
     result = set_parameters(probe, "local_nav", [Parameter("policy", value="scripted_sidewinding")])
     assert result[0].successful, result[0].reason
     probe.got["/navigation/status"].clear()

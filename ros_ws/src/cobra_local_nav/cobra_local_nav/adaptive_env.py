@@ -11,7 +11,7 @@ channel j drives it:
 ``phase`` (cpg.CPGBank): ``independent``, the m CPGs' own phases (the paper's m modules,
 and the shipped Adaptors'), or ``shared``, one phase per joint and one frequency for the
 body, each joint with its own gait's lags (with softmax, the mixture's), so that joints on
-different gaits still form one travelling wave (README "Phase 2" has what it changed).
+different gaits still form one travelling wave (README "Learning", section "Phase 2", has what it changed).
 Observation: {"state": (21,), "tactile": (history, 207)}: the last ``history_time`` (1 s)
 of taxels sampled at ``history_rate`` (10 Hz: 10 frames), oldest first. (The skin runs at
 50 Hz; 10 Hz keeps a replay of 10^5 transitions in memory.)

@@ -4,7 +4,7 @@
 # the CPG phase lags are theta_j = Phi_j - Phi_{j+1} = kappa - psi (yaw -> pitch) or
 # kappa + psi (pitch -> yaw). R_yaw / R_pitch: amplitudes (rad); omega: rad/s (the sign
 # sets the direction of travel); delta: offset (rad).
-# Parameters were picked by a sweep on flat ground T1 (speeds: README "Gaits").
+# Parameters were picked by a sweep on flat ground T1 (speeds: README "Joint control and gaits").
 cpg:
   a: 20.0     # 1/s, amplitude convergence gain of eq. 1 (time constant 2/a = 0.1 s)
   mu: 1.0     # coupling of eq. 2; with mu = 1 the phase lag between channels equals theta

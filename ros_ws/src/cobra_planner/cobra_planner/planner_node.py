@@ -213,6 +213,9 @@ class PlannerNode(Node):
                                    hardware_id="cobra")
             out.values = [KeyValue(key="error_code", value=str(int(status.code)))] + [
                 KeyValue(key=k, value=str(v)) for k, v in status.values.items()]
+            if self.nav.goal is not None:        # which goal this is about (a goal's outcome can
+                out.values += [KeyValue(key="goal_x", value=repr(float(self.nav.goal[0]))),   # come after
+                               KeyValue(key="goal_y", value=repr(float(self.nav.goal[1])))]   # the next goal)
             self.pub_status.publish(out)
             self.status_msg, self.status_wall = out, time.monotonic()
             if changed and status.level == ERROR:
