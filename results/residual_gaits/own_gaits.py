@@ -47,3 +47,7 @@ for t, mi in (("T2", "M2"), ("T4", "M4")):
     for name, ref in refs + [("residual_T1", across["returns"]["residual_T1"][t])]:
         d = paired(cell["returns"], ref["returns"])
         print(f"    against {name} {ref['mean']:.1f}: ratio {d['ratio']:.2f}, {d['diff']:+.1f} ± {d['sem']:.1f} (z {d['z']:.1f})")
+    for other in (m for m in data["returns"] if m != mi and t in data["returns"][m]):   # the other run's gait here
+        d = paired(cell["returns"], data["returns"][other][t]["returns"])
+        print(f"    against {other} (the other terrain's gait) {data['returns'][other][t]['mean']:.1f}: "
+              f"ratio {d['ratio']:.2f}, {d['diff']:+.1f} ± {d['sem']:.1f} (z {d['z']:.1f})")
