@@ -189,8 +189,8 @@ def fake_library(tmp_path):
     return tmp_path / "lib"
 
 
-@pytest.mark.parametrize("arch", ["dec", "central"])
-def test_adaptor_trainer_on_two_workers_loss_falls_and_its_checkpoint_reloads(tmp_path, fake_library, arch):
+@pytest.mark.parametrize("arch, workers", [("dec", 2), ("central", 0)])   # Ray's path once, in process once
+def test_adaptor_trainer_loss_falls_and_its_checkpoint_reloads(tmp_path, fake_library, arch, workers):
     cfg = yaml.safe_load((ROOT / "ros_ws" / "src" / "cobra_local_nav" / "config" / "train_adaptors_dec.yaml").read_text())
     cfg["env"]["kwargs"].update(library_dir=str(fake_library), terrain=["P1", "P3"], episode_time=3.0)
     cfg["train"].update(adaptors=arch, start_steps=100, critic_warmup=20, buffer_size=2000, chunk=25, sync_every=25,
@@ -201,11 +201,12 @@ def test_adaptor_trainer_on_two_workers_loss_falls_and_its_checkpoint_reloads(tm
     run = tmp_path / "run"
     base = [sys.executable, str(ROOT / "scripts" / "train.py"), "adaptors", "--no-progress", "--config", str(path),
             "--out", str(run)]
-    out = subprocess.run([*base, "--steps", "400", "--workers", "2"], cwd=ROOT, capture_output=True, text=True,
+    out = subprocess.run([*base, "--steps", "400", "--workers", str(workers)], cwd=ROOT, capture_output=True, text=True,
                          timeout=900)
     assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]
     manifest = json.loads((run / "policy" / "manifest.json").read_text())
     assert manifest["kind"] == "adaptors" and manifest["actor"] == {"kind": "adaptors", "arch": arch}
+    assert manifest["workers"] == workers
     assert manifest["library_sha256"] == {f"M{i}": json.loads((fake_library / f"M{i}" / "manifest.json").read_text())
                                           ["sha256"] for i in range(1, 7)}     # the gaits it chooses among
     losses = [float(r["critic_loss"]) for r in rows(run) if r["critic_loss"] not in ("", "nan")]
