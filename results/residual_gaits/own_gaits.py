@@ -10,7 +10,8 @@ fields), and its best actor on the held-out fields of its terrain, 40 paired epi
         --policy M4=<the T4 run's> --terrains T2 T4 --episodes 40 --workers 2 --json \\
         > results/residual_gaits/heldout_T2_T4.json
 
-where M2 and M4 only label the two runs' best actors), against every scripted gait
+where M2 and M4 only label the two runs' best actors, at 90k steps; heldout_T2_120k.json is the
+same command for M2 on T2 alone, with the T2 run's actor at 120k), against every scripted gait
 (results/heldout_baseline/library.json) and residual_T1 (across_terrains.json) on the same
 episodes. Run: .venv/bin/python results/residual_gaits/own_gaits.py
 """
@@ -39,10 +40,17 @@ for t, mi in (("T2", "M2"), ("T4", "M4")):
         evals = {int(r["env_steps"]): float(r["eval_return"]) for r in rows if r["eval_return"] not in ("", "nan")}
         print(f"{t}, its own gait: {rows[-1]['env_steps']} env steps, {float(rows[-1]['wall_s']) / 3600:.2f} h")
         print("  selection: " + ", ".join(f"{s // 1000}k {v:.1f}" for s, v in sorted(evals.items())))
+    later = HERE / f"heldout_{t}_120k.json"    # the same run's actor at 120k (the same command, M2 on T2 alone)
+    if later.is_file():
+        cell = json.loads(later.read_text())["returns"][mi][t]
+        ref = across["returns"]["residual_T1"][t]
+        d = paired(cell["returns"], ref["returns"])
+        print(f"  held-out {t}, its actor at 120k ({cell['n']} paired episodes): {cell['mean']:.1f} ± {cell['sem']:.1f}; "
+              f"against residual_T1 {ref['mean']:.1f}: ratio {d['ratio']:.2f}, {d['diff']:+.1f} ± {d['sem']:.1f} (z {d['z']:.1f})")
     if data is None or mi not in data["returns"]:
         continue
     cell = data["returns"][mi][t]
-    print(f"  held-out {t} ({cell['n']} paired episodes): {cell['mean']:.1f} ± {cell['sem']:.1f}")
+    print(f"  held-out {t}, its actor at 90k ({cell['n']} paired episodes): {cell['mean']:.1f} ± {cell['sem']:.1f}")
     refs = [(s.removeprefix("scripted_"), base["returns"][s][t]) for s in base["returns"] if s.startswith("scripted_")]
     for name, ref in refs + [("residual_T1", across["returns"]["residual_T1"][t])]:
         d = paired(cell["returns"], ref["returns"])
