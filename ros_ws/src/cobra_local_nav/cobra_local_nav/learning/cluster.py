@@ -76,6 +76,10 @@ def auth_env(env=None) -> dict:
     return env
 
 
+def _where(address: str | None) -> str:
+    return f"the Ray cluster at {address}" if address else "the local Ray cluster"
+
+
 def split_address(address: str) -> tuple[str, int]:
     m = re.fullmatch(r"([\w.\-]+):(\d{1,5})", address or "")
     if not m or not 0 < int(m.group(2)) < 65536:
@@ -134,7 +138,7 @@ def connect(address: str | None, n: int, resource: str | None = None, stage_dir:
     import ray
     if not ray.is_initialized():
         _init(address, n, stage_dir)
-    where = f"the Ray cluster at {address}" if address else "the local Ray cluster"
+    where = _where(address)
     if resource:
         offered = ray.cluster_resources().get(resource, 0.0)
         if offered < n:
@@ -174,7 +178,6 @@ def _ray_log_held():
 def _init(address: str | None, n: int, stage_dir: Path | None) -> None:
     import ray
     if not address:
-        os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
         # "local": a cluster of its own, even where another Ray runs (ray.init() would join it)
         ray.init(address="local", num_cpus=max(n, 1) + 1, include_dashboard=False, log_to_driver=False,
                  configure_logging=False, _node_ip_address="127.0.0.1")
@@ -281,7 +284,7 @@ class Workers:
         connect(address, n, resource)
         import ray
         self.ray = ray
-        self.where = f"the Ray cluster at {address}" if address else "the local Ray cluster"
+        self.where = _where(address)
         self.weights = None                      # (object ref, version) of the last push
         cls = ray_worker_class(resource)
         self.actors = [cls.remote(env_spec, actor_spec, seed, i, warmup_noise, warmup_hold) for i in range(n)]
