@@ -14,7 +14,8 @@ ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and a ROS_DOMAIN_ID of the run's own. A 
 shows the waypoint, the distance to the goal, the sim time and the achieved real-time factor.
 The run stops at the goal, at --timeout (wall s) or --sim-time (sim s), or on Ctrl-C, and
 writes to --out (default out/runs/<time>): summary.json, trajectory.csv, run.png (the cave,
-the plan and the CoM path), the nodes' logs and, with --record, bag/ (rosbag2, MCAP). Exit status 0 means the goal was reached.
+the plan and the CoM path), the nodes' logs and, with --record, bag/ (rosbag2, MCAP, with the
+3D scene). --foxglove serves the same topics and scene live to Foxglove (docs/seeing_the_robot.md). Exit status 0 means the goal was reached.
 The trajectory is written as the run goes, and summary.json says "interrupted" until the run
 ends, so a killed run leaves both readable. The nodes die with run_stack.py, even on SIGKILL
 (scripts/stack_processes.py); --restart-policy restart starts a crashed /local_nav or /planner again.
@@ -62,6 +63,10 @@ def parse_args(argv=None):
     p.add_argument("--out", type=Path, default=None, help="run folder (default out/runs/<date-time>)")
     p.add_argument("--record", action="store_true",
                    help="write every contract topic to a rosbag2 bag (MCAP storage) in the run folder")
+    p.add_argument("--foxglove", nargs="?", type=int, const=8765, default=None, metavar="PORT",
+                   help="serve a live Foxglove view (every contract topic and a 3D scene) on PORT (default 8765)")
+    p.add_argument("--foxglove-host", default="127.0.0.1",
+                   help="address the Foxglove server binds (default 127.0.0.1, this machine only)")
     p.add_argument("--viewer", action="store_true", help="open MuJoCo's passive viewer (when a display is present)")
     p.add_argument("--restart-policy", choices=["fail", "restart"], default="fail",
                    help="a /local_nav or /planner that dies: end the run (fail) or start it again with "
@@ -93,6 +98,8 @@ def parse_args(argv=None):
         p.error("--rtf and --timeout must be positive")
     if args.sim_time is not None and not args.sim_time > 0:
         p.error("--sim-time must be positive")
+    if args.foxglove is not None and not 0 <= args.foxglove <= 65535:
+        p.error("--foxglove: expected a port 0..65535")
     if args.cave_seed < 0:
         p.error("--cave-seed: expected a non-negative integer")
     return p, args

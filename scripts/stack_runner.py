@@ -25,7 +25,7 @@ from cobra_joint_ctrl.tick_sync import stamp_ns
 from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, executor_kind, make_executor
 from _bootstrap import WS
 from stack_processes import NodeProcesses
-from stack_recorder import CONTRACT_TOPICS, BagRecorder  # noqa: F401  (CONTRACT_TOPICS: the tests read it here)
+from stack_recorder import CONTRACT_TOPICS, RunTaps  # noqa: F401  (CONTRACT_TOPICS: the tests read it here)
 from stack_watch import GoalBook, StallMeter, choose_goal
 
 LOCALIZATION_LOST = "214"        # cobra_planner's PlanError: not the end of a run (the sim is watched itself)
@@ -159,6 +159,7 @@ class StackRun:
         self.out.mkdir(parents=True, exist_ok=True)
         (self.out / "logs").mkdir(exist_ok=True)
         self.nodes: NodeProcesses | None = None
+        self.taps = RunTaps(args, self.world)        # --record, --foxglove (a port in use: ValueError)
         self.stop_reason = None
         self.wall_start = time.monotonic()
 
@@ -197,16 +198,6 @@ class StackRun:
                 return json.loads(line.split("STACK_STATS ", 1)[1])
         return None
 
-    def drain_recorder(self, quiet_s: float = 0.3, limit_s: float = 3.0) -> None:
-        """Take what the recorder's subscriptions still hold once the nodes have stopped (on a
-        loaded machine it lags behind them), until nothing arrives for ``quiet_s``."""
-        deadline, last, quiet_since = time.monotonic() + limit_s, -1, time.monotonic()
-        while time.monotonic() < deadline and time.monotonic() - quiet_since < quiet_s:
-            self.executor.spin_once(timeout_sec=0.05)
-            n = sum(self.recorder.count.values())
-            if n != last:
-                last, quiet_since = n, time.monotonic()
-
     def request_stop(self, why: str) -> None:
         self.stop_reason = self.stop_reason or why
 
@@ -216,7 +207,7 @@ class StackRun:
         # and leave the children running.
         rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
         self.obs = Observer(GoalBook(self.out / "goals.jsonl" if self.serve else None))
-        self.recorder = BagRecorder(self.obs, self.out / "bag") if getattr(self.args, "record", False) else None
+        self.taps.attach(self.obs, self.out / "bag")
         # The nodes' executor (cobra_joint_ctrl.spin_ros): with --record this process takes
         # every message of every contract topic, which only the EventsExecutor keeps up with.
         self.executor = make_executor(executor_kind())
@@ -224,6 +215,8 @@ class StackRun:
         goal = "goals from /goal_pose" if self.goal is None else f"goal ({self.goal[0]:.1f}, {self.goal[1]:.1f})"
         print(f"run folder {self.out}; ROS_DOMAIN_ID={os.environ['ROS_DOMAIN_ID']}; cave {self.args.cave_seed}, "
               f"{goal}{'; serving until Ctrl-C or SIGTERM' if self.serve else ''}", flush=True)
+        if self.taps.live is not None:
+            print(f"foxglove: live view on {self.taps.live.url} (open it in Foxglove: docs/seeing_the_robot.md)", flush=True)
         self.open_outputs()
         try:
             self.start_nodes()
@@ -315,11 +308,7 @@ class StackRun:
                                                and not reason.startswith("/")) \
             or (self.serve and reason in ("Ctrl-C", "SIGTERM"))
         if hasattr(self, "obs"):
-            if getattr(self, "recorder", None) is not None:
-                self.drain_recorder()
-                self.recorder.close()
-                print(f"recorded {sum(self.recorder.count.values())} messages on "
-                      f"{len(self.recorder.count)} topics to {self.out / 'bag'}", flush=True)
+            self.taps.close(getattr(self, "executor", None))
             self.write_outputs(success, reason, rtf)
             if hasattr(self, "executor"):
                 self.executor.shutdown()

@@ -112,7 +112,7 @@ def test_a_killed_child_is_reported(tmp_path):
     assert not [p for p in child_pids(text) if alive(p)]
 
 
-def test_record_writes_every_contract_topic(tmp_path):
+def test_record_writes_every_contract_topic_and_the_scene(tmp_path):
     from rosbags.rosbag2 import Reader
     proc = start_stack(tmp_path, "--record", "--sim-time", 3, "--timeout", 120, dom=domain(7))
     out, _ = proc.communicate(timeout=200)
@@ -121,6 +121,16 @@ def test_record_writes_every_contract_topic(tmp_path):
         topics = {c.topic: c.msgtype for c in reader.connections}
         counts = {c.topic: c.msgcount for c in reader.connections}
     from stack_runner import CONTRACT_TOPICS
-    assert topics == CONTRACT_TOPICS
-    assert all(counts[t] > 0 for t in CONTRACT_TOPICS), counts
+    from cobra_viz.scene import SCENE_TOPICS
+    assert topics == {**CONTRACT_TOPICS, **SCENE_TOPICS}
+    assert all(counts[t] > 0 for t in topics), counts
     assert counts["/joint_states"] >= 250            # 100 Hz over 3 s of sim time
+    # a stock MCAP reader (the mcap package) finds the scene with its schema, and it decodes
+    from mcap.reader import make_reader
+    from cobra_viz import schemas
+    (bag_file,) = (tmp_path / "bag").glob("*.mcap")
+    with open(bag_file, "rb") as f:
+        scene = [(schema, message) for schema, channel, message in make_reader(f).iter_messages(topics=["/scene/robot"])]
+    assert scene and scene[0][0].name == "foxglove_msgs/msg/SceneUpdate" and scene[0][0].encoding == "ros2msg"
+    entities = {e.id: e for e in schemas.decode(scene[-1][1].data, "foxglove_msgs/msg/SceneUpdate").entities}
+    assert len(entities["taxels"].spheres) == 207 and len(entities["robot"].cylinders) == 12
