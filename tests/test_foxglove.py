@@ -3,6 +3,7 @@
 mid-message) gives a clear message and leaves the stack running; --record keeps the scene."""
 
 import os
+import signal
 import socket
 import subprocess
 import sys
@@ -45,7 +46,8 @@ def test_a_protocol_client_sees_the_topics_and_a_scene_that_matches_odom(tmp_pat
     from cobra_viz.scene import SCENE_TOPICS
     from stack_recorder import LIVE_TOPICS
     port = free_port()
-    proc = stack(tmp_path, "--foxglove", port, "--sim-time", 25, "--timeout", 300,
+    # --serve: the stack stays up (walking to a far goal) until the checks are done and SIGTERM ends it
+    proc = stack(tmp_path, "--foxglove", port, "--serve", "--goal", "far", "--timeout", 300,
                  dom=1 + (int(os.environ["ROS_DOMAIN_ID"]) + 31) % 100)
     try:
         client = connect(port, proc)
@@ -85,19 +87,22 @@ def test_a_protocol_client_sees_the_topics_and_a_scene_that_matches_odom(tmp_pat
         rude = connect(port, proc)
         rude.ws.socket.sendall(b"\x81\xfe\x01")
         rude.ws.socket.close()
-        # the stack goes on: a new client is served, and the run ends on its sim time
+        # the stack goes on: a new client is served, and the old one still is
         again = connect(port, proc)
         again.wait_for_channels(["/odom"])
         again.subscribe(["/odom"])
         assert len(again.messages({"/odom": 10}, timeout=60)["/odom"]) >= 10
+        assert len(client.messages({"/odom": 10}, timeout=60)["/odom"]) >= 10
+        assert proc.poll() is None
         client.close()
         again.close()
-        out, _ = proc.communicate(timeout=300)
+        proc.send_signal(signal.SIGTERM)
+        out, _ = proc.communicate(timeout=120)
     finally:
         if proc.poll() is None:
             proc.kill()
             proc.communicate()
-    assert "sim time limit 25 s" in out, out
+    assert proc.returncode == 0 and "SIGTERM" in out, out
     assert f"foxglove: live view on ws://127.0.0.1:{port}" in out
     assert "Traceback" not in out, out
 
