@@ -6,6 +6,11 @@ docs/evaluation_protocol.md), from library.json beside this file, which is the o
         scripted_lateral_rolling scripted_helical_rolling scripted_tumbling M1 M2 M3 M4 M5 M6 \\
         --terrains T1 T2 T3 T4 T5 T6 T7 T8 --episodes 40 --workers 1 --json > library.json
 
+scripted_tumbling comes from tumbling_axial.json when it is there: the same command for
+scripted_tumbling alone, after tumbling was steered along its body axis (gaits.yaml
+``travel: axial``; docs/joint_control_and_gaits.md "Steering a scripted gait"). The tumbling
+of library.json could not be steered.
+
 Prints: the table (mean ± standard error), each terrain's best scripted gait and its paired
 lead over the runner-up, each Mi against the best scripted gait on its own Ti (paired), and
 the diagonal (is Mi the best of the library on Ti, and by how many paired standard errors).
@@ -27,6 +32,8 @@ from evaluation.generalization import table, winners_table  # noqa: E402
 
 data = json.loads((HERE / "library.json").read_text())
 res = data["returns"]
+if (HERE / "tumbling_axial.json").exists():
+    res["scripted_tumbling"] = json.loads((HERE / "tumbling_axial.json").read_text())["returns"]["scripted_tumbling"]
 terrains = [f"T{i}" for i in range(1, 9)]
 scripted = [m for m in res if m.startswith("scripted_")]
 library = [f"M{i}" for i in range(1, 7)]

@@ -34,6 +34,7 @@ class Gait:
     psi: float
     omega: float
     delta: float
+    travel: str = "lateral"          # which way the gait moves the body: "lateral" (sideways) or "axial"
 
     def cpg_inputs(self, n: int = 11, first_is_yaw: bool = True):
         """(R, omega, theta, delta) for an n-channel CPG (see config/gaits.yaml)."""
@@ -52,7 +53,8 @@ class Gait:
 def _gaits_schema() -> dict:
     from cobra_joint_ctrl.yaml_config import mapping_of, number, record
     gait = record({"description": {"type": "string"}, "R_yaw": number(0.0, 1.5708), "R_pitch": number(0.0, 1.5708),
-                   "kappa": number(), "psi": number(), "omega": number(-50.0, 50.0), "delta": number(-1.5708, 1.5708)})
+                   "kappa": number(), "psi": number(), "omega": number(-50.0, 50.0), "delta": number(-1.5708, 1.5708)},
+                  {"travel": {"enum": ["lateral", "axial"]}})
     return record({"cpg": record({"a": number(0.0, exclusive_lo=True), "mu": number(0.0, exclusive_lo=True)}),
                    "gaits": mapping_of(gait)})
 
@@ -83,4 +85,4 @@ def get_gait(name: str) -> Gait:
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not low <= value <= high:
             raise ValueError(f"gaits.{name}.{field}: expected a number in [{low}, {high}], got {value!r}")
         values[field] = float(value)
-    return Gait(name=name, description=str(spec.get("description", "")), **values)
+    return Gait(name=name, description=str(spec.get("description", "")), travel=spec.get("travel", "lateral"), **values)

@@ -82,12 +82,16 @@ class ScriptedSteering:
         return 1.0 if self.evidence >= 0 else -1.0
 
     def act(self, x: float, y: float, yaw: float, goal_x: float, goal_y: float) -> Decision:
+        axial = self.gait.travel == "axial"
         if self._last is not None:
             lx, ly, lyaw, sign = self._last
-            lateral = -math.sin(lyaw) * (x - lx) + math.cos(lyaw) * (y - ly)
-            self.evidence += sign * lateral
+            c, s = math.cos(lyaw), math.sin(lyaw)
+            moved = c * (x - lx) + s * (y - ly) if axial else -s * (x - lx) + c * (y - ly)
+            self.evidence += sign * moved
         dx, dy = goal_x - x, goal_y - y
         beta = math.atan2(dy, dx) - yaw
+        if axial:                  # "left" is then "ahead": the goal's side along the body axis
+            beta += math.pi / 2
         if math.hypot(dx, dy) < self.stop_radius:
             self._last = None
             return Decision(np.zeros(self.n), np.zeros(self.n), self.theta, self.delta, self.selection)
