@@ -41,3 +41,15 @@ terrains:
     goal: downhill
     layers:
       - {amplitude: 0.03, wavelength: 3.0, octaves: 2, ridged: false}
+  F7:
+    description: "candidate: nearly flat at friction 0.5"
+    friction: 0.5
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.03, wavelength: 3.0, octaves: 2, ridged: false}
+  F8:
+    description: "candidate: nearly flat at friction 0.33"
+    friction: 0.33
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.03, wavelength: 3.0, octaves: 2, ridged: false}

@@ -6,44 +6,66 @@
 # 1 - |noise|). friction is the ground's sliding friction (it wins over the shell's).
 # T1-T6 train the gait library (one gait each); T7 and T8 are held out for evaluation and
 # mix features that no single T1-T6 has.
-# Each curriculum terrain's measured winner among the scripted gaits is noted beside it
-# (results/heldout_baseline/summary.md; candidates for a redesign: results/terrain_design/).
+# Each curriculum terrain's measured winner among the scripted gaits is noted beside it, with
+# its paired lead over the runner-up on the held-out fields (40 episodes). T2, T3, T5 and T6
+# were redesigned so that the six have three different best gaits, each ahead by at least 2
+# standard errors (results/terrain_design/README.md; the terrains before:
+# results/terrain_design/worlds_before_redesign.yaml).
 cell: 0.10          # m; twice the link radius, see README "Assumptions" (finer cells destabilise capsules)
 terrain_size: 16.0  # m
 terrains:
-  T1:  # measured (held-out fields, 40 episodes): sidewinding leads lateral rolling by 4.9 paired standard errors
+  T1:  # measured (held-out fields, 40 episodes): sidewinding leads tumbling by 2.8 paired standard errors
     description: smooth flat ground, high friction
     friction: 1.0
     tilt_deg: 0.0
     layers:
       - {amplitude: 0.01, wavelength: 4.0, octaves: 2, ridged: false}
-  T2:  # measured: sidewinding leads lateral rolling by 4.4 standard errors
-    description: rolling hills, long gentle waves
+  T2:  # measured: sidewinding leads tumbling by 3.4 standard errors (79.3 against 44.5)
+    # Low sharp ridges, a hand high. Why, as we read it (not measured): sidewinding's lifted,
+    # travelling contacts step over them, while the rolling body and the tumbling hump catch on
+    # each crest. Before the redesign T2
+    # was long rolling hills, where sidewinding and tumbling were level (z 0.9).
+    description: low sharp ridges, 0.15 m crests 1 m apart
     friction: 0.9
     tilt_deg: 0.0
     layers:
-      - {amplitude: 0.60, wavelength: 8.0, octaves: 2, ridged: false}
-  T3:  # measured: lateral rolling leads helical rolling by 1.6 standard errors only; sidewinding slides down the slope
-    description: steep slope, a 12 degree incline with bumps
+      - {amplitude: 0.08, wavelength: 1.0, octaves: 1, ridged: true}
+  T3:  # measured: lateral rolling leads helical rolling by 4.6 standard errors (39.0 against 27.0)
+    # A descent: the rolling gaits roll the body down it; sidewinding (11.9) and tumbling
+    # (11.2) make little progress toward a goal downhill.
+    # Before the redesign T3 was a 12 degree incline with bumps (no clear winner: z 1.6);
+    # results/terrain_design/worlds_before_redesign.yaml keeps it.
+    description: steep descent, 25 degrees with bumps, the goal downhill
     friction: 0.9
-    tilt_deg: 12.0
+    tilt_deg: 25.0
+    goal: downhill
     layers:
-      - {amplitude: 0.15, wavelength: 3.0, octaves: 3, ridged: false}
-  T4:  # measured: sidewinding leads lateral rolling by 6.5 standard errors
+      - {amplitude: 0.10, wavelength: 3.0, octaves: 2, ridged: false}
+  T4:  # measured: sidewinding leads tumbling by 3.1 standard errors
     description: fine roughness, dense small bumps
     friction: 0.9
     tilt_deg: 0.0
     layers:
       - {amplitude: 0.06, wavelength: 0.6, octaves: 2, ridged: false}
-  T5:  # measured: helical and lateral rolling level (0.2 standard errors); sidewinding stalls on the crests
-    description: ridges and ditches, sharp crests 0.6 m above the troughs
+  T5:  # measured: lateral rolling leads helical rolling by 2.9 standard errors (53.9 against 40.5; sidewinding 25.6)
+    # Ridges and ditches on a 20 degree descent: the rolling body is carried over the crests
+    # downhill, and sidewinding stalls on them. Before the redesign T5 was the same ridges on
+    # level ground, where helical and lateral rolling were level (z 0.2); on a 10 degree
+    # descent lateral rolling and sidewinding were level (z 0.6).
+    description: ridges and ditches on a 20 degree descent, sharp crests 0.6 m above the troughs, the goal downhill
     friction: 0.9
-    tilt_deg: 0.0
+    tilt_deg: 20.0
+    goal: downhill
     layers:
       - {amplitude: 0.30, wavelength: 2.5, octaves: 1, ridged: true}
-  T6:  # measured: sidewinding leads lateral rolling by 2.5 standard errors
-    description: low friction, nearly flat
-    friction: 0.25
+  T6:  # measured: tumbling leads sidewinding by 5.0 standard errors (89.7 against 55.4)
+    # Medium-low friction. Why, as we read it (not measured): sidewinding pushes against static
+    # contacts and slips, while the tumbling hump sets down and lifts off the ground with little
+    # sliding. Tumbling leads from
+    # friction 0.33 to 0.5 (results/terrain_design/README.md); at 0.25 (T6 before the
+    # redesign) and 0.12 the two were level.
+    description: medium-low friction (0.4), nearly flat
+    friction: 0.4
     tilt_deg: 0.0
     layers:
       - {amplitude: 0.03, wavelength: 3.0, octaves: 2, ridged: false}

@@ -22,10 +22,11 @@ def test_presets_have_their_character():
     rough = {n: float(np.std(np.diff(w.heights, n=2, axis=1))) for n, w in t.items()}  # curvature
     relief = {n: float(np.ptp(w.heights)) for n, w in t.items()}
     assert relief["T1"] < 0.05                          # smooth flat
-    assert relief["T2"] > 0.6                           # rolling hills
-    assert t["T3"].meta["tilt_deg"] >= 10               # steep slope
-    assert rough["T4"] > 3 * rough["T2"]                # fine roughness
-    assert t["T6"].friction < 0.5                       # low friction
+    assert 0.1 < relief["T2"] < 0.3 and rough["T2"] > 100 * rough["T1"]      # low sharp ridges
+    assert t["T3"].meta["tilt_deg"] >= 20 and t["T3"].meta["goal"] == "downhill"   # steep descent
+    assert relief["T4"] < 0.15 and rough["T4"] > 10 * rough["T3"]            # fine roughness
+    assert t["T5"].meta["goal"] == "downhill" and rough["T5"] > 10 * rough["T3"]   # ridges on a descent
+    assert 0.3 < t["T6"].friction < 0.5 and relief["T6"] < 0.05              # medium-low friction, flat
     assert len({w.friction for w in t.values()}) >= 3
 
 

@@ -1,0 +1,146 @@
+# Worlds for cobra_sim.worlds: curriculum terrains T1-T8 and the cave generator.
+#
+# A terrain is a seeded 16 m x 16 m heightfield: the sum of its layers plus an optional
+# tilt. Each layer is fBm Perlin noise (cobra_sim.noise.fbm): amplitude (m, half the
+# peak-to-peak), wavelength (m) of its first octave, octaves, and ridged (crests from
+# 1 - |noise|). friction is the ground's sliding friction (it wins over the shell's).
+# T1-T6 train the gait library (one gait each); T7 and T8 are held out for evaluation and
+# mix features that no single T1-T6 has.
+# Each curriculum terrain's measured winner among the scripted gaits is noted beside it
+# (results/heldout_baseline/summary.md; candidates for a redesign: results/terrain_design/).
+cell: 0.10          # m; twice the link radius, see README "Assumptions" (finer cells destabilise capsules)
+terrain_size: 16.0  # m
+terrains:
+  T1:  # measured (held-out fields, 40 episodes): sidewinding leads lateral rolling by 4.9 paired standard errors
+    description: smooth flat ground, high friction
+    friction: 1.0
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.01, wavelength: 4.0, octaves: 2, ridged: false}
+  T2:  # measured: sidewinding leads lateral rolling by 4.4 standard errors
+    description: rolling hills, long gentle waves
+    friction: 0.9
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.60, wavelength: 8.0, octaves: 2, ridged: false}
+  T3:  # measured: lateral rolling leads helical rolling by 1.6 standard errors only; sidewinding slides down the slope
+    description: steep slope, a 12 degree incline with bumps
+    friction: 0.9
+    tilt_deg: 12.0
+    layers:
+      - {amplitude: 0.15, wavelength: 3.0, octaves: 3, ridged: false}
+  T4:  # measured: sidewinding leads lateral rolling by 6.5 standard errors
+    description: fine roughness, dense small bumps
+    friction: 0.9
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.06, wavelength: 0.6, octaves: 2, ridged: false}
+  T5:  # measured: helical and lateral rolling level (0.2 standard errors); sidewinding stalls on the crests
+    description: ridges and ditches, sharp crests 0.6 m above the troughs
+    friction: 0.9
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.30, wavelength: 2.5, octaves: 1, ridged: true}
+  T6:  # measured: sidewinding leads lateral rolling by 2.5 standard errors
+    description: low friction, nearly flat
+    friction: 0.25
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.03, wavelength: 3.0, octaves: 2, ridged: false}
+  T7:
+    description: "held out: rolling hills covered in fine roughness, medium friction"
+    friction: 0.6
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.40, wavelength: 6.0, octaves: 2, ridged: false}
+      - {amplitude: 0.05, wavelength: 0.6, octaves: 2, ridged: false}
+  T8:
+    description: "held out: ridges on a 6 degree incline, low friction"
+    friction: 0.4
+    tilt_deg: 6.0
+    layers:
+      - {amplitude: 0.15, wavelength: 2.5, octaves: 2, ridged: true}
+
+
+# Phase 2 (the tactile Adaptors) trains on these: mixtures of the curriculum's features that
+# are neither T1-T6 nor the held-out T7-T8 (paper section 3.3: "multiple new terrains not in
+# the curriculum"). One is drawn per episode (CobraTerrainEnv with a list of terrains).
+adaptation_terrains:
+  P1:
+    description: an 8 degree incline covered in fine roughness
+    friction: 0.9
+    tilt_deg: 8.0
+    layers:
+      - {amplitude: 0.05, wavelength: 0.6, octaves: 2, ridged: false}
+  P2:
+    description: long hills with low ridges on them
+    friction: 0.8
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.50, wavelength: 7.0, octaves: 2, ridged: false}
+      - {amplitude: 0.10, wavelength: 2.0, octaves: 1, ridged: true}
+  P3:
+    description: medium bumps at low friction
+    friction: 0.35
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.15, wavelength: 3.0, octaves: 3, ridged: false}
+  P4:
+    description: ridges and ditches with fine roughness between them
+    friction: 0.8
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.25, wavelength: 2.5, octaves: 1, ridged: true}
+      - {amplitude: 0.04, wavelength: 0.6, octaves: 2, ridged: false}
+  P5:
+    description: a smooth 10 degree incline at medium-low friction
+    friction: 0.5
+    tilt_deg: 10.0
+    layers:
+      - {amplitude: 0.03, wavelength: 3.0, octaves: 2, ridged: false}
+  P6:
+    description: short hills at medium friction
+    friction: 0.55
+    tilt_deg: 0.0
+    layers:
+      - {amplitude: 0.35, wavelength: 4.0, octaves: 2, ridged: false}
+
+# Seeds of the heightfields and caves, as inclusive ranges [first, last], disjoint.
+# - terrain_train: training draws a fresh heightfield from here at every episode
+#   (CobraTerrainEnv terrain_seeds; scripts/train.py's default). The policies shipped before
+#   this protocol trained on seed 0 alone, which lies in this range.
+# - terrain_eval: the held-out fields no policy trains on. scripts/evaluate.py
+#   generalization's default (--terrain-seeds): episode k of a cell runs on field
+#   first + (k mod count) with reset seed --seeds + k, so that every method meets the same
+#   (terrain seed, reset seed) episodes and is compared with paired differences.
+# - cave_train: for training on cave floors; nothing trains there yet.
+# - cave_eval: the caves of scripts/evaluate.py caves (--cave-seeds) and of the report.
+seeds:
+  terrain_train: [0, 9999]
+  terrain_eval: [100000, 100039]
+  cave_train: [1000, 1999]
+  cave_eval: [0, 4]
+
+cave:
+  width: 155.0          # m (x), paper section 4
+  height: 102.0         # m (y)
+  block: 4.0            # m, the planner's grid (paper section 4)
+  wall_fill: 0.45       # initial wall probability of the cellular automaton
+  ca_iterations: 4      # smoothing passes: a block becomes wall with >= 5 walls in its 3x3
+  min_free_fraction: 0.35  # a layout with less free area after the flood fill is redrawn
+  wall_height: 1.5      # m above the local floor: far higher than the 0.1 m body can climb
+  friction: 0.8
+  floor:
+    - {amplitude: 0.30, wavelength: 8.0, octaves: 3, ridged: false}
+    - {amplitude: 0.04, wavelength: 0.8, octaves: 2, ridged: false}
+
+# The traversability grid /cobra_sim publishes as /map (cobra_sim.traversability).
+traversability:
+  resolution: 0.5         # m per cell: 8 cells per 4 m block; ~63k cells on a cave
+  # A cell is lethal at this plane tilt. A design choice (the paper gives no limit): about
+  # three times the steepest tilt the gaits are trained on (T3, 12 deg), so the hills of the
+  # cave floor are costed, not forbidden (README "Planner" lists the floor's slopes).
+  lethal_slope_deg: 35.0
+  # RMS height about the cell's plane at which a cell is lethal: the module diameter
+  # (2 x 0.05 m link radius, config/robot.yaml), the bump a link cannot ride over.
+  lethal_roughness: 0.10
