@@ -56,13 +56,14 @@ def test_a_protocol_client_sees_the_topics_and_a_scene_that_matches_odom(tmp_pat
             ch = channels[topic]
             assert (ch["encoding"], ch["schemaName"], ch["schemaEncoding"]) == ("cdr", kind, "ros2msg"), ch
         client.subscribe(["/scene/robot", "/scene/terrain", "/joint_states", "/odom"])
-        got = client.messages({"/scene/robot": 5, "/scene/terrain": 1, "/joint_states": 20, "/odom": 20}, timeout=120)
+        got = client.messages({"/scene/robot": 30, "/scene/terrain": 1, "/joint_states": 20, "/odom": 300}, timeout=180)
 
         js = schemas.decode(got["/joint_states"][-1][1], "sensor_msgs/msg/JointState")
         assert list(js.name) == [f"joint_{i}" for i in range(1, 12)] and len(js.position) == 11
         terrain = schemas.decode(got["/scene/terrain"][0][1], "foxglove_msgs/msg/SceneUpdate").entities[0]
         assert terrain.frame_id == "map" and len(terrain.triangles[0].indices) > 10_000
-        # the links' pose against /odom's CoM: the scene frame is stamped with the /odom it drew
+        # the links' pose against /odom's CoM at the same sim time: a frame is stamped with the
+        # /tactile it drew the body from, and /tactile (50 Hz) and /odom share a stamp every 0.1 s
         odom = {}
         for _, data in got["/odom"]:
             m = schemas.decode(data, "nav_msgs/msg/Odometry")
@@ -78,8 +79,7 @@ def test_a_protocol_client_sees_the_topics_and_a_scene_that_matches_odom(tmp_pat
                 centres = np.array([[c.pose.position.x, c.pose.position.y, c.pose.position.z] for c in robot.cylinders])
                 com = masses @ centres / masses.sum()
                 p = odom[key]
-                # /tactile comes at 50 Hz, /odom at 100 Hz: the taxels may be a tick older
-                assert np.linalg.norm(com - [p.x, p.y, p.z]) < 0.03, (com, p)
+                assert np.linalg.norm(com - [p.x, p.y, p.z]) < 0.01, (com, p)
                 checked += 1
         assert checked >= 1
 

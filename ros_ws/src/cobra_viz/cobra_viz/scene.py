@@ -8,7 +8,7 @@ Foxglove's schemas, as the ``foxglove_msgs`` ROS 2 types (cobra_viz.schemas):
 - ``/scene/terrain`` (SceneUpdate, once, and again on ``terrain()``): the cave's or terrain's
   heightfield as a triangle mesh in ``map``, coloured by height, sampled every ``stride`` cells
   so that it stays under ``max_vertices``;
-- ``/scene/robot`` (SceneUpdate, each frame, stamped with the /odom it drew): the 12 links as capsules (a cylinder and two
+- ``/scene/robot`` (SceneUpdate, each frame, stamped with the /tactile it drew the body from): the 12 links as capsules (a cylinder and two
   spheres), the 207 taxels as spheres coloured by force, the gait each joint follows as the
   colour of a sphere on the joint and a label over the head, the A* plan, the waypoint and the
   CoM trail;
@@ -77,6 +77,7 @@ class SceneBuilder:
         self.T = schemas.types()
         self.odom = None                      # (stamp ns, position (3,), quaternion (x, y, z, w))
         self.taxels = None                    # (positions (N, 3), forces (N,)) of the last frame
+        self.taxel_stamp = 0                  # ns, the /tactile header stamp of the last frame
         self._raw: dict[str, bytes] = {}      # the last /odom and /tactile, not yet decoded
         self.plan: list[tuple[float, float, float]] = []
         self.waypoint = None
@@ -109,9 +110,9 @@ class SceneBuilder:
             self.last_emit = now
             self._decode_fast()
             self.frames += 1
-            out += [("/scene/robot", SCENE, self.robot_scene(), self.odom[0]),
+            out += [("/scene/robot", SCENE, self.robot_scene(), self.taxel_stamp),
                     ("/scene/tf", TRANSFORMS, self.transforms(), self.odom[0]),
-                    ("/scene/tactile_image", IMAGE, self.tactile_image(), self.odom[0])]
+                    ("/scene/tactile_image", IMAGE, self.tactile_image(), self.taxel_stamp)]
         return out
 
     def _decode_fast(self) -> None:
@@ -122,7 +123,9 @@ class SceneBuilder:
         if not self.trail or math.dist(self.trail[-1], self.odom[1]) >= self.trail_step:
             self.trail.append(tuple(self.odom[1]))
             del self.trail[:-self.trail_points]
-        self.taxels = self._cloud(schemas.decode(self._raw["/tactile"], INPUTS["/tactile"]))
+        cloud = schemas.decode(self._raw["/tactile"], INPUTS["/tactile"])
+        self.taxel_stamp = cloud.header.stamp.sec * 1_000_000_000 + cloud.header.stamp.nanosec
+        self.taxels = self._cloud(cloud)
 
     def _cloud(self, msg):
         fields = {f.name: f.offset for f in msg.fields}
@@ -166,7 +169,7 @@ class SceneBuilder:
 
     def robot_scene(self) -> bytes:
         T = self.T
-        ns = self.odom[0]
+        ns = self.taxel_stamp                 # the body drawn is the taxels' (the trail is /odom's)
         xyz, force = self.taxels
         poses = self.link_poses()
         body = self._colour(0.75, 0.75, 0.78)
@@ -209,7 +212,7 @@ class SceneBuilder:
         rgb = np.zeros((int(ring.max()) + 1, width, 3))
         rgb[ring, column] = self._force_rgb(self.taxels[1])
         h, w = rgb.shape[:2]
-        msg = self.T.Image(header=self.T.Header(stamp=self._time(self.odom[0]), frame_id="base_link"), height=h, width=w,
+        msg = self.T.Image(header=self.T.Header(stamp=self._time(self.taxel_stamp), frame_id="base_link"), height=h, width=w,
                            encoding="rgb8", is_bigendian=0, step=3 * w,
                            data=(255 * rgb).astype(np.uint8).ravel())
         return schemas.encode(msg, IMAGE)

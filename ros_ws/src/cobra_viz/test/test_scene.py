@@ -20,8 +20,8 @@ N_LINKS, N_TAXELS = 12, 207
 
 @pytest.fixture(scope="module")
 def moving():
-    """A robot 2 s into sidewinding on T2's bumps (bent, touching the ground), and its builder."""
-    env = CobraTerrainEnv(terrain="T2", terrain_seed=100000)
+    """A robot 2 s into sidewinding on T1 (bent, touching the ground), and its builder."""
+    env = CobraTerrainEnv(terrain="T1", terrain_seed=100000)
     env.reset(seed=0)
     GaitRunner(env.sim, "sidewinding").run(2.0, tactile=False)
     return env.sim, SceneBuilder(env.world, env.sim.layout, env.sim.params.link_length, gait_names())
@@ -63,10 +63,9 @@ def test_a_frame_holds_the_capsules_the_taxels_the_gaits_the_plan_and_the_transf
     assert len(robot.cylinders) == N_LINKS and len(robot.spheres) == 2 * N_LINKS + 11
     assert len(taxels.spheres) == N_TAXELS
     forces = scene.taxels[1]                             # as /tactile carried them
-    touching = forces > FORCE_FULL_SCALE
-    assert touching.any() and (~touching).any()
+    assert (forces > 0).any() and (forces == 0).any()
     red = np.array([s.color.r for s in taxels.spheres])
-    assert red[touching].min() == pytest.approx(1.0) and red[~touching].min() < 0.5
+    assert np.allclose(red, 0.2 + 0.8 * np.clip(forces / FORCE_FULL_SCALE, 0, 1))   # red grows with force
     joint_colours = {(s.color.r, s.color.g, s.color.b) for s in robot.spheres[2 * N_LINKS:]}
     assert len(joint_colours) == 2                       # two gaits, one colour each
     assert robot.texts[0].text.split() == [n[:4] for n in [gait_names()[0]] * 5 + [gait_names()[1]] * 6]
