@@ -97,6 +97,7 @@ class GoalBook:
         self.previous: dict | None = None   # the goal a new one replaced, until its fate is known
         self.armed = False             # a status of the current goal's own has come
         self.last_terminal = None      # (level, message) of the last terminal status
+        self.early = None              # (goal, level, message, sim time): an outcome that came before its goal
 
     def goal(self, x: float, y: float, frame_id: str, values, sim_time: float) -> None:
         """A /goal_pose came (``values``: the fields the planner checks for finiteness)."""
@@ -107,6 +108,16 @@ class GoalBook:
             return
         if self.current is not None and self.current["goal"] == [x, y]:
             return                     # the same goal again (sent until the planner listens)
+        if self.early is not None and self.early[0] == [x, y]:
+            # its outcome came first (two topics, either order): the goal is over as it arrives
+            _, level, message, when = self.early
+            self.early = None
+            self._replaced()
+            if self.current is not None:
+                self.previous = dict(self.current, replaced_sim_time_s=round(sim_time, 3))
+                self.current = None
+            self._outcome(entry, message, when)
+            return
         self._replaced()
         if self.current is not None:
             # Its outcome may still be on its way (the planner's status and the next goal come on
@@ -128,7 +139,9 @@ class GoalBook:
                 return self._outcome(prev, message, sim_time)
             return None
         if goal is not None and (self.current is None or list(goal) != self.current["goal"]):
-            return None                # about a goal that is over
+            if terminal and not any(g["goal"] == list(goal) for g in self.closed[-3:]):
+                self.early = (list(goal), level, message, sim_time)    # its goal may still be on its way
+            return None                # about a goal that is over, or not yet here
         self._replaced()       # the planner is on the current goal: the one before was replaced
         if not terminal:
             self.armed = self.armed or self.current is not None

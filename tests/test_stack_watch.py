@@ -70,3 +70,25 @@ def test_a_goals_outcome_that_comes_after_the_next_goal_is_its_own(tmp_path):
     assert [(g["goal"], g["outcome"]) for g in lines] == [([1e4, -1e4], "failed"), ([5.0, 5.0], "reached"),
                                                          ([6.0, 6.0], "replaced")]
     assert lines[2]["sim_time_s"] == 42.0
+
+
+def test_a_goals_outcome_that_comes_before_the_goal_itself_is_its_own(tmp_path):
+    """The planner fails a goal at once, and its status reaches run_stack's observer before the
+    /goal_pose does (seen on a loaded machine): the goal closes as it arrives, and the next
+    one is followed."""
+    book = GoalBook(tmp_path / "goals.jsonl")
+    book.goal(5.0, 5.0, "map", (5.0, 5.0, 0.0, 1.0), 1.0)
+    assert book.status(OK, "goal reached", 9.0, goal=(5.0, 5.0))["outcome"] == "reached"
+    assert book.status(OK, "goal reached", 10.0, goal=(5.0, 5.0)) is None           # said again
+    assert book.status(ERROR, "failed: goal cell (-1, 310) is outside the map", 10.2, goal=(1e4, -1e4)) is None
+    book.goal(1e4, -1e4, "map", (1e4, -1e4, 0.0, 1.0), 10.1)                         # its goal, after it
+    assert book.current is None
+    book.goal(6.0, 6.0, "map", (6.0, 6.0, 0.0, 1.0), 11.0)
+    assert book.status(OK, "planning: 3 waypoints", 11.1, goal=(6.0, 6.0)) is None
+    book.goal(5.0, 5.0, "map", (5.0, 5.0, 0.0, 1.0), 12.0)                           # an old goal again
+    assert book.current["goal"] == [5.0, 5.0]                   # a repeat of its old outcome does not close it
+    assert book.status(OK, "goal reached", 12.5, goal=(5.0, 5.0)) is None and book.current is not None
+    book.summary()
+    lines = [json.loads(line) for line in (tmp_path / "goals.jsonl").read_text().splitlines()]
+    assert [(g["goal"], g["outcome"]) for g in lines] == [([5.0, 5.0], "reached"), ([1e4, -1e4], "failed"),
+                                                         ([6.0, 6.0], "replaced")]
