@@ -27,7 +27,8 @@ method across each cave through the stack's cores in process (evaluation/caves.p
 step and writes REPORT.md (evaluation/run_all.py, README "Evaluation"). ``--policy NAME=DIR``
 (generalization, mixing, caves) runs the policy folder DIR (a run's ``policy/``, before or
 instead of shipping it) as NAME, the other methods as shipped; cave runs then go to out/caves
-unless --out says where.
+unless --out says where. ``--wave NAME=RESULT`` (generalization) adds the method NAME: the steered
+wave that a CMA-ES search found (``train.py wave``'s result.json; learning/wave_search.py).
 """
 
 from __future__ import annotations
@@ -182,8 +183,18 @@ def main(argv=None) -> int:
                    help="caves: folder for each run's trajectory (CSV) and gait selection")
     p.add_argument("--policy", action="append", metavar="NAME=DIR",
                    help="generalization, mixing, caves: run the policy folder DIR as NAME (repeatable)")
+    p.add_argument("--wave", action="append", metavar="NAME=RESULT",
+                   help="generalization: run the CMA-ES wave of RESULT (train.py wave's result.json) as the "
+                   "method NAME (repeatable)")
     p.add_argument("--json", action="store_true")
     args = p.parse_args(argv)
+    args.waves = {}
+    for spec in args.wave or []:
+        name, sep, path = spec.partition("=")
+        if args.what != "generalization" or not sep or not name or name in SCRIPTED + LEARNED or not Path(path).is_file():
+            p.error(f"--wave {spec!r}: expected NAME=RESULT for generalization, with a NAME of its own and RESULT "
+                    "a wave search's result.json")
+        args.waves[name] = str(Path(path).resolve())
     if args.policy and args.what not in ("generalization", "mixing", "caves"):
         p.error(f"--policy is for generalization, mixing and caves (the report is of the shipped policies), not {args.what}")
     if args.what == "caves":
@@ -200,11 +211,12 @@ def main(argv=None) -> int:
         args.terrain_seeds = args.terrain_seeds or None
         from evaluation.run_all import run_all
         return run_all(args, SCRIPTED + LEARNED, ROOT, "python3 scripts/evaluate.py " + " ".join(argv or sys.argv[1:]))
-    if args.methods is None:
-        args.methods = SCRIPTED + LEARNED if args.what == "generalization" else list(MIXING)
+    if args.methods is None:                   # with --wave and no --methods: the waves alone
+        args.methods = [] if args.waves else SCRIPTED + LEARNED if args.what == "generalization" else list(MIXING)
     if args.what == "mixing" and not set(args.methods) <= set(MIXING):
         p.error(f"mixing: --methods must be among {MIXING} (the Adaptors)")
     bad = [m for m in args.methods if m not in SCRIPTED + LEARNED]
+    args.methods += [m for m in args.waves if m not in args.methods]
     if bad:
         p.error(f"--methods: unknown {bad}; choose from {SCRIPTED + LEARNED}")
     if not 1 <= args.episodes <= 1000 or not 1 <= args.workers <= 64 or args.seeds < 0:
@@ -236,7 +248,7 @@ def main(argv=None) -> int:
         print(f"warning: --terrain-seeds {terrain_seeds[0]} {terrain_seeds[1]} overlap the training fields "
               f"{train[0]}..{train[1]} (worlds.yaml seeds): the policies may have trained on them", file=sys.stderr)
     seeds = episode_pairs(args.seeds, args.episodes, terrain_seeds)
-    jobs = [(m, t, seeds) for m in methods for t in args.terrains]
+    jobs = [(m, t, seeds, args.waves.get(m)) for m in methods for t in args.terrains]
     print(f"{len(jobs)} cells x {args.episodes} episodes on {args.workers} processes "
           f"(about {len(jobs) * args.episodes * 2.0 / args.workers / 60:.0f} min at ~2 s an episode)", file=sys.stderr)
     results, t0 = {}, time.monotonic()

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Write the COBRA model (built with mujoco.MjSpec from config/robot.yaml) as an MJCF file.
+"""Write the COBRA model (built with mujoco.MjSpec from cobra_common/config/robot.yaml) as an MJCF file.
 
     python3 scripts/export_model.py --out cobra.xml                       # robot on terrain T1
     python3 scripts/export_model.py --out t5.xml --terrain T5 --terrain-seed 3
@@ -29,7 +29,7 @@ def main() -> int:
     parser.add_argument("--terrain", default="T1", help="terrain preset T1..T8 (world=terrain)")
     parser.add_argument("--terrain-seed", type=int, default=0)
     parser.add_argument("--cave-seed", type=int, default=0)
-    parser.add_argument("--robot", type=Path, default=None, help="robot YAML (default: cobra_sim's config/robot.yaml)")
+    parser.add_argument("--robot", type=Path, default=None, help="robot YAML (default: cobra_common's config/robot.yaml, the model's)")
     parser.add_argument("--touch-reference", action="store_true", help="add one <touch> site sensor per taxel")
     parser.add_argument("--map", type=Path, default=None, help="(caves) also write the block grid as map_server YAML + PGM")
     args = parser.parse_args()

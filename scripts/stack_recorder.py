@@ -11,7 +11,7 @@ from pathlib import Path
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
-from cobra_joint_ctrl.spin_ros import LATCHED_QOS
+from cobra_common.spin_ros import LATCHED_QOS
 
 
 # Every topic of the interface contract (BRIEF §3), for --record.

@@ -19,10 +19,11 @@ from nav_msgs.msg import Odometry, Path as PathMsg
 from rclpy.node import Node
 from std_msgs.msg import UInt8MultiArray
 
-from cobra_joint_ctrl.health_ros import Health
-from cobra_joint_ctrl.msg_checks import StampGate, finite_values
-from cobra_joint_ctrl.tick_sync import stamp_ns
-from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, executor_kind, make_executor
+from cobra_common.contract import yaw_of
+from cobra_common.health_ros import Health
+from cobra_common.msg_checks import StampGate, finite_values
+from cobra_common.tick_sync import stamp_ns
+from cobra_common.spin_ros import LATCHED_QOS, TICK_QOS, executor_kind, make_executor
 from _bootstrap import WS
 from stack_processes import NodeProcesses
 from stack_recorder import CONTRACT_TOPICS, RunTaps  # noqa: F401  (CONTRACT_TOPICS: the tests read it here)
@@ -61,7 +62,7 @@ class Observer(Node):
         self.status_code = "0"
         self.waypoint, self.gaits, self.sim_time, self.k_of_n = None, "", 0.0, ""
         self.first_tick_wall = None
-        # Guarded like the nodes' callbacks: a bad message never ends the run (cobra_joint_ctrl.health_ros).
+        # Guarded like the nodes' callbacks: a bad message never ends the run (cobra_common.health_ros).
         guard = Health(self).guard
         self.create_subscription(Odometry, "/odom", guard("/odom", self.on_odom), TICK_QOS)
         self.create_subscription(DiagnosticStatus, "/navigation/status", guard("/navigation/status", self.on_status),
@@ -89,7 +90,7 @@ class Observer(Node):
             self.first_tick_wall, self.first_sim_time = time.monotonic(), t
         self.sim_time = t
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
-        yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+        yaw = yaw_of(q)
         if ns % 100_000_000 == 0 and (not self.rows or ns > self.last_row_ns):   # 10 Hz of sim time
             self.last_row_ns = ns
             w = self.waypoint or (math.nan, math.nan)
@@ -208,7 +209,7 @@ class StackRun:
         rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
         self.obs = Observer(GoalBook(self.out / "goals.jsonl" if self.serve else None))
         self.taps.attach(self.obs, self.out / "bag")
-        # The nodes' executor (cobra_joint_ctrl.spin_ros): with --record this process takes
+        # The nodes' executor (cobra_common.spin_ros): with --record this process takes
         # every message of every contract topic, which only the EventsExecutor keeps up with.
         self.executor = make_executor(executor_kind())
         self.executor.add_node(self.obs)

@@ -2,7 +2,7 @@
 
 - ``StallMeter``: the stack's health from /diagnostics. A lockstep node that has waited past
   its ``lockstep_warn_after`` for a tick's inputs says "stalled: waiting for X"
-  (cobra_joint_ctrl.tick_sync.StallClock); the progress line shows that instead of a sinking
+  (cobra_common.tick_sync.StallClock); the progress line shows that instead of a sinking
   real-time factor, and summary.json counts the stalls and their wall time.
 - ``GoalBook``: the goals of a serve-mode run (``run_stack.py --serve``), taken from /goal_pose
   whoever sent them, each closed by the planner's /navigation/status ("goal reached", a

@@ -49,7 +49,7 @@ def main(argv=None) -> int:
         p.error("--init-alpha must be > 0")
     bootstrap()
     import yaml
-    from cobra_joint_ctrl.share import share_file
+    from cobra_common.share import share_file
     path = args.config or Path(share_file("cobra_local_nav", "config", "train_adaptors_dec.yaml"))
     try:
         base = yaml.safe_load(path.read_text())

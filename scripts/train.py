@@ -54,6 +54,11 @@ def parse(argv=None):
     p.add_argument("--generations", type=int, default=20, help="wave: CMA-ES generations")
     p.add_argument("--popsize", type=int, default=10, help="wave: candidates per generation")
     p.add_argument("--episodes", type=int, default=8, help="wave: episodes per candidate and generation")
+    p.add_argument("--scan", type=float, metavar="STEP",
+                   help="wave: instead of searching, measure the preset's sensitivity to each wave field: "
+                   "+-STEP on one field at a time, paired with the preset on --episodes episodes (scan.csv)")
+    p.add_argument("--sigma0", type=float, default=0.1,
+                   help="wave: CMA-ES's first step size, in units of each wave field's half range")
     p.add_argument("--terrain", help="gaits: the curriculum terrain T1..T6")
     p.add_argument("--arch", choices=["dec", "central"], default="dec",
                    help="adaptors: decentralized actors (decSAC) or one centralized actor (SAC)")
@@ -79,8 +84,9 @@ def parse(argv=None):
     p.add_argument("--ship", action="store_true", help="copy the trained policy into the shipped policies folder")
     p.add_argument("--no-progress", action="store_true", help="no progress bar (log files only)")
     args = p.parse_args(argv)
-    if args.what == "wave" and not (args.generations >= 1 and args.popsize >= 2 and args.episodes >= 1):
-        p.error("wave: --generations >= 1, --popsize >= 2, --episodes >= 1")
+    if args.what == "wave" and not (args.generations >= 1 and args.popsize >= 2 and args.episodes >= 1
+                                    and 0 < args.sigma0 <= 1 and (args.scan is None or 0 < args.scan <= 1)):
+        p.error("wave: --generations >= 1, --popsize >= 2, --episodes >= 1, 0 < --sigma0 <= 1, 0 < --scan <= 1")
     if args.what in ("gaits", "wave") and args.terrain not in CURRICULUM:
         p.error(f"--terrain: phase 1 trains on the curriculum terrains {CURRICULUM}, got {args.terrain!r}")
     if args.what not in ("gaits", "wave") and args.terrain is not None:
@@ -204,13 +210,19 @@ def best_scripted(env_spec: dict, episodes: int) -> tuple[str, dict]:
 def wave(parser, args) -> int:
     """CMA-ES over the steered ``--base`` gait's wave on ``--terrain``'s training fields."""
     from cobra_local_nav.gaits import gait_names
-    from cobra_local_nav.learning.wave_search import SearchConfig, search
+    from cobra_local_nav.learning.wave_search import SearchConfig, scan, search
     from cobra_sim.worlds import seed_range
     if args.base not in gait_names():
         parser.error(f"--base: unknown gait {args.base!r}; choose one of {gait_names()}")
     cfg = SearchConfig(terrain=args.terrain, base_gait=args.base, generations=args.generations,
-                       popsize=args.popsize, episodes=args.episodes, seed=args.seed)
+                       popsize=args.popsize, episodes=args.episodes, sigma0=args.sigma0,
+                       seed=args.seed)
     out = args.out or ROOT / "out" / "wave" / f"{args.terrain}_{args.base}_seed{args.seed}"
+    if args.scan is not None:
+        print(f"the {args.base} preset on {args.terrain}, each wave field at +-{args.scan} (of its half range), "
+              f"{cfg.episodes} paired episodes each; folder {out}", flush=True)
+        scan(cfg, out, seed_range("terrain_train"), args.scan)
+        return 0
     print(f"CMA-ES over the {args.base} wave on {args.terrain}: {cfg.generations} generations x {cfg.popsize} "
           f"candidates x {cfg.episodes} episodes (about {cfg.generations * (cfg.popsize + 1) * cfg.episodes * 2 / 60:.0f} "
           f"min at ~2 s an episode); folder {out}", flush=True)
@@ -229,7 +241,7 @@ def main(argv=None) -> int:
     import yaml
     from cobra_local_nav.learning.policy_io import git_commit, save_policy
     from cobra_local_nav.learning.trainer import TrainConfig, actor_spec, train
-    from cobra_joint_ctrl.share import share_file
+    from cobra_common.share import share_file
     name, kind, cfg_name = job(args)
     from cobra_local_nav.learning.cluster import ClusterError, connect
     if args.workers:
@@ -240,7 +252,7 @@ def main(argv=None) -> int:
             return 2
     cfg_path = args.config or share_file("cobra_local_nav", "config", cfg_name)
     try:
-        from cobra_joint_ctrl.yaml_config import load, record
+        from cobra_common.yaml_config import load, record
         raw = load(cfg_path, record({"env": record({"id": {"type": "string"}}, {"kwargs": {"type": "object"}}),
                                      "train": {"type": "object"}}))
         cfg = TrainConfig.from_dict(raw["train"])

@@ -36,7 +36,7 @@ def corridor():
 
 @pytest.fixture
 def planner(tmp_path):
-    from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS
+    from cobra_common.spin_ros import LATCHED_QOS, TICK_QOS
     dom = domain(20)
     env = dict(os.environ, ROS_DOMAIN_ID=str(dom))
     cfg = WS / "cobra_planner" / "share" / "cobra_planner" / "config" / "planner.yaml"

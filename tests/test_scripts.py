@@ -99,18 +99,23 @@ def test_compare_sb3_writes_both_curves(tmp_path):
     assert bad.returncode == 2 and "--start-steps" in bad.stderr
 
 
-def test_evaluate_generalization_json_and_bad_args():
-    """Two shipped gaits and a scripted one on one terrain, 2 episodes: the JSON shape, and the
-    same seeds give the same numbers."""
+def test_evaluate_generalization_json_and_bad_args(tmp_path):
+    """Two shipped gaits, a scripted one and a CMA-ES wave on one terrain, 2 episodes: the JSON
+    shape, the same seeds give the same numbers, and a wave with no correction is its gait."""
+    wave = tmp_path / "result.json"
+    wave.write_text(json.dumps({"config": {"base_gait": "sidewinding"}, "x": [0.0] * 7}))
     args = ("generalization", "--methods", "M1", "scripted_sidewinding", "--terrains", "T1", "--episodes", "2",
-            "--workers", "2", "--json")
+            "--workers", "2", "--wave", f"W={wave}", "--json")
     first, second = run_script("evaluate.py", *args), run_script("evaluate.py", *args)
     assert first.returncode == 0, first.stderr
     out = json.loads(first.stdout)
-    assert set(out["returns"]) == {"M1", "scripted_sidewinding"} and out["returns"]["M1"]["T1"]["n"] == 2
+    assert set(out["returns"]) == {"M1", "scripted_sidewinding", "W"} and out["returns"]["M1"]["T1"]["n"] == 2
+    assert out["returns"]["W"]["T1"]["returns"] == out["returns"]["scripted_sidewinding"]["T1"]["returns"]
     assert json.loads(second.stdout)["returns"] == out["returns"]
     bad = run_script("evaluate.py", "generalization", "--methods", "M9")
     assert bad.returncode == 2 and "unknown ['M9']" in bad.stderr
+    bad = run_script("evaluate.py", "generalization", "--wave", f"M1={wave}")
+    assert bad.returncode == 2 and "a NAME of its own" in bad.stderr
 
 
 def test_plot_learning_writes_the_figure(tmp_path):

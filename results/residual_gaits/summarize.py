@@ -17,7 +17,7 @@ import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-for pkg in ("cobra_sim", "cobra_local_nav", "cobra_joint_ctrl"):
+for pkg in ("cobra_common", "cobra_sim", "cobra_local_nav", "cobra_joint_ctrl"):
     sys.path.insert(0, str(HERE.parent.parent / "ros_ws" / "src" / pkg))
 from cobra_local_nav.learning.evaluate import paired  # noqa: E402
 

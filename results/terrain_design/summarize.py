@@ -18,7 +18,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "scripts"))
-for pkg in ("cobra_sim", "cobra_local_nav", "cobra_joint_ctrl"):
+for pkg in ("cobra_common", "cobra_sim", "cobra_local_nav", "cobra_joint_ctrl"):
     sys.path.insert(0, str(ROOT / "ros_ws" / "src" / pkg))
 
 from evaluation.generalization import table, winners_table  # noqa: E402

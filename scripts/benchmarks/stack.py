@@ -22,7 +22,7 @@ def bench_stack(args) -> dict:
     import tempfile
     from types import SimpleNamespace
     from stack_runner import StackRun
-    from cobra_joint_ctrl.spin_ros import EXECUTORS
+    from cobra_common.spin_ros import EXECUTORS
     # the live view's run right after the plain one it is compared with
     runs = [("lockstep", EXECUTORS[0]), ("foxglove", EXECUTORS[0])] + [("lockstep", kind) for kind in EXECUTORS[1:]] \
         + [("realtime", EXECUTORS[0])]

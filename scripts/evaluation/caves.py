@@ -32,20 +32,22 @@ FALL_SPEED = 1.0          # m/s: a CoM descending faster than this is falling (a
 
 def node_parameters(package: str, node: str, file: str) -> dict:
     """The ``ros__parameters`` of ``node`` in ``package``'s installed config/``file``."""
-    from cobra_joint_ctrl.share import share_file
+    from cobra_common.share import share_file
     return yaml.safe_load(open(share_file(package, "config", file)))[node]["ros__parameters"]
 
 
 def msg_yaw(yaw: float) -> float:
     """A yaw as it comes out of a message: (z, w) = (sin, cos)(yaw / 2), then atan2 (yaw_of)."""
+    from cobra_common.contract import yaw_from_quaternion
     z, w = float(np.sin(yaw / 2)), float(np.cos(yaw / 2))
-    return math.atan2(2 * (w * z), 1 - 2 * (z * z))
+    return yaw_from_quaternion(w, 0.0, 0.0, z)
 
 
 def msg_yaw_math(yaw: float) -> float:
     """As msg_yaw, for the planner's waypoint (planner_node.pose uses math.sin / math.cos)."""
+    from cobra_common.contract import yaw_from_quaternion
     z, w = math.sin(yaw / 2), math.cos(yaw / 2)
-    return math.atan2(2 * (w * z), 1 - 2 * (z * z))
+    return yaw_from_quaternion(w, 0.0, 0.0, z)
 
 
 def corners(world) -> tuple[tuple[float, float], tuple[float, float]]:

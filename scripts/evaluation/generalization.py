@@ -32,15 +32,18 @@ def deterministic(worker):
 
 def cell(job: tuple) -> tuple:
     """(method, terrain, returns) of one method on one terrain; ``seeds`` are reset seeds (on
-    heightfield 0) or (terrain seed, reset seed) pairs (learning.evaluate.episode_pairs)."""
-    method, terrain, seeds = job
+    heightfield 0) or (terrain seed, reset seed) pairs (learning.evaluate.episode_pairs). A
+    fourth element, the path of a wave search's result.json, makes the method that wave."""
+    method, terrain, seeds, *wave = job
     import torch
     torch.set_num_threads(1)
     from cobra_local_nav.learning.evaluate import run_episodes, scripted
     from cobra_local_nav.learning.rollout import make_env
-    if method.startswith("scripted_"):
+    if method.startswith("scripted_") or (wave and wave[0]):
+        from cobra_local_nav.learning.wave_search import load_wave, wave_policy
         env = make_env({"id": "CobraCPG-v0", "kwargs": {"tactile": False, "terrain": terrain, **EPISODE}})
-        eps = run_episodes(env, scripted(method.removeprefix("scripted_")), seeds)
+        policy = wave_policy(*load_wave(wave[0])) if wave and wave[0] else scripted(method.removeprefix("scripted_"))
+        eps = run_episodes(env, policy, seeds)
         return method, terrain, [e["return"] for e in eps]
     worker, kwargs = load_worker(method, terrain)
     eps = run_episodes(worker.env, deterministic(worker), seeds)
@@ -54,7 +57,7 @@ def mixing_cell(job: tuple) -> tuple:
     """(method, terrain, stats) of the Adaptors' gait weights: per step and joint, the
     entropy of the weights over the m gaits (in units of log m: 0 is one gait, 1 the average
     gait) and the largest weight, with the return."""
-    method, terrain, seeds = job
+    method, terrain, seeds, *_ = job
     import numpy as np
     import torch
     torch.set_num_threads(1)

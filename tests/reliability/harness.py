@@ -55,7 +55,7 @@ class Probe:
     always watched (``health(node)``: the newest DiagnosticStatus a node published)."""
 
     def __init__(self, dom: int):
-        from cobra_joint_ctrl.spin_ros import TICK_QOS
+        from cobra_common.spin_ros import TICK_QOS
         self.ctx = rclpy.Context()
         rclpy.init(context=self.ctx, domain_id=dom)
         self.node = rclpy.create_node("reliability_probe", context=self.ctx)

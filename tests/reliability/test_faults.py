@@ -45,7 +45,7 @@ def level_of(probe, node):
 
 
 def test_joint_ctrl_commands_zero_effort_and_reports_error_when_joint_states_stop(tmp_path):
-    from cobra_joint_ctrl.spin_ros import TICK_QOS
+    from cobra_common.spin_ros import TICK_QOS
     dom = domain(40)
     ctrl = start_node("joint_ctrl", dom, tmp_path / "ctrl.log", lockstep=False, state_timeout=0.5)
     probe = Probe(dom)
@@ -82,7 +82,7 @@ def test_joint_ctrl_commands_zero_effort_and_reports_error_when_joint_states_sto
 
 def test_a_diverging_simulation_is_reported_put_back_and_counted(tmp_path):
     """max_qacc at its floor (10 m/s², about g) makes the first ticks count as diverged."""
-    from cobra_joint_ctrl.spin_ros import TICK_QOS
+    from cobra_common.spin_ros import TICK_QOS
     dom = domain(41)
     sim = start_node("cobra_sim", dom, tmp_path / "sim.log", mode="realtime", world="terrain", terrain="T3",
                      max_qacc=10.0)
@@ -103,7 +103,7 @@ def test_a_diverging_simulation_is_reported_put_back_and_counted(tmp_path):
 
 
 def test_local_nav_holds_the_posture_when_waypoints_stop_and_resumes_when_they_return(tmp_path):
-    from cobra_joint_ctrl.spin_ros import TICK_QOS, WAYPOINT_QOS
+    from cobra_common.spin_ros import TICK_QOS, WAYPOINT_QOS
     dom = domain(42)
     # The scripted gait reads the pose alone, which is all this test feeds (/odom, /joint_states);
     # the default, a learned gait, also waits for /imu/data.
@@ -148,7 +148,7 @@ def test_local_nav_holds_the_posture_when_waypoints_stop_and_resumes_when_they_r
 
 
 def test_planner_reports_a_goal_in_a_wall_and_lost_localization_and_recovers(tmp_path):
-    from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS
+    from cobra_common.spin_ros import LATCHED_QOS, TICK_QOS
     dom = domain(43)
     planner = start_node("planner", dom, tmp_path / "planner.log", odom_timeout=0.5)
     probe = Probe(dom)

@@ -76,7 +76,7 @@ def hostile(topic: str, now):
 
 @pytest.mark.parametrize("mode", ["lockstep", "realtime"])
 def test_a_flood_delays_ticks_but_never_stops_the_stack(tmp_path, mode):
-    from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, WAYPOINT_QOS
+    from cobra_common.spin_ros import LATCHED_QOS, TICK_QOS, WAYPOINT_QOS
     lockstep = mode == "lockstep"
     dom = domain(70 if lockstep else 71)
     (tmp_path / "logs").mkdir()
@@ -165,7 +165,7 @@ def test_messages_lost_in_a_flood_change_nothing_in_a_lockstep_run(tmp_path):
     import csv
     import subprocess
     import sys
-    from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, WAYPOINT_QOS
+    from cobra_common.spin_ros import LATCHED_QOS, TICK_QOS, WAYPOINT_QOS
     from harness import ROOT
     # Every subscription but /goal_pose (a valid goal changes the run) and /odom and /waypoint
     # (a 60 s flood of those too left /local_nav silent once in five runs, cause not found:

@@ -41,7 +41,7 @@ stamps = st.tuples(st.integers(0, 2**31 - 1), st.integers(0, 999_999_999))
 def stack(tmp_path_factory):
     """The four nodes, realtime, started one by one (not by run_stack.py, which would end the
     run at the first goal the fuzz puts in a wall), and a goal across the cave."""
-    from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, WAYPOINT_QOS
+    from cobra_common.spin_ros import LATCHED_QOS, TICK_QOS, WAYPOINT_QOS
     from diagnostic_msgs.msg import DiagnosticStatus
     out = tmp_path_factory.mktemp("fuzz")
     (out / "logs").mkdir()

@@ -26,7 +26,7 @@ def goal(x, y, frame="map"):
 
 
 def test_serve_mode_outlives_failed_and_hostile_goals(tmp_path):
-    from cobra_joint_ctrl.spin_ros import TICK_QOS
+    from cobra_common.spin_ros import TICK_QOS
     from cobra_sim.worlds import make_cave
     sys.path.insert(0, str(ROOT / "tests"))
     from test_stack import short_goal

@@ -7,10 +7,19 @@
   <maintainer email="cobra-nav@example.org">COBRA navigation team</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>cobra_common</exec_depend>
   <exec_depend>cobra_sim</exec_depend>
   <exec_depend>cobra_joint_ctrl</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <!-- from PyPI, pinned in requirements.txt -->
+  <exec_depend>python3-gymnasium</exec_depend>
+  <exec_depend>python3-torch</exec_depend>
+  <exec_depend>python3-safetensors</exec_depend>
+  <exec_depend>python3-ray</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
+  <exec_depend>python3-cma</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>

@@ -7,6 +7,7 @@
   <maintainer email="cobra-nav@example.org">COBRA navigation team</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>cobra_common</exec_depend>
   <exec_depend>cobra_joint_ctrl</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-numba</exec_depend>
@@ -20,6 +21,8 @@
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>builtin_interfaces</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

@@ -8,9 +8,16 @@
   <license>Apache-2.0</license>
 
   <exec_depend>python3-numpy</exec_depend>
-  <!-- from PyPI, pinned in requirements.txt: rosbags (CDR and the message definitions), foxglove-sdk -->
+  <exec_depend>cobra_common</exec_depend>
   <exec_depend>cobra_sim</exec_depend>
   <exec_depend>cobra_local_nav</exec_depend>
+  <!-- from PyPI, pinned in requirements.txt: foxglove-sdk (the live server), mcap and matplotlib (a bag's
+       scene drawn), rosbags (CDR and the message definitions), websockets (the protocol client) -->
+  <exec_depend>python3-foxglove-sdk</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-mcap</exec_depend>
+  <exec_depend>python3-rosbags</exec_depend>
+  <exec_depend>python3-websockets</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>rclpy</test_depend>

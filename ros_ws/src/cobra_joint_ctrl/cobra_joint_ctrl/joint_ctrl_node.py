@@ -18,8 +18,8 @@ Watchdog (ros2_control's behaviour on timeout, README "Failure behaviour"):
   nobody answered) is answered again with the /joint_commands sent the first time (a run is
   the same whether or not messages were lost); targets that do not come are waited for, and
   a wait past ``lockstep_warn_after`` is WARN (stalled), past ``lockstep_error_after`` ERROR.
-The state is on /diagnostics (cobra_joint_ctrl.health_ros). Messages are validated
-(cobra_joint_ctrl.msg_checks): joints are taken by name, and a non-finite or wrong-size field
+The state is on /diagnostics (cobra_common.health_ros). Messages are validated
+(cobra_common.msg_checks): joints are taken by name, and a non-finite or wrong-size field
 or a stamp that goes back or lies ahead of the clock drops the message with a throttled
 warning. Gains are parameters, validated, and can change at run time.
 """
@@ -33,13 +33,14 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
-from cobra_joint_ctrl.health_ros import ERROR, OK, WARN, Health
-from cobra_joint_ctrl.msg_checks import StampGate, joint_array, joint_order
-from cobra_joint_ctrl.spin_ros import JOINT_NAMES, TICK_QOS, run
+from cobra_common.contract import JOINT_NAMES, N_JOINTS
+from cobra_common.health_ros import ERROR, OK, WARN, Health
+from cobra_common.msg_checks import StampGate, joint_array, joint_order
+from cobra_common.spin_ros import TICK_QOS, run
+from cobra_common.tick_sync import AnswerCache, StampBuffer, split_ns, stamp_ns
 from cobra_joint_ctrl.pid import GAIN_RANGES, JointPID, check_gain, load_gains
-from cobra_joint_ctrl.tick_sync import AnswerCache, StampBuffer, split_ns, stamp_ns
 
-N = 11
+N = N_JOINTS
 
 
 class JointCtrlNode(Node):

@@ -142,7 +142,7 @@ def _pid_step(target, position, velocity, qd_ref, dt, kp, ki, kd, i_clamp, u_max
 def load_gains(n: int, path: str | Path | None = None, node: str = "joint_ctrl") -> PIDGains:
     """Gains from a ``ros__parameters`` YAML (default: this package's config/pid.yaml)."""
     if path is None:
-        from cobra_joint_ctrl.share import share_file
+        from cobra_common.share import share_file
         path = share_file("cobra_joint_ctrl", "config", "pid.yaml")
     try:
         data = yaml.safe_load(Path(path).read_text())

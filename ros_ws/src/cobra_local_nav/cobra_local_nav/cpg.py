@@ -28,6 +28,8 @@ import math
 
 import numpy as np
 
+from cobra_common.contract import N_JOINTS
+
 
 def coupling_matrices(n: int, mu) -> tuple[np.ndarray, np.ndarray]:
     """A(mu) (n x n) and B (n x n-1) of eq. 2."""
@@ -46,7 +48,7 @@ def coupling_matrices(n: int, mu) -> tuple[np.ndarray, np.ndarray]:
 class CPG:
     """n coupled oscillators; ``step(dt)`` advances them and returns the output x (rad)."""
 
-    def __init__(self, n: int = 11, a: float = 20.0, mu: float = 1.0, dt: float = 0.01):
+    def __init__(self, n: int = N_JOINTS, a: float = 20.0, mu: float = 1.0, dt: float = 0.01):
         if not (isinstance(n, int) and n >= 2):
             raise ValueError(f"n: expected an integer >= 2, got {n!r}")
         for name, value in (("a", a), ("mu", mu), ("dt", dt)):
@@ -128,7 +130,7 @@ class CPGBank:
     ``phi`` is (m, n) in both cases (in ``shared`` its rows are equal).
     """
 
-    def __init__(self, m: int, n: int = 11, a: float = 20.0, mu: float = 1.0, dt: float = 0.01,
+    def __init__(self, m: int, n: int = N_JOINTS, a: float = 20.0, mu: float = 1.0, dt: float = 0.01,
                  phase: str = "independent"):
         if phase not in PHASES:
             raise ValueError(f"phase: expected one of {list(PHASES)}, got {phase!r}")

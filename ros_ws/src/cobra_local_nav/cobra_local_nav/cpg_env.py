@@ -29,6 +29,7 @@ import numpy as np
 import gymnasium as gym
 from gymnasium import spaces
 
+from cobra_common.contract import N_JOINTS
 from cobra_local_nav.cpg import CPG
 from cobra_local_nav.gaits import FIELDS, cpg_config, wave_inputs
 from cobra_sim import mdp
@@ -52,13 +53,13 @@ class TactileHistory:
         return self.frames.copy()
 
 
-def action_bounds(n: int = 11) -> tuple[np.ndarray, np.ndarray]:
+def action_bounds(n: int = N_JOINTS) -> tuple[np.ndarray, np.ndarray]:
     low = np.concatenate([np.zeros(n), np.full(n, -5.0), np.full(n - 1, -np.pi), np.full(n, -0.1)])
     high = np.concatenate([np.full(n, 1.5), np.full(n, 5.0), np.full(n - 1, np.pi), np.full(n, 0.1)])
     return low, high
 
 
-def split_action(action: np.ndarray, n: int = 11):
+def split_action(action: np.ndarray, n: int = N_JOINTS):
     """[R, omega, theta, delta] from one action vector."""
     action = np.asarray(action, dtype=float)
     if action.shape != (4 * n - 1,):

@@ -8,13 +8,14 @@ from functools import lru_cache
 
 import numpy as np
 
+from cobra_common.contract import N_JOINTS
 from cobra_local_nav.resources import config_path
 
 FIELDS = {"R_yaw": (0.0, 1.5), "R_pitch": (0.0, 1.5), "kappa": (-math.pi, math.pi),
           "psi": (-math.pi, math.pi), "omega": (-5.0, 5.0), "delta": (-0.1, 0.1)}
 
 
-def wave_inputs(R_yaw, R_pitch, kappa, psi, omega, delta, n: int = 11, first_is_yaw: bool = True):
+def wave_inputs(R_yaw, R_pitch, kappa, psi, omega, delta, n: int = N_JOINTS, first_is_yaw: bool = True):
     """The CPG inputs (R, omega, theta, delta) of a travelling wave (config/gaits.yaml's
     header): amplitudes per joint kind, lags theta_j = kappa -/+ psi, one omega and delta."""
     yaw = (np.arange(n) % 2 == 0) == first_is_yaw
@@ -36,7 +37,7 @@ class Gait:
     delta: float
     travel: str = "lateral"          # which way the gait moves the body: "lateral" (sideways) or "axial"
 
-    def cpg_inputs(self, n: int = 11, first_is_yaw: bool = True):
+    def cpg_inputs(self, n: int = N_JOINTS, first_is_yaw: bool = True):
         """(R, omega, theta, delta) for an n-channel CPG (see config/gaits.yaml)."""
         return wave_inputs(self.R_yaw, self.R_pitch, self.kappa, self.psi, self.omega, self.delta, n, first_is_yaw)
 
@@ -45,13 +46,13 @@ class Gait:
         amplitudes times ``moving`` (0 stops the gait)."""
         return np.array([moving * self.R_yaw, moving * self.R_pitch, self.kappa, self.psi, omega, self.delta])
 
-    def action(self, n: int = 11) -> np.ndarray:
+    def action(self, n: int = N_JOINTS) -> np.ndarray:
         """The same inputs as one CobraCPG-v0 action vector [R, omega, theta, delta]."""
         return np.concatenate(self.cpg_inputs(n))
 
 
 def _gaits_schema() -> dict:
-    from cobra_joint_ctrl.yaml_config import mapping_of, number, record
+    from cobra_common.yaml_config import mapping_of, number, record
     gait = record({"description": {"type": "string"}, "R_yaw": number(0.0, 1.5708), "R_pitch": number(0.0, 1.5708),
                    "kappa": number(), "psi": number(), "omega": number(-50.0, 50.0), "delta": number(-1.5708, 1.5708)},
                   {"travel": {"enum": ["lateral", "axial"]}})
@@ -62,7 +63,7 @@ def _gaits_schema() -> dict:
 @lru_cache(maxsize=1)
 def _load() -> dict:
     """gaits.yaml, checked against its schema (unknown keys, types and ranges: ConfigError)."""
-    from cobra_joint_ctrl.yaml_config import load
+    from cobra_common.yaml_config import load
     return load(config_path("gaits.yaml"), _gaits_schema())
 
 

@@ -23,6 +23,7 @@ from __future__ import annotations
 import numpy as np
 import torch
 
+from cobra_common.contract import N_JOINTS
 from cobra_local_nav.cpg import PHASES
 from cobra_local_nav.learning.policy_io import PolicyFileError, check_shapes, load_policy
 from cobra_local_nav.library import LIBRARY, GaitActor, adaptor_library, policies_dir
@@ -46,7 +47,7 @@ def _decision(parts, rows, selection):
 class GaitPolicy:
     """M_i, cpg, dr, tac: one gait actor; ``gait_selection`` is the library index (M_i) or 0."""
 
-    def __init__(self, name: str, n: int = 11):
+    def __init__(self, name: str, n: int = N_JOINTS):
         self.actor = GaitActor(policies_dir() / name, n, kinds=("gait", "baseline"))
         self.n = n
         kwargs = self.actor.manifest.get("env", {}).get("kwargs", {})
@@ -69,7 +70,7 @@ class GaitPolicy:
 class AdaptivePolicy:
     """The gait library M1..M6 and the Adaptors' choice per joint (most likely gait)."""
 
-    def __init__(self, name: str, n: int = 11):
+    def __init__(self, name: str, n: int = N_JOINTS):
         from cobra_local_nav.learning.adaptors import CentralizedHeads, DecentralizedAdaptors, joint_taxels
         from cobra_sim.params import load_robot_params
         from cobra_sim.tactile import TaxelLayout
@@ -114,7 +115,7 @@ class JointTargetsPolicy:
     """rj: the 11 joint targets straight from the actor on the 21-D state (no CPG), every
     ``period`` s (its training env's policy_dt, 0.1 s), scaled onto +/- the joint range."""
 
-    def __init__(self, name: str, n: int = 11):
+    def __init__(self, name: str, n: int = N_JOINTS):
         from cobra_local_nav.learning.sac import SquashedGaussianActor, scale_action
         from cobra_sim.params import load_robot_params
         tensors, manifest = load_policy(policies_dir() / name, {"kind": "baseline"})
@@ -143,7 +144,7 @@ class JointTargetsPolicy:
                         targets=self.scale(a[0].numpy().astype(float), self.low, self.high))
 
 
-def make_learned(name: str, n: int = 11):
+def make_learned(name: str, n: int = N_JOINTS):
     """The trained policy ``name``; PolicyFileError (a ValueError) says what is missing or wrong."""
     if name in ("adaptive", "sac"):
         return AdaptivePolicy(name, n)

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from cobra_common.contract import N_JOINTS
 from cobra_local_nav.cpg_env import action_bounds, split_action
 from cobra_local_nav.gaits import FIELDS, wave_inputs
 from cobra_local_nav.learning.policy_io import PolicyFileError, check_shapes, load_policy
@@ -40,14 +41,14 @@ def policies_dir() -> Path:
         if not Path(override).is_dir():
             raise PolicyFileError(f"{POLICIES_ENV}={override!r}: not a folder")
         return Path(override)
-    from cobra_joint_ctrl.share import share_file
+    from cobra_common.share import share_file
     return Path(share_file("cobra_local_nav", "policies"))
 
 
 class GaitActor:
     """One trained gait actor (a policy folder of kind ``gait``) as state -> CPG inputs."""
 
-    def __init__(self, folder: Path, n: int = 11, kinds: tuple = ("gait",)):
+    def __init__(self, folder: Path, n: int = N_JOINTS, kinds: tuple = ("gait",)):
         folder = Path(folder)
         tensors, manifest = load_policy(folder)
         if manifest["kind"] not in kinds:
@@ -117,7 +118,7 @@ class GaitActor:
             self.residual.reset()
 
 
-def load_library(names=LIBRARY, folder: Path | None = None, n: int = 11) -> list[GaitActor]:
+def load_library(names=LIBRARY, folder: Path | None = None, n: int = N_JOINTS) -> list[GaitActor]:
     """The gait actors ``names`` from the policies folder; PolicyFileError names what is missing."""
     root = Path(folder) if folder is not None else policies_dir()
     return [GaitActor(root / name, n) for name in names]
@@ -170,7 +171,7 @@ def library_sha256(library: list[GaitActor]) -> dict:
     return {g.name: g.manifest["sha256"] for g in library}
 
 
-def adaptor_library(manifest: dict, n: int = 11) -> list[GaitActor]:
+def adaptor_library(manifest: dict, n: int = N_JOINTS) -> list[GaitActor]:
     """The library gaits an Adaptor policy's ``manifest`` chooses among, checked to be the
     ones it was trained over (check_library)."""
     library = load_library(tuple(manifest.get("library_sha256") or LIBRARY), n=n)

@@ -14,12 +14,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from cobra_common.contract import N_JOINTS
 from cobra_local_nav.cpg import CPGBank
 from cobra_local_nav.gaits import cpg_config
 from cobra_local_nav.observation import NavObservation
 from cobra_local_nav.policies import Decision, ScriptedSteering, make_policy
 
-N = 11
+N = N_JOINTS
 
 
 class LocalNav:

@@ -17,8 +17,8 @@ rejected with the reason, and the running policy stays. The CPGs run as a bank (
 the policy drives: six for the Adaptors, one otherwise), and joint j follows channel j of
 the gait the policy chose for it.
 
-Faults (README "Failure behaviour"), reported on /diagnostics (cobra_joint_ctrl.health_ros):
-- every subscription is validated (cobra_joint_ctrl.msg_checks): a non-finite or wrong-size
+Faults (README "Failure behaviour"), reported on /diagnostics (cobra_common.health_ros):
+- every subscription is validated (cobra_common.msg_checks): a non-finite or wrong-size
   field, unknown joint names, or a stamp that goes back or lies ahead of the clock drops the
   message with a throttled warning; nothing raises out of a callback;
 - free running (realtime): when /odom or /waypoint (or, for a policy that reads them, /imu/data
@@ -48,21 +48,18 @@ from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState, PointCloud2
 from std_msgs.msg import UInt8MultiArray
 
-from cobra_joint_ctrl.health_ros import OK, WARN, Health
-from cobra_joint_ctrl.msg_checks import BadMessage, StampGate, finite_values, joint_array, joint_order
-from cobra_joint_ctrl.spin_ros import JOINT_NAMES, TICK_QOS, WAYPOINT_QOS, run
-from cobra_joint_ctrl.tick_sync import AnswerCache, StampBuffer, split_ns, stamp_ns
+from cobra_common.contract import JOINT_NAMES, N_JOINTS, N_TAXELS, yaw_of
+from cobra_common.health_ros import OK, WARN, Health
+from cobra_common.msg_checks import BadMessage, StampGate, finite_values, joint_array, joint_order
+from cobra_common.spin_ros import TICK_QOS, WAYPOINT_QOS, run
+from cobra_common.tick_sync import AnswerCache, StampBuffer, split_ns, stamp_ns
 from cobra_sim.ros_io import cloud_points
 from cobra_local_nav.local_nav import LocalNav
-from cobra_local_nav.observation import N_TAXELS, NavObservation
+from cobra_local_nav.observation import NavObservation
 from cobra_local_nav.policies import PolicyError, policy_names
 
-N = 11
+N = N_JOINTS
 REPLAY_NS = 100_000_000 # lockstep: a stamp up to this far back is a re-published tick, not a replay
-
-
-def yaw_of(q) -> float:
-    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
 
 
 class LocalNavNode(Node):

@@ -7,9 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cobra_common.contract import N_TAXELS  # noqa: F401  (the contract's, re-exported)
 from cobra_sim import mdp
-
-N_TAXELS = 207
 
 
 @dataclass

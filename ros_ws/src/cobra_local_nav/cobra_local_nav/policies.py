@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cobra_common.contract import N_JOINTS
 from cobra_local_nav.gaits import gait_names, get_gait
 
 TRAINED = ("adaptive", "sac", "cpg", "dr", "rj", "tac", "M1", "M2", "M3", "M4", "M5", "M6", "residual_T1",
@@ -63,7 +64,7 @@ class ScriptedSteering:
     waypoint the amplitudes drop to zero.
     """
 
-    def __init__(self, gait: str, n: int = 11, first_is_yaw: bool = True, stop_radius: float = 0.3):
+    def __init__(self, gait: str, n: int = N_JOINTS, first_is_yaw: bool = True, stop_radius: float = 0.3):
         self.gait = get_gait(gait)
         self.R, omega, self.theta, self.delta = self.gait.cpg_inputs(n, first_is_yaw)
         self.speed = abs(float(omega[0]))
@@ -100,7 +101,7 @@ class ScriptedSteering:
         return Decision(self.R, np.full(self.n, sign * self.speed), self.theta, self.delta, self.selection)
 
 
-def make_policy(name: str, n: int = 11, first_is_yaw: bool = True):
+def make_policy(name: str, n: int = N_JOINTS, first_is_yaw: bool = True):
     """The policy called ``name``, or PolicyError saying why it cannot be used."""
     if not isinstance(name, str) or name not in policy_names():
         raise PolicyError(f"unknown policy {name!r}; choose one of {policy_names()}")

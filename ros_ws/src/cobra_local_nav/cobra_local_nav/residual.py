@@ -7,7 +7,7 @@ The action of a residual policy is a in [-1, 1]^7. The CPG inputs it stands for 
 
 where base(s) is the scripted gait steered toward the goal (policies.ScriptedSteering: the
 preset's wave with the sign of omega chosen for the side the goal is on), h is each wave
-field's half range, lambda = ``scale`` and x0 = ``offset`` (0, or a per-terrain wave found by
+field's half range, lambda = ``scale`` (one number, or one per wave field) and x0 = ``offset`` (0, or a per-terrain wave found by
 learning.wave_search). The corrections of omega and delta, and the yaw
 offset, are taken in the direction of travel (times sign = the sign of the base's omega), so
 that "a little faster" or "turn into the goal" means the same whichever way the steering sends
@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cobra_common.contract import N_JOINTS
 from cobra_local_nav.gaits import FIELDS, wave_inputs
 
 RESIDUAL_DIM = len(FIELDS) + 1          # the 6 wave fields and the yaw offset
@@ -34,12 +35,17 @@ FEATURES = 2                            # direction sign, moving
 
 
 class ResidualWave:
-    def __init__(self, gait: str, scale: float = 0.25, yaw_offset: float = 0.1, n: int = 11,
+    def __init__(self, gait: str, scale: float = 0.25, yaw_offset: float = 0.1, n: int = N_JOINTS,
                  first_is_yaw: bool = True, offset=None):
         from cobra_local_nav.cpg_env import action_bounds
         from cobra_local_nav.gaits import get_gait
-        if not (isinstance(scale, (int, float)) and 0.0 <= scale <= 1.0):
-            raise ValueError(f"residual scale: expected a number in [0, 1], got {scale!r}")
+        scales = np.asarray(scale, float) if isinstance(scale, (list, tuple, np.ndarray)) else None
+        if scales is None and not (isinstance(scale, (int, float)) and not isinstance(scale, bool)):
+            raise ValueError(f"residual scale: expected a number in [0, 1] or one per wave field, got {scale!r}")
+        scales = np.full(len(FIELDS), float(scale)) if scales is None else scales
+        if scales.shape != (len(FIELDS),) or not np.all((scales >= 0.0) & (scales <= 1.0)):
+            raise ValueError(f"residual scale: expected a number in [0, 1] or {len(FIELDS)} of them "
+                             f"({', '.join(FIELDS)}), got {scale!r}")
         if not (isinstance(yaw_offset, (int, float)) and 0.0 <= yaw_offset <= 0.1):
             raise ValueError(f"residual yaw_offset: expected a number in [0, 0.1] rad (BRIEF's delta range), "
                              f"got {yaw_offset!r}")
@@ -48,7 +54,7 @@ class ResidualWave:
                              "selection episodes); the env itself needs a gait name")
         self.gait_name = gait
         self.gait = get_gait(gait)                 # ValueError for an unknown preset
-        self.scale, self.yaw_offset = float(scale), float(yaw_offset)
+        self.scale, self.yaw_offset = scales, float(yaw_offset)      # lambda per wave field
         # a fixed correction found beforehand (learning.wave_search: x in the same units at
         # scale 1), under the learned one: the base becomes that terrain's wave
         self.offset = np.zeros(RESIDUAL_DIM) if offset is None else np.asarray(offset, float)

@@ -52,7 +52,7 @@ def test_the_staged_workspace_carries_its_share_files_and_is_what_a_bare_node_im
     assert (tmp_path / "cobra_local_nav" / "_share" / "policies" / "residual_T1" / "manifest.json").is_file()
     assert not list(tmp_path.rglob("__pycache__")) and not list(tmp_path.rglob("test_*.py"))
     env = {"PATH": os.environ.get("PATH", ""), "HOME": str(tmp_path), "PYTHONPATH": str(tmp_path)}
-    code = ("from cobra_joint_ctrl.share import share_file; import cobra_local_nav.library as lib; "
+    code = ("from cobra_common.share import share_file; import cobra_local_nav.library as lib; "
             "print(share_file('cobra_sim', 'config', 'worlds.yaml')); print(lib.policies_dir())")
     out = subprocess.run([sys.executable, "-c", code], env=env, cwd=tmp_path, capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr[-2000:]

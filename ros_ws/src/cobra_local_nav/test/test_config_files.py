@@ -3,7 +3,7 @@
 import pytest
 import yaml
 
-from cobra_joint_ctrl.yaml_config import ConfigError, check
+from cobra_common.yaml_config import ConfigError, check
 
 
 def test_the_shipped_world_and_gait_files_pass_and_a_typo_in_them_does_not():

@@ -43,6 +43,17 @@ def test_corrections_act_in_the_direction_of_travel_and_stay_in_range():
         ResidualWave("sidewinding", yaw_offset=0.5)
 
 
+def test_a_scale_per_field_moves_each_field_by_its_own():
+    base = np.array([0.2, 0.2, 0.0, 1.5708, 5.0, 0.0])
+    r = ResidualWave("lateral_rolling", scale=[0.05, 0.1, 0.0, 0.0, 0.0, 0.0])
+    R, omega, theta, delta = r.inputs(base, np.r_[np.ones(RESIDUAL_DIM - 1), 0.0])
+    assert np.allclose(R[0::2], 0.2 + 0.05 * 0.75) and np.allclose(R[1::2], 0.2 + 0.1 * 0.75)
+    assert np.allclose(omega, 5.0) and np.allclose(delta, 0.0)      # the fields scaled by 0 stay
+    for bad in ([0.1] * 5, [0.1, 0.1, 0.1, 0.1, 0.1, 2.0], True, "0.1"):
+        with pytest.raises(ValueError, match="residual scale"):
+            ResidualWave("lateral_rolling", scale=bad)
+
+
 def test_a_residual_env_needs_no_touch():
     with pytest.raises(ValueError, match="tactile"):
         make_env({"id": "CobraCPG-v0", "kwargs": {**KW, "tactile": True, "action": "residual"}})
@@ -66,12 +77,30 @@ def test_an_offset_moves_the_base_and_the_residual_adds_to_it():
 
 def test_the_wave_search_writes_its_log_and_a_wave(tmp_path):
     import json
-    from cobra_local_nav.learning.wave_search import SearchConfig, search
+    from cobra_local_nav.learning.wave_search import SearchConfig, load_wave, search
     cfg = SearchConfig(terrain="T1", base_gait="sidewinding", generations=2, popsize=2, episodes=1, episode_time=1.0)
     result = search(cfg, tmp_path, (0, 9), log=lambda *_: None)
     rows = (tmp_path / "search.csv").read_text().splitlines()
     assert len(rows) == 3 and rows[0].startswith("generation,best,mean,preset")
     assert len(result["x"]) == RESIDUAL_DIM and all(-1 <= v <= 1 for v in result["x"])
     assert json.loads((tmp_path / "result.json").read_text())["x"] == result["x"]
+    base, x = load_wave(tmp_path / "result.json")
+    assert base == "sidewinding" and x.tolist() == result["x"]
+    (tmp_path / "bad.json").write_text('{"config": {"base_gait": "sidewinding"}, "x": [3, 0]}')
+    with pytest.raises(ValueError, match="7 numbers"):
+        load_wave(tmp_path / "bad.json")
     with pytest.raises(ValueError, match="popsize"):
         SearchConfig(popsize=1).check()
+
+
+def test_the_wave_scan_pairs_each_field_with_the_preset(tmp_path):
+    from cobra_local_nav.gaits import FIELDS
+    from cobra_local_nav.learning.wave_search import SearchConfig, scan
+    cfg = SearchConfig(terrain="T1", base_gait="sidewinding", episodes=2, episode_time=1.0)
+    rows = scan(cfg, tmp_path, (0, 9), 0.2, log=lambda *_: None)
+    assert [r["field"] for r in rows] == [f for f in list(FIELDS) + ["yaw_offset"] for _ in (1, -1)]
+    assert [r["x"] for r in rows[:2]] == [0.2, -0.2] and len({r["preset"] for r in rows}) == 1
+    assert all(abs(r["return"] - r["preset"] - r["diff"]) < 1e-2 for r in rows)
+    assert (tmp_path / "scan.csv").read_text().startswith("field,x,return,preset,diff,sem,z")
+    with pytest.raises(ValueError, match="step"):
+        scan(cfg, tmp_path, (0, 9), 0.0)

@@ -15,7 +15,7 @@ was lost) is answered with the /waypoint sent the first time, not planned again,
 the same whether or not messages were lost.
 
 Faults (README "Failure behaviour"): every subscription is validated
-(cobra_joint_ctrl.msg_checks; nothing raises out of a callback, and the drops are counted
+(cobra_common.msg_checks; nothing raises out of a callback, and the drops are counted
 on /diagnostics); a goal in a wall or out of the map is ERROR with its PlanError code; no
 /odom for ``odom_timeout`` (wall s) while a goal is active is ERROR "localization lost"
 (code 214): no waypoint goes out meanwhile, so /local_nav holds, and the status recovers
@@ -34,10 +34,11 @@ from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 
-from cobra_joint_ctrl.health_ros import Health
-from cobra_joint_ctrl.msg_checks import BadMessage, StampGate, finite_values
-from cobra_joint_ctrl.spin_ros import LATCHED_QOS, TICK_QOS, WAYPOINT_QOS, run
-from cobra_joint_ctrl.tick_sync import stamp_ns
+from cobra_common.contract import yaw_of
+from cobra_common.health_ros import Health
+from cobra_common.msg_checks import BadMessage, StampGate, finite_values
+from cobra_common.spin_ros import LATCHED_QOS, TICK_QOS, WAYPOINT_QOS, run
+from cobra_common.tick_sync import stamp_ns
 from cobra_planner.costmap import Costmap
 from cobra_planner.grid_astar import PlanError
 from cobra_planner.navigator import ERROR, OK, NavConfig, Navigator
@@ -76,10 +77,6 @@ def _descriptor(name: str) -> ParameterDescriptor:
     elif isinstance(rng, tuple):
         d.floating_point_range = [FloatingPointRange(from_value=float(rng[0]), to_value=float(rng[1]), step=0.0)]
     return d
-
-
-def yaw_of(q) -> float:
-    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
 
 
 def pose(stamp, x, y, yaw) -> PoseStamped:

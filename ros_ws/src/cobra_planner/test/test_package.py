@@ -20,5 +20,5 @@ def test_the_node_is_an_entry_point_and_its_parameters_are_the_nodes():
 def test_package_xml_declares_what_the_code_imports():
     xml = (PACKAGE / "package.xml").read_text()
     assert "<package format=\"3\">" in xml
-    for dep in ("rclpy", "nav_msgs", "geometry_msgs", "diagnostic_msgs", "cobra_joint_ctrl"):
+    for dep in ("rclpy", "nav_msgs", "geometry_msgs", "diagnostic_msgs", "cobra_common"):
         assert f">{dep}<" in xml, dep

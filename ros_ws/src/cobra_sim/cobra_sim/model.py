@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from cobra_common.contract import joint_name
 from cobra_sim.params import RobotParams
 from cobra_sim.tactile import TaxelLayout
 from cobra_sim.worlds import World
@@ -42,10 +43,6 @@ class ModelInfo:
 
 def link_name(i: int) -> str:
     return f"link_{i + 1}"
-
-
-def joint_name(j: int) -> str:
-    return f"joint_{j + 1}"
 
 
 def build_spec(params: RobotParams, world: World, touch_reference: bool = False,

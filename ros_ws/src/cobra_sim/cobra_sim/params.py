@@ -14,7 +14,7 @@ from typing import Any
 
 import yaml
 
-from cobra_sim.resources import config_path
+from cobra_common.contract import robot_yaml
 
 
 class ParamError(ValueError):
@@ -154,8 +154,8 @@ def _check_consistency(p: RobotParams) -> None:
 
 
 def load_robot_params(path: str | Path | None = None) -> RobotParams:
-    """Load and validate a robot YAML file (default: the package's config/robot.yaml)."""
-    path = Path(path) if path is not None else config_path("robot.yaml")
+    """Load and validate a robot YAML file (default: the model's, cobra_common's config/robot.yaml)."""
+    path = Path(path) if path is not None else robot_yaml()
     try:
         data = yaml.safe_load(Path(path).read_text())
     except FileNotFoundError:

@@ -1,6 +1,6 @@
 """Where this package's installed files live (its share/ directory, via the ament index)."""
 
-from cobra_joint_ctrl.share import share_file
+from cobra_common.share import share_file
 
 
 def config_path(name: str):

@@ -15,8 +15,8 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState, PointCloud2, PointField
 
-from cobra_joint_ctrl.spin_ros import JOINT_NAMES
-from cobra_joint_ctrl.tick_sync import split_ns
+from cobra_common.contract import JOINT_NAMES
+from cobra_common.tick_sync import split_ns
 
 
 # /tactile point layout: float32 x, y, z (odom frame, m), float32 force (N), uint16 link.

@@ -11,7 +11,7 @@ Modes (parameter ``mode``):
   held (zero-order hold). A command older than 50 ms of sim time is stale: the joints hold
   their position (a PID of cobra_joint_ctrl on the posture they had), and the node says so.
 
-Faults (README "Failure behaviour"), reported on /diagnostics (cobra_joint_ctrl.health_ros):
+Faults (README "Failure behaviour"), reported on /diagnostics (cobra_common.health_ros):
 - a /joint_commands message with a wrong-size or infinite effort, unknown joint names, or a
   stamp ahead of the sim's clock is dropped with a throttled warning (joints given by name in
   another order are reordered; NaN means "no torque" on that joint); in lockstep the tick
@@ -34,11 +34,11 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState, PointCloud2
 
-from cobra_joint_ctrl.health_ros import OK, WARN, Health
-from cobra_joint_ctrl.msg_checks import BadMessage, joint_array, joint_order
-from cobra_joint_ctrl.spin_ros import TICK_QOS, LATCHED_QOS, run
+from cobra_common.health_ros import OK, WARN, Health
+from cobra_common.msg_checks import BadMessage, joint_array, joint_order
+from cobra_common.spin_ros import TICK_QOS, LATCHED_QOS, run
+from cobra_common.tick_sync import stamp_ns
 from cobra_joint_ctrl.pid import JointPID, load_gains
-from cobra_joint_ctrl.tick_sync import stamp_ns
 from cobra_sim import ros_io
 from cobra_sim.core import CobraSim, SimulationDiverged
 from cobra_sim.params import ParamError, load_robot_params

@@ -107,7 +107,7 @@ def _config_text() -> str:
 
 
 def _worlds_schema() -> dict:
-    from cobra_joint_ctrl.yaml_config import integer, mapping_of, number, record
+    from cobra_common.yaml_config import integer, mapping_of, number, record
     layer = record({"amplitude": number(0.0, 10.0), "wavelength": number(0.0, 1000.0, exclusive_lo=True),
                     "octaves": integer(1, 10), "ridged": {"type": "boolean"}})
     terrain = record({"description": {"type": "string"}, "friction": number(0.0, 5.0, exclusive_lo=True),
@@ -130,7 +130,7 @@ def _worlds_schema() -> dict:
 
 @lru_cache(maxsize=1)
 def _checked_config() -> str:
-    from cobra_joint_ctrl.yaml_config import ConfigError, check
+    from cobra_common.yaml_config import ConfigError, check
     try:
         data = yaml.safe_load(_config_text())
     except yaml.YAMLError as exc:

@@ -55,3 +55,12 @@ def test_imu_site_in_head(built):
 def test_touch_reference_variant():
     model, info, _ = build_model(load_robot_params(), make_terrain("T1", 0), touch_reference=True)
     assert info.n_touch == 207 and model.nsite == 1 + 207
+
+
+def test_the_model_is_the_contract(built):
+    from cobra_common.contract import JOINT_NAMES, N_TAXELS
+    from cobra_sim.tactile import TaxelLayout
+    model, _, _ = built
+    hinges = [j for j in range(model.njnt) if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE]
+    assert [model.joint(j).name for j in hinges] == JOINT_NAMES
+    assert TaxelLayout.from_params(load_robot_params()).n_taxels == N_TAXELS

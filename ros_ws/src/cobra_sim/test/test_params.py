@@ -1,12 +1,12 @@
 import pytest
 import yaml
 
+from cobra_common.contract import robot_yaml
 from cobra_sim.params import ParamError, load_robot_params, params_from_dict
-from cobra_sim.resources import config_path
 
 
 def raw():
-    return yaml.safe_load(config_path("robot.yaml").read_text())
+    return yaml.safe_load(robot_yaml().read_text())
 
 
 def test_default_file_is_valid():

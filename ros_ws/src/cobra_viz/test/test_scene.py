@@ -8,14 +8,13 @@ import pytest
 from rclpy.serialization import serialize_message
 from std_msgs.msg import UInt8MultiArray
 
+from cobra_common.contract import N_JOINTS, N_LINKS, N_TAXELS
 from cobra_local_nav.gaits import gait_names
 from cobra_local_nav.scripted import GaitRunner
 from cobra_sim import ros_io
 from cobra_sim.env import CobraTerrainEnv
 from cobra_viz import schemas
 from cobra_viz.scene import FORCE_FULL_SCALE, SCENE, SCENE_TOPICS, SceneBuilder
-
-N_LINKS, N_TAXELS = 12, 207
 
 
 @pytest.fixture(scope="module")
@@ -60,7 +59,7 @@ def test_a_frame_holds_the_capsules_the_taxels_the_gaits_the_plan_and_the_transf
     frame = {t: schemas.decode(data, kind) for t, kind, data, _ in out}
     entities = {e.id: e for e in frame["/scene/robot"].entities}
     robot, taxels = entities["robot"], entities["taxels"]
-    assert len(robot.cylinders) == N_LINKS and len(robot.spheres) == 2 * N_LINKS + 11
+    assert len(robot.cylinders) == N_LINKS and len(robot.spheres) == 2 * N_LINKS + N_JOINTS
     assert len(taxels.spheres) == N_TAXELS
     forces = scene.taxels[1]                             # as /tactile carried them
     assert (forces > 0).any() and (forces == 0).any()

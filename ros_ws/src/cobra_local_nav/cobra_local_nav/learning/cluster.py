@@ -6,7 +6,7 @@ already exists (``address``; README "Training on a cluster"). Joining one:
 
 - **The job ships its own code.** The workspace's packages (``WORKSPACE``) are copied into a
   staging folder, each with its share/ files (config YAML, shipped policies) inside it as
-  ``_share/``, where ``cobra_joint_ctrl.share.share_file`` looks first. They go to the cluster
+  ``_share/``, where ``cobra_common.share.share_file`` looks first. They go to the cluster
   as the job's ``runtime_env`` ``py_modules``. A node therefore needs only the pinned
   requirements.txt (``scripts/ray_node.py`` prepares one and starts Ray on it).
 - **Token authentication.** Ray sends its token only when ``RAY_AUTH_MODE=token``, and, for an
@@ -41,10 +41,10 @@ import sys
 import tempfile
 from pathlib import Path
 
-from cobra_joint_ctrl.share import SHIPPED as SHIPPED_SHARE, share_file   # a shipped package's share/ files
+from cobra_common.share import SHIPPED as SHIPPED_SHARE, share_file   # a shipped package's share/ files
 from cobra_local_nav.learning.rollout import RolloutWorker
 
-WORKSPACE = ("cobra_joint_ctrl", "cobra_sim", "cobra_local_nav", "cobra_planner")   # ros_ws/src's packages
+WORKSPACE = ("cobra_common", "cobra_joint_ctrl", "cobra_sim", "cobra_local_nav", "cobra_planner")   # ros_ws/src's packages
 SHARE_DIRS = ("config", "policies")
 NUMBA_CACHE = "/tmp/cobra-numba-cache"   # per node: a restarted worker reuses the kernels compiled there
 PREPARE = "python3 scripts/ray_node.py join HOST:PORT (README \"Training on a cluster\")"

@@ -30,7 +30,7 @@ class SearchConfig:
     generations: int = 20
     popsize: int = 10
     episodes: int = 8                      # per candidate and generation
-    sigma0: float = 0.3                    # first step size, in [-1, 1] units
+    sigma0: float = 0.1                    # first step size, in [-1, 1] units (0.3 broke rolling and tumbling)
     episode_time: float = 30.0
     seed: int = 0
 
@@ -38,6 +38,38 @@ class SearchConfig:
         if not (self.generations >= 1 and self.popsize >= 2 and self.episodes >= 1 and 0 < self.sigma0 <= 1):
             raise ValueError(f"wave search: generations >= 1, popsize >= 2, episodes >= 1, 0 < sigma0 <= 1; got {self}")
         return self
+
+
+YAW_OFFSET = 0.1                           # rad at x[6] = 1, as the residual's (BRIEF's delta bound)
+
+
+def wave_policy(base_gait: str, x):
+    """The steered ``base_gait`` with the wave correction ``x`` as a run_episodes policy on
+    CobraCPG-v0's 43 CPG inputs (x = 0: the scripted gait itself)."""
+    from cobra_local_nav.residual import ResidualWave
+    wave, x = ResidualWave(base_gait, scale=1.0, yaw_offset=YAW_OFFSET), np.asarray(x, float)
+
+    class Policy:
+        def reset(self):
+            wave.reset()
+
+        def __call__(self, env, obs):
+            base = env.unwrapped
+            sx, sy, _, yaw = base.sim.robot_frame()
+            return np.concatenate(wave.step(sx, sy, yaw, *base.goal_pos[:2], x)).astype(np.float32)
+    return Policy()
+
+
+def load_wave(path) -> tuple[str, np.ndarray]:
+    """(base gait, x) of a search's result.json: the distribution's mean, not its luckiest draw."""
+    try:
+        result = json.loads(Path(path).read_text())
+        base, x = result["config"]["base_gait"], np.asarray(result["x"], float)
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        raise ValueError(f"{path}: not a wave search's result.json ({err})") from None
+    if x.shape != (RESIDUAL_DIM,) or not np.all(np.abs(x) <= 1.0):
+        raise ValueError(f"{path}: x must be {RESIDUAL_DIM} numbers in [-1, 1], got {result['x']!r}")
+    return base, x
 
 
 class WaveEpisodes:
@@ -49,20 +81,12 @@ class WaveEpisodes:
         self.env = make_env({"id": "CobraCPG-v0", "kwargs": {"tactile": False, "action": "full", "terrain": cfg.terrain,
                                                              "terrain_seeds": list(terrain_seeds),
                                                              "episode_time": cfg.episode_time}})
-        self.wave = ResidualWave(cfg.base_gait, scale=1.0, yaw_offset=0.1)
+        self.base_gait = cfg.base_gait
+        self.wave = ResidualWave(cfg.base_gait, scale=1.0, yaw_offset=YAW_OFFSET)
 
     def returns(self, x: np.ndarray, seeds) -> list[float]:
         from cobra_local_nav.learning.evaluate import run_episodes
-        wave, base = self.wave, self.env.unwrapped
-
-        class Policy:
-            def reset(self):
-                wave.reset()
-
-            def __call__(self, env, obs):
-                sx, sy, _, yaw = base.sim.robot_frame()
-                return np.concatenate(wave.step(sx, sy, yaw, *base.goal_pos[:2], x)).astype(np.float32)
-        return [e["return"] for e in run_episodes(self.env, Policy(), seeds)]
+        return [e["return"] for e in run_episodes(self.env, wave_policy(self.base_gait, x), seeds)]
 
 
 def search(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], log=print) -> dict:
@@ -103,3 +127,35 @@ def search(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], log=pri
                                         "delta": delta.tolist()}}
     (out / "result.json").write_text(json.dumps(result, indent=1))
     return result
+
+
+def scan(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], step: float, log=print) -> list[dict]:
+    """How sensitive the steered preset is to each wave field: x = +step and -step on one field
+    at a time (the rest 0), against x = 0 on the same ``cfg.episodes`` episodes (common random
+    numbers), as a paired difference with its standard error. Writes ``out``/scan.csv."""
+    from cobra_local_nav.gaits import FIELDS
+    from cobra_local_nav.learning.evaluate import paired
+    cfg.check()
+    if not 0 < step <= 1:
+        raise ValueError(f"wave scan: 0 < step <= 1, got {step!r}")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    runner = WaveEpisodes(cfg, terrain_seeds)
+    seeds = [1_000_000 * (cfg.seed + 1) + k for k in range(cfg.episodes)]
+    preset = runner.returns(np.zeros(RESIDUAL_DIM), seeds)
+    rows = []
+    for k, field in enumerate(list(FIELDS) + ["yaw_offset"]):
+        for sign in (1.0, -1.0):
+            x = np.zeros(RESIDUAL_DIM)
+            x[k] = sign * step
+            d = paired(runner.returns(x, seeds), preset)
+            rows.append({"field": field, "x": round(sign * step, 4), "return": round(float(np.mean(preset)) + d["diff"], 3),
+                         "preset": round(float(np.mean(preset)), 3), "diff": round(d["diff"], 3),
+                         "sem": round(d["sem"], 3), "z": round(d["z"], 2)})
+            log(f"{field} {sign * step:+.3f}: {rows[-1]['return']:.1f} against the preset's {rows[-1]['preset']:.1f}, "
+                f"{d['diff']:+.1f} ± {d['sem']:.1f} (z {d['z']:.1f})")
+    with open(out / "scan.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    return rows

@@ -2,7 +2,7 @@
 
 import pytest
 
-from cobra_joint_ctrl.yaml_config import ConfigError, integer, load, mapping_of, number, record
+from cobra_common.yaml_config import ConfigError, integer, load, mapping_of, number, record
 
 SCHEMA = record({"cell": number(0.0, exclusive_lo=True),
                  "terrains": mapping_of(record({"friction": number(0.0, 5.0), "octaves": integer(1, 10)}))},

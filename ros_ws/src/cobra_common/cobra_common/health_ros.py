@@ -5,7 +5,7 @@ run_stack's observer use it; the ROS-free core (msg_checks.py, pid.py, tick_sync
 
 Every node of the stack builds one ``Health``. It
 
-- wraps each subscription callback (``guard``): a ``BadMessage`` (cobra_joint_ctrl.msg_checks)
+- wraps each subscription callback (``guard``): a ``BadMessage`` (cobra_common.msg_checks)
   is dropped with a warning that names the topic and the field, throttled per (topic, field);
   any other exception is logged as an error, throttled, and counted, and never leaves the
   callback (a node never dies of a message);
@@ -28,8 +28,8 @@ import traceback
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.clock import Clock, ClockType
 
-from cobra_joint_ctrl.msg_checks import BadMessage
-from cobra_joint_ctrl.tick_sync import StallClock
+from cobra_common.msg_checks import BadMessage
+from cobra_common.tick_sync import StallClock
 
 OK, WARN, ERROR = DiagnosticStatus.OK, DiagnosticStatus.WARN, DiagnosticStatus.ERROR
 LEVEL_NAMES = {OK: "OK", WARN: "WARN", ERROR: "ERROR"}
@@ -104,7 +104,7 @@ class Health:
         return True
 
     def stall_clock(self, waits_for: str) -> StallClock:
-        """The node's lockstep wait (cobra_joint_ctrl.tick_sync.StallClock), with its two
+        """The node's lockstep wait (cobra_common.tick_sync.StallClock), with its two
         thresholds declared as parameters (changeable at run time; read by ``report_stall``)."""
         from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
         for name, default, top, what in (

@@ -4,7 +4,7 @@ Every data file of the project (worlds.yaml, gaits.yaml, the training configs) i
 it is read: a key the schema does not know is an error that names the key and where it is
 ("worlds.yaml: terrains.T1: unknown key 'frction'"), as are a missing key, a wrong type and a
 value out of its range. The node parameter files (``ros__parameters``) are checked by the
-nodes themselves (cobra_joint_ctrl.spin_ros: an unknown parameter name stops the node).
+nodes themselves (cobra_common.spin_ros: an unknown parameter name stops the node).
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 from types import SimpleNamespace
 
-from cobra_joint_ctrl.tick_sync import ERROR_LEVEL, WARN_LEVEL, AnswerCache, StallClock, StampBuffer, split_ns, stamp_ns
+from cobra_common.tick_sync import ERROR_LEVEL, WARN_LEVEL, AnswerCache, StallClock, StampBuffer, split_ns, stamp_ns
 
 
 def test_stamps_round_trip_between_time_and_nanoseconds():

@@ -1,4 +1,4 @@
-"""What every node shares: the contract's joint names and QoS, and main(): init, build the
+"""What every node shares: the contract's QoS, and main(): init, build the
 node, spin it, shut down cleanly.
 
 The executor. In rclpy the executor, not DDS, is the cost of a message: the
@@ -28,8 +28,7 @@ import rclpy
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-# The interface contract every node and tool shares (README, "The ROS 2 stack").
-JOINT_NAMES = [f"joint_{i}" for i in range(1, 12)]
+# The QoS of the contract's topics (its names and counts: cobra_common.contract).
 # Tick topics: reliable (a lost message would stall lockstep), keep the last 10, volatile.
 TICK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE)
 # /waypoint: as TICK_QOS, but kept for a late-joining subscriber. The planner answers the /odom

@@ -2,7 +2,7 @@ import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 
-from cobra_joint_ctrl.spin_ros import executor_kind, make_executor
+from cobra_common.spin_ros import executor_kind, make_executor
 
 
 @pytest.fixture

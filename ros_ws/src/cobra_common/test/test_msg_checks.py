@@ -1,4 +1,4 @@
-"""Validation of incoming messages (cobra_joint_ctrl.msg_checks)."""
+"""Validation of incoming messages (cobra_common.msg_checks)."""
 
 import math
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from cobra_joint_ctrl.msg_checks import BadMessage, StampGate, finite_values, joint_array, joint_order
+from cobra_common.msg_checks import BadMessage, StampGate, finite_values, joint_array, joint_order
 
 NAMES = [f"joint_{i}" for i in range(1, 12)]
 

@@ -3,7 +3,7 @@
 The models are ros2_controllers' forward_command_controller and pid_controller: a message
 that does not fit is dropped, whole, with a reason that names the topic and the field, and
 the controller goes on with what it had. ``BadMessage`` carries that reason; the node turns
-it into a throttled warning and a drop count (cobra_joint_ctrl.health_ros).
+it into a throttled warning and a drop count (cobra_common.health_ros).
 
 - ``joint_array``: a JointState field as an array in contract order (joint_1..joint_11).
   Names given in another order are reordered by name (what ros2_control's

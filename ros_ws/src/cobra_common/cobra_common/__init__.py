@@ -1,0 +1,1 @@
+"""What every COBRA package shares (the contract, the spin loop, health, message checks, lockstep stamps, config schema)."""
