@@ -227,3 +227,23 @@ def test_state_dict_keeps_the_checkpoint_layout():
     again = SAC(4, 2, SACConfig(hidden=(8, 8)), seed=5)
     again.load_state_dict(state)
     assert all(g["fused"] for opt in (again.actor_opt, again.critic_opt, again.alpha_opt) for g in opt.param_groups)
+
+
+def test_the_smoothness_term_holds_the_action_across_consecutive_states():
+    """A bandit whose best action flips sign with the state (r = a * s, s = +-1, next state -s):
+    without CAPS' term the actor follows the sign, with a heavy one it barely moves between the
+    two states (Mysore et al. 2021, eq. 4)."""
+    def spread(weight):
+        sac = SAC(1, 1, SACConfig(hidden=(32, 32), batch_size=128, lr=3e-3, init_alpha=0.01, smooth_weight=weight),
+                  seed=0)
+        rng = np.random.default_rng(0)
+        s = rng.choice([-1.0, 1.0], (2000, 1)).astype(np.float32)
+        a = rng.uniform(-1, 1, (2000, 1)).astype(np.float32)
+        buf = ReplayBuffer(1, 1, 5000, seed=0)
+        buf.add_batch({"obs": s, "act": a, "rew": a[:, 0] * s[:, 0], "next_obs": -s, "done": np.ones(2000)})
+        for _ in range(400):
+            sac.update(buf.sample(128))
+        with torch.no_grad():
+            act, _ = sac.actor(torch.tensor([[1.0], [-1.0]]), deterministic=True)
+        return float(act[0] - act[1])
+    assert spread(0.0) > 1.0 and abs(spread(50.0)) < 0.3

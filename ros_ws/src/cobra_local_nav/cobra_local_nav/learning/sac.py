@@ -55,6 +55,7 @@ class SACConfig:
     layer_norm: bool = False               # LayerNorm in the critics' hidden layers
     zero_mean_init: bool = False           # the actor's mean layer starts at zero (a residual's base)
     init_log_std: float | None = None      # the actor's first log-std (its bias; weights zeroed)
+    smooth_weight: float = 0.0             # lambda_T of CAPS' temporal smoothness term (below; 0: off)
 
 
 def mlp(sizes, out_act=None, layer_norm: bool = False) -> nn.Sequential:
@@ -217,6 +218,13 @@ class SAC:
         held = {k: v.detach() for k, v in self.critic.named_parameters()}
         q1p, q2p = torch.func.functional_call(self.critic, held, (obs, a))
         actor_loss = (alpha * logp - torch.min(q1p, q2p)).mean()
+        if self.config.smooth_weight > 0:
+            # Temporal smoothness (Mysore et al. 2021, "Regularizing Action Policies for Smooth
+            # Control with Reinforcement Learning" (CAPS), eq. 4): the deterministic action
+            # should not jump between consecutive states, ||pi(s) - pi(s')||^2.
+            a_now, _ = self.actor(obs, deterministic=True)
+            a_next, _ = self.actor(nxt, deterministic=True)
+            actor_loss = actor_loss + self.config.smooth_weight * (a_now - a_next).pow(2).sum(-1).mean()
         bc_frac = 0.0
         if demo is not None and bc_weight > 0:
             # Behaviour cloning with the Q-filter (Nair et al. 2018, "Overcoming Exploration
