@@ -143,3 +143,23 @@ def test_plan_waypoints_replan_and_unreachable_goal(planner):
     assert spin_until(lambda: len(got["waypoint"]) > n)
     held = got["waypoint"][-1].pose.position
     assert (held.x, held.y) == (x, y) and proc.poll() is None
+
+
+def test_a_goal_before_the_map_is_answered_with_the_plans_first_waypoint(planner):
+    """The order of the failed lockstep run (/odom, then the goal, then /map): the /odom of t
+    gets no waypoint while there is no map, and its first /waypoint, when the map comes, is the
+    plan's, stamped t; not a hold at the robot's own pose, which /local_nav would take as the
+    waypoint of t (the run would depend on which of /map and /goal_pose came first)."""
+    node, pubs, got, spin_until, proc, tmp = planner
+    pubs["odom"].publish(odom(0.0, 5.0, 5.0))
+    time.sleep(0.5)
+    pubs["goal"].publish(goal(35.0, 5.0))
+    assert spin_until(lambda: any("waiting for /map" in s.message for s in got["status"])), \
+        (tmp / "planner.log").read_text()
+    assert not got["waypoint"]
+    pubs["map"].publish(corridor())
+    assert spin_until(lambda: got["waypoint"]), (tmp / "planner.log").read_text()
+    first = got["waypoint"][0]
+    assert (first.header.stamp.sec, first.header.stamp.nanosec) == (0, 0)
+    assert math.hypot(first.pose.position.x - 5.0, first.pose.position.y - 5.0) > 1.0
+    assert len(got["waypoint"]) == 1 and proc.poll() is None

@@ -105,11 +105,15 @@ class Navigator:
         return self.status
 
     def update(self, x: float, y: float, yaw: float = 0.0):
-        """The waypoint (x, y, yaw) for the robot at (x, y), and the status; None before a goal."""
+        """The waypoint (x, y, yaw) for the robot at (x, y), and the status; None before a goal or a map."""
         self.pose = (float(x), float(y))
         if self.goal is None:
             return None, self.status
-        if self.route is None and self.hold is None and self.costmap is not None:
+        if self.costmap is None:
+            # No map yet: no waypoint at all (not a hold at the robot's pose), so that a goal
+            # that came before the map gives the same first waypoint as one that came after it.
+            return None, self.status
+        if self.route is None and self.hold is None:
             self._plan(None)                  # the goal came before the first /map or /odom
         if self.route is None:
             if self.hold is None:

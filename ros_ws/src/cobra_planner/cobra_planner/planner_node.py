@@ -133,6 +133,11 @@ class PlannerNode(Node):
             raise BadMessage("/map", "data", str(exc)) from None
         self.get_logger().info(f"map {info.width}x{info.height} cells of {info.resolution} m")
         self.after(self.nav.set_map(costmap), stamp_ns(msg.header.stamp))
+        if self.answered is not None and self.answered[1] is None and self.last_odom is not None:
+            # The newest /odom went unanswered for want of a map (a goal before the map): answer
+            # it now, with the first waypoint of the plan (lockstep waits for it).
+            self.answered = None
+            self.on_odom(self.last_odom)
 
     def on_goal(self, msg: PoseStamped) -> None:
         p, q = msg.pose.position, msg.pose.orientation

@@ -116,3 +116,21 @@ def test_a_non_finite_goal_is_refused_with_its_own_code():
     nav = make_nav()
     status = nav.set_goal(float("nan"), 5.0)
     assert status.level == ERROR and status.code == PlanError.INVALID_GOAL
+
+
+def test_a_goal_before_the_map_gives_no_waypoint_then_the_same_first_waypoint_as_after_it():
+    """Whichever of /map and /goal_pose comes first, the first waypoint is the plan's (a lockstep
+    run is the same run either way); before the map there is no waypoint, not a hold at the
+    robot's own pose."""
+    after = make_nav()
+    after.set_goal(35.0, 5.0)
+    expected, _ = after.update(5.0, 5.0)
+    before = Navigator(NavConfig())
+    assert before.update(5.0, 5.0) == (None, before.status)           # no goal yet
+    status = before.set_goal(35.0, 5.0)
+    assert status.level == WARN and status.code == PlanError.NO_MAP
+    waypoint, status = before.update(5.0, 5.0)
+    assert waypoint is None and "waiting for /map" in status.message
+    assert before.set_map(corridor_map()).message.startswith("planning:")
+    waypoint, _ = before.update(5.0, 5.0)
+    assert np.allclose(waypoint, expected) and np.hypot(waypoint[0] - 5.0, waypoint[1] - 5.0) > 1.0
