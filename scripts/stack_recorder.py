@@ -11,19 +11,14 @@ from pathlib import Path
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
+from cobra_common.contract import TOPIC_TYPES, Topic
 from cobra_common.spin_ros import LATCHED_QOS
 
 
 # Every topic of the interface contract (BRIEF §3), for --record.
-CONTRACT_TOPICS = {
-    "/clock": "rosgraph_msgs/msg/Clock", "/joint_states": "sensor_msgs/msg/JointState",
-    "/imu/data": "sensor_msgs/msg/Imu", "/tactile": "sensor_msgs/msg/PointCloud2", "/odom": "nav_msgs/msg/Odometry",
-    "/map": "nav_msgs/msg/OccupancyGrid", "/goal_pose": "geometry_msgs/msg/PoseStamped", "/plan": "nav_msgs/msg/Path",
-    "/waypoint": "geometry_msgs/msg/PoseStamped", "/navigation/status": "diagnostic_msgs/msg/DiagnosticStatus",
-    "/joint_targets": "sensor_msgs/msg/JointState", "/joint_commands": "sensor_msgs/msg/JointState",
-    "/local_nav/gait_selection": "std_msgs/msg/UInt8MultiArray"}
+CONTRACT_TOPICS = TOPIC_TYPES
 # The live view also carries the nodes' health (Foxglove's diagnostics panels read it).
-LIVE_TOPICS = {**CONTRACT_TOPICS, "/diagnostics": "diagnostic_msgs/msg/DiagnosticArray"}
+LIVE_TOPICS = {**CONTRACT_TOPICS, Topic.DIAGNOSTICS: "diagnostic_msgs/msg/DiagnosticArray"}
 
 
 class BagRecorder:
@@ -76,7 +71,7 @@ class ContractTap:
         for topic in sorted(wanted - set(self.subscriptions)):
             pkg, sub, name = self.topics[topic].split("/")
             cls = getattr(importlib.import_module(f"{pkg}.{sub}"), name)
-            latched = topic in ("/map", "/plan")
+            latched = topic in (Topic.MAP, Topic.PLAN)
             self.subscriptions[topic] = self.node.create_subscription(
                 cls, topic, lambda data, t=topic: self.on_message(t, data),
                 LATCHED_QOS if latched else QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE), raw=True)

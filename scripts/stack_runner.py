@@ -19,7 +19,7 @@ from nav_msgs.msg import Odometry, Path as PathMsg
 from rclpy.node import Node
 from std_msgs.msg import UInt8MultiArray
 
-from cobra_common.contract import yaw_of
+from cobra_common.contract import Topic, yaw_of
 from cobra_common.health_ros import Health
 from cobra_common.msg_checks import StampGate, finite_values
 from cobra_common.tick_sync import stamp_ns
@@ -64,16 +64,16 @@ class Observer(Node):
         self.first_tick_wall = None
         # Guarded like the nodes' callbacks: a bad message never ends the run (cobra_common.health_ros).
         guard = Health(self).guard
-        self.create_subscription(Odometry, "/odom", guard("/odom", self.on_odom), TICK_QOS)
-        self.create_subscription(DiagnosticStatus, "/navigation/status", guard("/navigation/status", self.on_status),
+        self.create_subscription(Odometry, Topic.ODOM, guard(Topic.ODOM, self.on_odom), TICK_QOS)
+        self.create_subscription(DiagnosticStatus, Topic.NAV_STATUS, guard(Topic.NAV_STATUS, self.on_status),
                                  TICK_QOS)
-        self.create_subscription(PathMsg, "/plan", guard("/plan", self.on_plan), LATCHED_QOS)
-        self.create_subscription(PoseStamped, "/waypoint", guard("/waypoint", self.on_waypoint), TICK_QOS)
-        self.create_subscription(UInt8MultiArray, "/local_nav/gait_selection", guard("/local_nav/gait_selection",
+        self.create_subscription(PathMsg, Topic.PLAN, guard(Topic.PLAN, self.on_plan), LATCHED_QOS)
+        self.create_subscription(PoseStamped, Topic.WAYPOINT, guard(Topic.WAYPOINT, self.on_waypoint), TICK_QOS)
+        self.create_subscription(UInt8MultiArray, Topic.GAIT_SELECTION, guard(Topic.GAIT_SELECTION,
                                                                                      self.on_gaits), TICK_QOS)
-        self.create_subscription(DiagnosticArray, "/diagnostics", guard("/diagnostics", self.on_diagnostics), 50)
-        self.create_subscription(PoseStamped, "/goal_pose", guard("/goal_pose", self.on_goal), TICK_QOS)
-        self.goal_pub = self.create_publisher(PoseStamped, "/goal_pose", TICK_QOS)
+        self.create_subscription(DiagnosticArray, Topic.DIAGNOSTICS, guard(Topic.DIAGNOSTICS, self.on_diagnostics), 50)
+        self.create_subscription(PoseStamped, Topic.GOAL, guard(Topic.GOAL, self.on_goal), TICK_QOS)
+        self.goal_pub = self.create_publisher(PoseStamped, Topic.GOAL, TICK_QOS)
         self.last_row_ns = -1
         self.odom_gate = StampGate(max_future_ns=60_000_000_000)   # (the observer may lag; a stray stamp is 2^30 s)
         self.trajectory = None                # a csv.writer: rows go to disk as they come

@@ -59,6 +59,9 @@ def parse(argv=None):
                    "+-STEP on one field at a time, paired with the preset on --episodes episodes (scan.csv)")
     p.add_argument("--sigma0", type=float, default=0.1,
                    help="wave: CMA-ES's first step size, in units of each wave field's half range")
+    p.add_argument("--stds", type=float, nargs=7, metavar="F",
+                   help="wave: a factor on --sigma0 per field (R_yaw R_pitch kappa psi omega delta yaw_offset): "
+                   "small where --scan found a sharp field")
     p.add_argument("--terrain", help="gaits: the curriculum terrain T1..T6")
     p.add_argument("--arch", choices=["dec", "central"], default="dec",
                    help="adaptors: decentralized actors (decSAC) or one centralized actor (SAC)")
@@ -85,8 +88,10 @@ def parse(argv=None):
     p.add_argument("--no-progress", action="store_true", help="no progress bar (log files only)")
     args = p.parse_args(argv)
     if args.what == "wave" and not (args.generations >= 1 and args.popsize >= 2 and args.episodes >= 1
-                                    and 0 < args.sigma0 <= 1 and (args.scan is None or 0 < args.scan <= 1)):
-        p.error("wave: --generations >= 1, --popsize >= 2, --episodes >= 1, 0 < --sigma0 <= 1, 0 < --scan <= 1")
+                                    and 0 < args.sigma0 <= 1 and (args.scan is None or 0 < args.scan <= 1)
+                                    and (args.stds is None or all(0 < v <= 10 for v in args.stds))):
+        p.error("wave: --generations >= 1, --popsize >= 2, --episodes >= 1, 0 < --sigma0 <= 1, 0 < --scan <= 1, "
+                "0 < --stds <= 10")
     if args.what in ("gaits", "wave") and args.terrain not in CURRICULUM:
         p.error(f"--terrain: phase 1 trains on the curriculum terrains {CURRICULUM}, got {args.terrain!r}")
     if args.what not in ("gaits", "wave") and args.terrain is not None:
@@ -216,7 +221,7 @@ def wave(parser, args) -> int:
         parser.error(f"--base: unknown gait {args.base!r}; choose one of {gait_names()}")
     cfg = SearchConfig(terrain=args.terrain, base_gait=args.base, generations=args.generations,
                        popsize=args.popsize, episodes=args.episodes, sigma0=args.sigma0,
-                       seed=args.seed)
+                       seed=args.seed, stds=tuple(args.stds) if args.stds else None)
     out = args.out or ROOT / "out" / "wave" / f"{args.terrain}_{args.base}_seed{args.seed}"
     if args.scan is not None:
         print(f"the {args.base} preset on {args.terrain}, each wave field at +-{args.scan} (of its half range), "

@@ -9,6 +9,8 @@ or taxels changes the contract in one place (BRIEF.md §3; docs/the_ros_2_stack.
   /joint_commands carry them in that order);
 - ``N_TAXELS`` taxels, the points of /tactile in taxel-id order;
 - the frames: ``map`` -> ``odom`` -> ``base_link``;
+- the topics: ``Topic``'s names and ``TOPIC_TYPES`` (BRIEF.md §3's table, name -> message type),
+  which every node, the recorder and the live view use instead of typing a name again;
 - one yaw-from-quaternion, for the orientation of a message (a rotation about z;
   REP-103: x forward, z up, yaw counter-clockwise).
 
@@ -26,6 +28,34 @@ import yaml
 from cobra_common.share import share_file
 
 MAP_FRAME, ODOM_FRAME, BASE_FRAME = "map", "odom", "base_link"
+
+
+class Topic:
+    """The contract's topic names (BRIEF.md §3; their QoS: cobra_common.spin_ros)."""
+    CLOCK = "/clock"
+    JOINT_STATES = "/joint_states"
+    IMU = "/imu/data"
+    TACTILE = "/tactile"
+    ODOM = "/odom"
+    MAP = "/map"
+    GOAL = "/goal_pose"
+    PLAN = "/plan"
+    WAYPOINT = "/waypoint"
+    NAV_STATUS = "/navigation/status"
+    JOINT_TARGETS = "/joint_targets"
+    JOINT_COMMANDS = "/joint_commands"
+    GAIT_SELECTION = "/local_nav/gait_selection"
+    DIAGNOSTICS = "/diagnostics"          # every node's health (not in §3's table: ROS's own)
+
+
+# Every topic of BRIEF.md §3's table and its message type (what --record keeps in a bag).
+TOPIC_TYPES = {
+    Topic.CLOCK: "rosgraph_msgs/msg/Clock", Topic.JOINT_STATES: "sensor_msgs/msg/JointState",
+    Topic.IMU: "sensor_msgs/msg/Imu", Topic.TACTILE: "sensor_msgs/msg/PointCloud2", Topic.ODOM: "nav_msgs/msg/Odometry",
+    Topic.MAP: "nav_msgs/msg/OccupancyGrid", Topic.GOAL: "geometry_msgs/msg/PoseStamped", Topic.PLAN: "nav_msgs/msg/Path",
+    Topic.WAYPOINT: "geometry_msgs/msg/PoseStamped", Topic.NAV_STATUS: "diagnostic_msgs/msg/DiagnosticStatus",
+    Topic.JOINT_TARGETS: "sensor_msgs/msg/JointState", Topic.JOINT_COMMANDS: "sensor_msgs/msg/JointState",
+    Topic.GAIT_SELECTION: "std_msgs/msg/UInt8MultiArray"}
 
 
 def robot_yaml() -> Path:

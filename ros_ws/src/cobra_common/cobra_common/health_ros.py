@@ -28,6 +28,7 @@ import traceback
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.clock import Clock, ClockType
 
+from cobra_common.contract import Topic
 from cobra_common.msg_checks import BadMessage
 from cobra_common.tick_sync import StallClock
 
@@ -45,7 +46,7 @@ class Health:
         self.counters: collections.Counter = collections.Counter()     # node-specific (divergences, ...)
         self.level, self.message = OK, "ok"
         self._said: dict = {}                                          # throttle key -> monotonic time
-        self.pub = node.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        self.pub = node.create_publisher(DiagnosticArray, Topic.DIAGNOSTICS, 10)
         self.wall_timer(1.0, self.publish)
 
     def wall_timer(self, period_s: float, callback):

@@ -33,7 +33,7 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
-from cobra_common.contract import JOINT_NAMES, N_JOINTS
+from cobra_common.contract import JOINT_NAMES, N_JOINTS, Topic
 from cobra_common.health_ros import ERROR, OK, WARN, Health
 from cobra_common.msg_checks import StampGate, joint_array, joint_order
 from cobra_common.spin_ros import TICK_QOS, run
@@ -86,10 +86,10 @@ class JointCtrlNode(Node):
         self.stamps = StampGate(backwards_tolerance_ns=100_000_000 if self.lockstep else 0)
         self.health = Health(self)
         self.stall = self.health.stall_clock("a tick's /joint_targets")
-        self.pub = self.create_publisher(JointState, "/joint_commands", TICK_QOS)
-        self.create_subscription(JointState, "/joint_states", self.health.guard("/joint_states", self.on_states),
+        self.pub = self.create_publisher(JointState, Topic.JOINT_COMMANDS, TICK_QOS)
+        self.create_subscription(JointState, Topic.JOINT_STATES, self.health.guard(Topic.JOINT_STATES, self.on_states),
                                  TICK_QOS)
-        self.create_subscription(JointState, "/joint_targets", self.health.guard("/joint_targets", self.on_targets),
+        self.create_subscription(JointState, Topic.JOINT_TARGETS, self.health.guard(Topic.JOINT_TARGETS, self.on_targets),
                                  TICK_QOS)
         self.health.wall_timer(0.1, self.watchdog)
         self.health.set(WARN, "waiting for /joint_states")

@@ -48,7 +48,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState, PointCloud2
 from std_msgs.msg import UInt8MultiArray
 
-from cobra_common.contract import JOINT_NAMES, N_JOINTS, N_TAXELS, yaw_of
+from cobra_common.contract import JOINT_NAMES, N_JOINTS, N_TAXELS, Topic, yaw_of
 from cobra_common.health_ros import OK, WARN, Health
 from cobra_common.msg_checks import BadMessage, StampGate, finite_values, joint_array, joint_order
 from cobra_common.spin_ros import TICK_QOS, WAYPOINT_QOS, run
@@ -94,11 +94,11 @@ class LocalNavNode(Node):
         self.answers = AnswerCache()             # lockstep: the targets each recent tick was answered with
         self.tick_ns, self.gap_since = None, None  # lockstep: the control tick (learned), a missing tick
         guard = self.health.guard
-        self.pub_targets = self.create_publisher(JointState, "/joint_targets", TICK_QOS)
-        self.pub_gaits = self.create_publisher(UInt8MultiArray, "/local_nav/gait_selection", TICK_QOS)
-        self.create_subscription(JointState, "/joint_states", guard("/joint_states", self.on_states), TICK_QOS)
-        self.create_subscription(Odometry, "/odom", guard("/odom", self.on_odom), TICK_QOS)
-        self.create_subscription(PoseStamped, "/waypoint", guard("/waypoint", self.on_waypoint), WAYPOINT_QOS)
+        self.pub_targets = self.create_publisher(JointState, Topic.JOINT_TARGETS, TICK_QOS)
+        self.pub_gaits = self.create_publisher(UInt8MultiArray, Topic.GAIT_SELECTION, TICK_QOS)
+        self.create_subscription(JointState, Topic.JOINT_STATES, guard(Topic.JOINT_STATES, self.on_states), TICK_QOS)
+        self.create_subscription(Odometry, Topic.ODOM, guard(Topic.ODOM, self.on_odom), TICK_QOS)
+        self.create_subscription(PoseStamped, Topic.WAYPOINT, guard(Topic.WAYPOINT, self.on_waypoint), WAYPOINT_QOS)
         # Touch and IMU for the learned policies (the Adaptors read the last 1 s of taxels);
         # the scripted policies steer from /odom and /waypoint alone. Kept serialized (raw=True:
         # no deserialization at 100 Hz and 50 Hz while a scripted policy runs), parsed and keyed
@@ -106,9 +106,9 @@ class LocalNavNode(Node):
         # reads the IMU and the taxels stamped t, whichever topic's message came in first.
         self.raw = {"imu": collections.deque(maxlen=20), "tactile": collections.deque(maxlen=80)}
         self.imu, self.tactile = {}, {}          # stamp -> orientation (w, x, y, z) / 207 forces
-        self.create_subscription(PointCloud2, "/tactile", guard("/tactile", lambda data: self.on_sensor("tactile", data)),
+        self.create_subscription(PointCloud2, Topic.TACTILE, guard(Topic.TACTILE, lambda data: self.on_sensor("tactile", data)),
                                  TICK_QOS, raw=True)
-        self.create_subscription(Imu, "/imu/data", guard("/imu/data", lambda data: self.on_sensor("imu", data)),
+        self.create_subscription(Imu, Topic.IMU, guard(Topic.IMU, lambda data: self.on_sensor("imu", data)),
                                  TICK_QOS, raw=True)
         self.health.wall_timer(0.5, self.watchdog)
         self.get_logger().info(f"policy {self.core.policy_name}, policy step {self.period_ns / 1e9} s, "

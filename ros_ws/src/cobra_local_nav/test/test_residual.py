@@ -91,6 +91,17 @@ def test_the_wave_search_writes_its_log_and_a_wave(tmp_path):
         load_wave(tmp_path / "bad.json")
     with pytest.raises(ValueError, match="popsize"):
         SearchConfig(popsize=1).check()
+    with pytest.raises(ValueError, match="stds"):
+        SearchConfig(stds=(1.0, 1.0)).check()
+
+
+def test_the_wave_search_steps_each_field_by_its_own_factor(tmp_path):
+    """stds (cma's CMA_stds): a field given a tiny factor barely moves, the others do."""
+    from cobra_local_nav.learning.wave_search import SearchConfig, search
+    cfg = SearchConfig(terrain="T1", base_gait="sidewinding", generations=2, popsize=4, episodes=1, episode_time=0.5,
+                       sigma0=0.2, stds=(1.0, 1.0, 1e-3, 1.0, 1.0, 1.0, 1.0))
+    x = search(cfg, tmp_path, (0, 9), log=lambda *_: None)["x"]
+    assert abs(x[2]) < 2e-3 and max(abs(v) for i, v in enumerate(x) if i != 2) > 0.02, x
 
 
 def test_the_wave_scan_pairs_each_field_with_the_preset(tmp_path):

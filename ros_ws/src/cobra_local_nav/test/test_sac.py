@@ -247,3 +247,24 @@ def test_the_smoothness_term_holds_the_action_across_consecutive_states():
             act, _ = sac.actor(torch.tensor([[1.0], [-1.0]]), deterministic=True)
         return float(act[0] - act[1])
     assert spread(0.0) > 1.0 and abs(spread(50.0)) < 0.3
+
+
+def test_the_prior_term_holds_a_residual_near_its_base():
+    """A bandit whose return grows a little with the action (r = 0.1 a): without the prior the
+    deterministic action goes to the edge; with prior_weight 1 it stays where the pull and
+    the critic's slope balance, about 0.1 / (2 x 1) = 0.05 from the base (action 0)."""
+    def action(weight):
+        sac = SAC(1, 1, SACConfig(hidden=(32, 32), batch_size=128, lr=3e-3, init_alpha=0.01, prior_weight=weight,
+                                  zero_mean_init=True), seed=0)
+        rng = np.random.default_rng(0)
+        s = rng.uniform(-1, 1, (2000, 1)).astype(np.float32)
+        a = rng.uniform(-1, 1, (2000, 1)).astype(np.float32)
+        buf = ReplayBuffer(1, 1, 5000, seed=0)
+        buf.add_batch({"obs": s, "act": a, "rew": 0.1 * a[:, 0], "next_obs": s, "done": np.ones(2000)})
+        for _ in range(600):
+            sac.update(buf.sample(128))
+        with torch.no_grad():
+            act, _ = sac.actor(torch.tensor([[-0.5], [0.5]]), deterministic=True)
+        return act[:, 0].numpy()
+    free, held = action(0.0), action(1.0)
+    assert free.min() > 0.8 and np.all(np.abs(held) < 0.15), (free, held)

@@ -34,7 +34,7 @@ from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 
-from cobra_common.contract import yaw_of
+from cobra_common.contract import Topic, yaw_of
 from cobra_common.health_ros import Health
 from cobra_common.msg_checks import BadMessage, StampGate, finite_values
 from cobra_common.spin_ros import LATCHED_QOS, TICK_QOS, WAYPOINT_QOS, run
@@ -99,13 +99,13 @@ class PlannerNode(Node):
         self.add_on_set_parameters_callback(self.on_set_parameters)
         self.health = Health(self)
         self.stamps = StampGate()
-        self.pub_plan = self.create_publisher(Path, "/plan", LATCHED_QOS)
-        self.pub_waypoint = self.create_publisher(PoseStamped, "/waypoint", WAYPOINT_QOS)
-        self.pub_status = self.create_publisher(DiagnosticStatus, "/navigation/status", TICK_QOS)
+        self.pub_plan = self.create_publisher(Path, Topic.PLAN, LATCHED_QOS)
+        self.pub_waypoint = self.create_publisher(PoseStamped, Topic.WAYPOINT, WAYPOINT_QOS)
+        self.pub_status = self.create_publisher(DiagnosticStatus, Topic.NAV_STATUS, TICK_QOS)
         guard = self.health.guard
-        self.create_subscription(OccupancyGrid, "/map", guard("/map", self.on_map), LATCHED_QOS)
-        self.create_subscription(Odometry, "/odom", guard("/odom", self.on_odom), TICK_QOS)
-        self.create_subscription(PoseStamped, "/goal_pose", guard("/goal_pose", self.on_goal), TICK_QOS)
+        self.create_subscription(OccupancyGrid, Topic.MAP, guard(Topic.MAP, self.on_map), LATCHED_QOS)
+        self.create_subscription(Odometry, Topic.ODOM, guard(Topic.ODOM, self.on_odom), TICK_QOS)
+        self.create_subscription(PoseStamped, Topic.GOAL, guard(Topic.GOAL, self.on_goal), TICK_QOS)
         self.health.wall_timer(0.5, self.watchdog)
         self.odom_wall = None                 # monotonic time of the last /odom
         self.last_odom = None

@@ -34,6 +34,7 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState, PointCloud2
 
+from cobra_common.contract import Topic
 from cobra_common.health_ros import OK, WARN, Health
 from cobra_common.msg_checks import BadMessage, joint_array, joint_order
 from cobra_common.spin_ros import TICK_QOS, LATCHED_QOS, run
@@ -124,14 +125,14 @@ class SimNode(Node):
         self.n = self.sim.n_joints
         self.links = self.sim.layout.link.astype(np.uint16)
 
-        self.pub_clock = self.create_publisher(Clock, "/clock", TICK_QOS)
-        self.pub_joints = self.create_publisher(JointState, "/joint_states", TICK_QOS)
-        self.pub_imu = self.create_publisher(Imu, "/imu/data", TICK_QOS)
-        self.pub_odom = self.create_publisher(Odometry, "/odom", TICK_QOS)
-        self.pub_tactile = self.create_publisher(PointCloud2, "/tactile", TICK_QOS)
-        self.pub_map = self.create_publisher(OccupancyGrid, "/map", LATCHED_QOS)
+        self.pub_clock = self.create_publisher(Clock, Topic.CLOCK, TICK_QOS)
+        self.pub_joints = self.create_publisher(JointState, Topic.JOINT_STATES, TICK_QOS)
+        self.pub_imu = self.create_publisher(Imu, Topic.IMU, TICK_QOS)
+        self.pub_odom = self.create_publisher(Odometry, Topic.ODOM, TICK_QOS)
+        self.pub_tactile = self.create_publisher(PointCloud2, Topic.TACTILE, TICK_QOS)
+        self.pub_map = self.create_publisher(OccupancyGrid, Topic.MAP, LATCHED_QOS)
         self.health = Health(self)
-        self.create_subscription(JointState, "/joint_commands", self.health.guard("/joint_commands", self.on_command),
+        self.create_subscription(JointState, Topic.JOINT_COMMANDS, self.health.guard(Topic.JOINT_COMMANDS, self.on_command),
                                  TICK_QOS)
 
         self.ticks = 0

@@ -56,6 +56,8 @@ class SACConfig:
     zero_mean_init: bool = False           # the actor's mean layer starts at zero (a residual's base)
     init_log_std: float | None = None      # the actor's first log-std (its bias; weights zeroed)
     smooth_weight: float = 0.0             # lambda_T of CAPS' temporal smoothness term (below; 0: off)
+    prior_weight: float = 0.0              # a pull of the deterministic action toward 0 (a residual's
+                                           # base; below; 0: off)
 
 
 def mlp(sizes, out_act=None, layer_norm: bool = False) -> nn.Sequential:
@@ -225,6 +227,15 @@ class SAC:
             a_now, _ = self.actor(obs, deterministic=True)
             a_next, _ = self.actor(nxt, deterministic=True)
             actor_loss = actor_loss + self.config.smooth_weight * (a_now - a_next).pow(2).sum(-1).mean()
+        if self.config.prior_weight > 0:
+            # A residual's prior: the base gait (action 0) until the critics say otherwise,
+            # beta ||tanh(mu(s))||^2: the policy regularization of behaviour-regularized
+            # actor-critic (Wu et al. 2019, "Behavior Regularized Offline Reinforcement
+            # Learning"), with the base as the behaviour policy and a squared distance as the
+            # divergence. The mean moves by about dQ/da / (2 beta), so a critic that is still
+            # poorly fit cannot carry the gait far from its base.
+            a_det, _ = self.actor(obs, deterministic=True)
+            actor_loss = actor_loss + self.config.prior_weight * a_det.pow(2).sum(-1).mean()
         bc_frac = 0.0
         if demo is not None and bc_weight > 0:
             # Behaviour cloning with the Q-filter (Nair et al. 2018, "Overcoming Exploration

@@ -98,8 +98,10 @@ class TrainConfig:
             raise ValueError(f"training config: warmup must be one of {allowed} for {cfg.algo}, got {cfg.warmup!r}")
         if cfg.sac.bc_loss not in ("log_prob", "mse"):
             raise ValueError(f"training config: sac.bc_loss must be log_prob or mse, got {cfg.sac.bc_loss!r}")
-        if not (isinstance(cfg.sac.smooth_weight, (int, float)) and cfg.sac.smooth_weight >= 0):
-            raise ValueError(f"training config: sac.smooth_weight must be a number >= 0, got {cfg.sac.smooth_weight!r}")
+        for key in ("smooth_weight", "prior_weight"):
+            value = getattr(cfg.sac, key)
+            if not (isinstance(value, (int, float)) and not isinstance(value, bool) and value >= 0):
+                raise ValueError(f"training config: sac.{key} must be a number >= 0, got {value!r}")
         if cfg.algo == "discrete_sac" and (cfg.bc_updates or cfg.warmup_entropy):
             raise ValueError("training config: bc_updates and warmup_entropy are for sac (discrete_sac's warm "
                              "start is critic_warmup, its target entropy discrete.target_entropy_fraction)")

@@ -33,10 +33,14 @@ class SearchConfig:
     sigma0: float = 0.1                    # first step size, in [-1, 1] units (0.3 broke rolling and tumbling)
     episode_time: float = 30.0
     seed: int = 0
+    stds: tuple | None = None              # per field (the 6 wave fields, the yaw offset), a factor on
+                                           # sigma0 (cma's CMA_stds): small where a scan found a sharp field
 
     def check(self) -> "SearchConfig":
         if not (self.generations >= 1 and self.popsize >= 2 and self.episodes >= 1 and 0 < self.sigma0 <= 1):
             raise ValueError(f"wave search: generations >= 1, popsize >= 2, episodes >= 1, 0 < sigma0 <= 1; got {self}")
+        if self.stds is not None and not (len(self.stds) == RESIDUAL_DIM and all(0 < v <= 10 for v in self.stds)):
+            raise ValueError(f"wave search: stds must be {RESIDUAL_DIM} factors in (0, 10], got {self.stds!r}")
         return self
 
 
@@ -96,8 +100,10 @@ def search(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], log=pri
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     runner = WaveEpisodes(cfg, terrain_seeds)
-    es = cma.CMAEvolutionStrategy(np.zeros(RESIDUAL_DIM), cfg.sigma0,
-                                  {"bounds": [-1.0, 1.0], "popsize": cfg.popsize, "seed": cfg.seed + 1, "verbose": -9})
+    options = {"bounds": [-1.0, 1.0], "popsize": cfg.popsize, "seed": cfg.seed + 1, "verbose": -9}
+    if cfg.stds is not None:
+        options["CMA_stds"] = list(cfg.stds)
+    es = cma.CMAEvolutionStrategy(np.zeros(RESIDUAL_DIM), cfg.sigma0, options)
     rows, best = [], (-np.inf, np.zeros(RESIDUAL_DIM))
     with open(out / "search.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, ["generation", "best", "mean", "preset", "sigma", "x_mean"])

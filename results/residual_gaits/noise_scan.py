@@ -1,0 +1,59 @@
+#!/usr/bin/env python3
+"""Which residual fields a gait tolerates changing from one policy step to the next: the run's
+base (its config's env, the residual action at 0) with i.i.d. Gaussian noise of std STD on one
+residual field at a time (then on all), redrawn every policy step (0.5 s), as SAC's warm-up and
+a state-dependent actor move them, on the run's selection episodes (reset seeds 10000+,
+training fields), against the base on the same episodes (paired). Writes noise_scan.csv beside
+the config. Run: .venv/bin/python results/residual_gaits/noise_scan.py results/residual_gaits/T6_wave 0.3 10
+(docs/residual_gaits.md, "Session 21")."""
+
+import csv
+import sys
+from pathlib import Path
+
+import yaml
+
+HERE = Path(__file__).resolve().parent
+for pkg in ("cobra_common", "cobra_sim", "cobra_local_nav", "cobra_joint_ctrl"):
+    sys.path.insert(0, str(HERE.parent.parent / "ros_ws" / "src" / pkg))
+import numpy as np  # noqa: E402
+import torch  # noqa: E402
+from cobra_local_nav.gaits import FIELDS  # noqa: E402
+from cobra_local_nav.learning.evaluate import run_episodes  # noqa: E402
+from cobra_local_nav.learning.rollout import make_env  # noqa: E402
+from cobra_sim.worlds import seed_range  # noqa: E402
+
+run, std, n = Path(sys.argv[1]), float(sys.argv[2]), int(sys.argv[3])
+terrain = sys.argv[4] if len(sys.argv) > 4 else run.name.split("_")[0]
+torch.set_num_threads(1)
+cfg = yaml.safe_load((run / "config.yaml").read_text())
+env = make_env({"id": "CobraCPG-v0", "kwargs": {**cfg["env"]["kwargs"], "terrain": terrain,
+                                                 "terrain_seeds": list(seed_range("terrain_train"))}})
+seeds = [10_000 + i for i in range(n)]
+names = list(FIELDS) + ["yaw_offset"]
+
+
+def returns(fields):
+    rng = np.random.default_rng(0)
+
+    def policy(e, obs):
+        a = np.zeros(e.action_space.shape, np.float32)
+        a[fields] = np.clip(rng.normal(0.0, std, len(fields)), -1, 1)
+        return a
+    return np.array([ep["return"] for ep in run_episodes(env, policy, seeds)])
+
+
+base = returns([])
+rows = []
+for label, fields in [(f, [k]) for k, f in enumerate(names)] + [("all", list(range(len(names))))]:
+    r = returns(fields)
+    d = r - base
+    sem = d.std(ddof=1) / np.sqrt(n)
+    rows.append({"field": label, "noise_std": std, "return": round(float(r.mean()), 2),
+                 "base": round(float(base.mean()), 2), "diff": round(float(d.mean()), 2), "sem": round(float(sem), 2),
+                 "z": round(float(d.mean() / sem), 2) if sem > 0 else 0.0})
+    print(rows[-1], flush=True)
+with open(run / "noise_scan.csv", "w", newline="") as f:
+    w = csv.DictWriter(f, list(rows[0]))
+    w.writeheader()
+    w.writerows(rows)
