@@ -44,7 +44,7 @@ from _bootstrap import ROOT, bootstrap  # noqa: E402
 from evaluation.generalization import cell, mixing_cell, mixing_table, paired_table, table, winners_table  # noqa: E402
 
 LIBRARY = [f"M{i}" for i in range(1, 7)]
-LEARNED = LIBRARY + ["cpg", "dr", "rj", "tac", "sac", "adaptive", "adaptive_softmax", "residual_T1", "residual_T3"]
+LEARNED = LIBRARY + ["cpg", "dr", "rj", "tac", "sac", "adaptive", "adaptive_softmax", "residual_T1", "residual_T3", "residual_T6"]
 SCRIPTED = ["scripted_sidewinding", "scripted_lateral_rolling", "scripted_helical_rolling", "scripted_tumbling"]
 MIXING = ["adaptive", "sac", "adaptive_softmax"]
 CAVES = ["rj", "cpg", "dr", "sac", "adaptive", "scripted_sidewinding", "residual_T1"]   # Fig. 10's, and the stack's default

@@ -7,7 +7,8 @@ follows, given the robot's pose and the waypoint. Names (BRIEF §3):
 - ``adaptive`` (gait library + tactile Adaptors; BRIEF's default, not yet config/local_nav.yaml's),
   ``sac``, ``cpg``, ``dr``, ``tac``, the library's gaits ``M1``..``M6``, ``residual_T1`` (a
   residual correction of steered sidewinding, trained on T1: docs/residual_gaits.md; the
-  stack's default) and ``residual_T3`` (the same recipe trained on T3's slope): the trained policies (cobra_local_nav.learned), loaded
+  stack's default), ``residual_T3`` (the same recipe trained on T3's slope) and ``residual_T6``
+  (over T6's CMA-ES wave of tumbling, the phase lags held): the trained policies (cobra_local_nav.learned), loaded
   from the shipped policies folder. A missing, corrupt or mismatched file is refused with the
   reason (and /local_nav keeps its running policy). ``rj`` answers joint targets (no CPG)
   every 0.1 s, its own policy step (a policy's ``period``, where it has one).
@@ -25,7 +26,7 @@ from cobra_common.contract import N_JOINTS
 from cobra_local_nav.gaits import gait_names, get_gait
 
 TRAINED = ("adaptive", "sac", "cpg", "dr", "rj", "tac", "M1", "M2", "M3", "M4", "M5", "M6", "residual_T1",
-           "residual_T3")
+           "residual_T3", "residual_T6")
 
 
 class PolicyError(ValueError):
