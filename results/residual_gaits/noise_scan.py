@@ -4,7 +4,8 @@ base (its config's env, the residual action at 0) with i.i.d. Gaussian noise of 
 residual field at a time (then on all), redrawn every policy step (0.5 s), as SAC's warm-up and
 a state-dependent actor move them, on the run's selection episodes (reset seeds 10000+,
 training fields), against the base on the same episodes (paired). Writes noise_scan.csv beside
-the config. Run: .venv/bin/python results/residual_gaits/noise_scan.py results/residual_gaits/T6_wave 0.3 10
+the config (or, given a config file, <stem>_noise_scan_<terrain>.csv beside it). Run:
+.venv/bin/python results/residual_gaits/noise_scan.py results/residual_gaits/T6_wave 0.3 10
 (docs/residual_gaits.md, "Session 21")."""
 
 import csv
@@ -26,7 +27,10 @@ from cobra_sim.worlds import seed_range  # noqa: E402
 run, std, n = Path(sys.argv[1]), float(sys.argv[2]), int(sys.argv[3])
 terrain = sys.argv[4] if len(sys.argv) > 4 else run.name.split("_")[0]
 torch.set_num_threads(1)
-cfg = yaml.safe_load((run / "config.yaml").read_text())
+# a run folder (its config.yaml; noise_scan.csv beside it) or a config file (<stem>_noise_scan_<terrain>.csv)
+config = run if run.is_file() else run / "config.yaml"
+out = run.parent / f"{run.stem}_noise_scan_{terrain}.csv" if run.is_file() else run / "noise_scan.csv"
+cfg = yaml.safe_load(config.read_text())
 env = make_env({"id": "CobraCPG-v0", "kwargs": {**cfg["env"]["kwargs"], "terrain": terrain,
                                                  "terrain_seeds": list(seed_range("terrain_train"))}})
 seeds = [10_000 + i for i in range(n)]
@@ -53,7 +57,7 @@ for label, fields in [(f, [k]) for k, f in enumerate(names)] + [("all", list(ran
                  "base": round(float(base.mean()), 2), "diff": round(float(d.mean()), 2), "sem": round(float(sem), 2),
                  "z": round(float(d.mean() / sem), 2) if sem > 0 else 0.0})
     print(rows[-1], flush=True)
-with open(run / "noise_scan.csv", "w", newline="") as f:
+with open(out, "w", newline="") as f:
     w = csv.DictWriter(f, list(rows[0]))
     w.writeheader()
     w.writerows(rows)
