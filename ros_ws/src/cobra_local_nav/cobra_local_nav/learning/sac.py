@@ -220,11 +220,12 @@ class SAC:
         held = {k: v.detach() for k, v in self.critic.named_parameters()}
         q1p, q2p = torch.func.functional_call(self.critic, held, (obs, a))
         actor_loss = (alpha * logp - torch.min(q1p, q2p)).mean()
+        if self.config.smooth_weight > 0 or self.config.prior_weight > 0:     # the deterministic action
+            a_now, _ = self.actor(obs, deterministic=True)
         if self.config.smooth_weight > 0:
             # Temporal smoothness (Mysore et al. 2021, "Regularizing Action Policies for Smooth
             # Control with Reinforcement Learning" (CAPS), eq. 4): the deterministic action
             # should not jump between consecutive states, ||pi(s) - pi(s')||^2.
-            a_now, _ = self.actor(obs, deterministic=True)
             a_next, _ = self.actor(nxt, deterministic=True)
             actor_loss = actor_loss + self.config.smooth_weight * (a_now - a_next).pow(2).sum(-1).mean()
         if self.config.prior_weight > 0:
@@ -234,8 +235,7 @@ class SAC:
             # Learning"), with the base as the behaviour policy and a squared distance as the
             # divergence. The mean moves by about dQ/da / (2 beta), so a critic that is still
             # poorly fit cannot carry the gait far from its base.
-            a_det, _ = self.actor(obs, deterministic=True)
-            actor_loss = actor_loss + self.config.prior_weight * a_det.pow(2).sum(-1).mean()
+            actor_loss = actor_loss + self.config.prior_weight * a_now.pow(2).sum(-1).mean()
         bc_frac = 0.0
         if demo is not None and bc_weight > 0:
             # Behaviour cloning with the Q-filter (Nair et al. 2018, "Overcoming Exploration
