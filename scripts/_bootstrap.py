@@ -75,24 +75,43 @@ def workspace_sources() -> list[Path]:
             if p.is_file() and not skip.intersection(p.parts) and p.suffix != ".pyc"]
 
 
+def install_sites() -> list[Path]:
+    """Each built package's site-packages folder under ros_ws/install (what setup.bash puts on
+    PYTHONPATH)."""
+    install = WS / "install"
+    prefixes = sorted(p for p in install.iterdir() if (p / "share" / p.name / "package.xml").exists()) \
+        if install.exists() else []
+    return [p / "lib" / PY_VERSION / "site-packages" for p in prefixes]
+
+
+def link_workspace() -> None:
+    """``.venv``'s cobra_ws.pth names the built packages' site-packages, so that the venv's
+    Python imports them without a sourced setup.bash (a results/ script, `.venv/bin/python -c`);
+    their share/ files are found from the install layout (cobra_common.share)."""
+    pth = VENV / "lib" / PY_VERSION / "site-packages" / "cobra_ws.pth"
+    text = "".join(f"{site}\n" for site in install_sites())
+    if pth.parent.is_dir() and (not pth.exists() or pth.read_text() != text):
+        pth.write_text(text)
+
+
 def ensure_build() -> None:
     stamp = WS / "install" / ".sources.sha256"
     want = _digest(workspace_sources())
     if stamp.exists() and stamp.read_text() == want:
+        link_workspace()
         return
     env = dict(os.environ, PATH=f"{VENV / 'bin'}{os.pathsep}{os.environ.get('PATH', '')}", **NETWORK_ENV)
     _run([str(VENV / "bin" / "colcon"), "build", "--event-handlers", "console_cohesion+",
           "--base-paths", "src"], "building ros_ws with colcon", cwd=WS, env=env)
     stamp.write_text(want)
+    link_workspace()
 
 
 def workspace_env(base: dict | None = None) -> dict:
     """The environment of a shell that sourced ros_ws/install/setup.bash, plus the network rule."""
     env = dict(os.environ if base is None else base)
-    install = WS / "install"
-    prefixes = sorted(p for p in install.iterdir() if (p / "share" / p.name / "package.xml").exists()) \
-        if install.exists() else []
-    sites = [str(p / "lib" / PY_VERSION / "site-packages") for p in prefixes]
+    sites = [str(site) for site in install_sites()]
+    prefixes = [site.parents[2] for site in install_sites()]
 
     def prepend(key, values):
         old = [v for v in env.get(key, "").split(os.pathsep) if v and v not in values]

@@ -25,10 +25,8 @@ import argparse
 import json
 import re
 import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _bootstrap import bootstrap  # noqa: E402
+from _bootstrap import bootstrap
 
 
 def main() -> int:
@@ -71,7 +69,7 @@ def main() -> int:
     if args.what == "train" and args.address and not re.fullmatch(r"[\w.\-]+:\d{1,5}", args.address):
         parser.error(f"--address: expected HOST:PORT, got {args.address!r}")
     bootstrap()
-    from benchmarks import planner as bp, sim as bs, stack as bk, train as bt
+    from cobra_bringup.benchmarks import planner as bp, sim as bs, stack as bk, train as bt
     from cobra_local_nav.learning.cluster import ClusterError
     from cobra_sim.params import ParamError
     run, show = {"sim": (bs.bench_sim, bs.print_sim), "gaits": (bs.bench_gaits, bs.print_gaits),

@@ -20,8 +20,7 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _bootstrap import ROOT, bootstrap  # noqa: E402
+from _bootstrap import ROOT, bootstrap
 
 
 def env_kwargs(env_id: str) -> dict:

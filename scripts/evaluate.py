@@ -22,9 +22,9 @@ markdown table. ``mixing`` measures how far the Adaptors' gait weights are from 
 joint (one-hot: entropy 0) toward the average gait (entropy log m), the paper's softmax
 ablation ({"mixing": {METHOD: {TERRAIN: {"entropy_over_log_m", "max_weight", "return", "n"}}}}).
 Returns are on the 0.5 s policy step (RJ's 0.1 s steps: r1 weighted by 0.2). ``caves`` runs each
-method across each cave through the stack's cores in process (evaluation/caves.py; --json:
+method across each cave through the stack's cores in process (cobra_bringup.evaluation.caves; --json:
 {"runs": [{"cave_seed", "method", "success", "time_s", "path_m", "falls"}]}); ``all`` runs every
-step and writes REPORT.md (evaluation/run_all.py, README "Evaluation"). ``--policy NAME=DIR``
+step and writes REPORT.md (cobra_bringup.evaluation.run_all, README "Evaluation"). ``--policy NAME=DIR``
 (generalization, mixing, caves) runs the policy folder DIR (a run's ``policy/``, before or
 instead of shipping it) as NAME, the other methods as shipped; cave runs then go to out/caves
 unless --out says where. ``--wave NAME=RESULT`` (generalization) adds the method NAME: the steered
@@ -39,9 +39,7 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _bootstrap import ROOT, bootstrap  # noqa: E402
-from evaluation.generalization import cell, mixing_cell, mixing_table, paired_table, table, winners_table  # noqa: E402
+from _bootstrap import ROOT, bootstrap
 
 LIBRARY = [f"M{i}" for i in range(1, 7)]
 LEARNED = LIBRARY + ["cpg", "dr", "rj", "tac", "sac", "adaptive", "adaptive_softmax", "residual_T1", "residual_T3", "residual_T6"]
@@ -53,21 +51,21 @@ DEFAULT_CAVES_OUT = ROOT / "results" / "caves"
 
 def speed_or_tactile(args) -> int:
     """speed: the simulator's real-time factor at 0-207 taxels beside the paper's Table 3
-    (benchmarks/sim.py, as bench.py sim); tactile: the taxel-by-time images of each scripted
+    (cobra_bringup.benchmarks.sim, as bench.py sim); tactile: the taxel-by-time images of each scripted
     gait on flat ground and on the slope (Fig. 2), into --report (default results/)/figures."""
     bootstrap()
     if args.what == "speed":
         from types import SimpleNamespace
-        from benchmarks.sim import bench_sim
-        from evaluation.report import speed_table
+        from cobra_bringup.benchmarks.sim import bench_sim
+        from cobra_bringup.evaluation.report import speed_table
         seconds, repeats = (0.5, 1) if args.quick else (10.0, 5)
         print(f"simulator speed: {seconds} s of sim time x {repeats} repeats per configuration "
               f"(about {1 if args.quick else 4} min)", file=sys.stderr)
         out = bench_sim(SimpleNamespace(seconds=seconds, repeats=repeats, terrain="T2", json=args.json))
         print(json.dumps(out, indent=1) if args.json else speed_table(out))
         return 0
-    from evaluation import figures
-    from evaluation.run_all import tactile_patterns
+    from cobra_bringup.evaluation import figures
+    from cobra_bringup.evaluation.run_all import tactile_patterns
     folder = (args.report or ROOT / "results") / "figures"
     folder.mkdir(parents=True, exist_ok=True)
     seconds = 1.0 if args.quick else 6.0
@@ -109,7 +107,7 @@ def use_policies(p, specs) -> None:
 
 
 def caves(p, args) -> int:
-    """Each method from one corner of each cave to the opposite one (evaluation/caves.py)."""
+    """Each method from one corner of each cave to the opposite one (cobra_bringup.evaluation.caves)."""
     methods = args.methods or CAVES
     bad = [m for m in methods if m not in SCRIPTED + LEARNED or m == "adaptive_softmax"]
     if bad:        # a cave run is /local_nav's policy; the softmax ablation is not one of its names
@@ -123,7 +121,7 @@ def caves(p, args) -> int:
     if args.policy and args.out == DEFAULT_CAVES_OUT:       # not over the shipped policies' runs
         args.out = ROOT / "out" / "caves"
     import multiprocessing as mp
-    from evaluation.caves import run_job, write_run
+    from cobra_bringup.evaluation.caves import run_job, write_run
     from cobra_local_nav.policies import PolicyError, make_policy
     for m in methods:                          # refuse an unloadable policy before the runs
         try:
@@ -147,7 +145,7 @@ def caves(p, args) -> int:
     if args.json:
         print(json.dumps({"runs": runs, "time_limit_s": args.time_limit}, indent=1))
     else:
-        from evaluation.caves import cave_table
+        from cobra_bringup.evaluation.caves import cave_table
         print(cave_table(runs, methods))
     return 0
 
@@ -209,7 +207,7 @@ def main(argv=None) -> int:
         from cobra_sim.worlds import seed_list
         args.cave_seeds = args.cave_seeds or seed_list("cave_eval")
         args.terrain_seeds = args.terrain_seeds or None
-        from evaluation.run_all import run_all
+        from cobra_bringup.evaluation.run_all import run_all
         return run_all(args, SCRIPTED + LEARNED, ROOT, "python3 scripts/evaluate.py " + " ".join(argv or sys.argv[1:]))
     if args.methods is None:                   # with --wave and no --methods: the waves alone
         args.methods = [] if args.waves else SCRIPTED + LEARNED if args.what == "generalization" else list(MIXING)
@@ -228,6 +226,7 @@ def main(argv=None) -> int:
     bootstrap()
     use_policies(p, args.policy)
     import multiprocessing as mp
+    from cobra_bringup.evaluation.generalization import cell, mixing_cell, mixing_table, paired_table, table, winners_table
     import numpy as np
     from cobra_sim.worlds import adaptation_terrain_names, terrain_names
     known = terrain_names() + adaptation_terrain_names()
@@ -240,7 +239,7 @@ def main(argv=None) -> int:
     methods = [m for m in args.methods if m not in missing]
     if missing:
         print(f"not shipped (shown as missing): {missing}", file=sys.stderr)
-    from cobra_local_nav.learning.evaluate import episode_pairs, summary
+    from cobra_local_nav.learning.episodes import episode_pairs, summary
     from cobra_sim.worlds import seed_range
     terrain_seeds = tuple(args.terrain_seeds) if args.terrain_seeds else seed_range("terrain_eval")
     train = seed_range("terrain_train")

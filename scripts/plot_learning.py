@@ -19,8 +19,7 @@ import csv
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _bootstrap import ROOT  # noqa: E402
+from _bootstrap import ROOT
 
 POLICIES = ROOT / "ros_ws" / "src" / "cobra_local_nav" / "policies"
 LEFT = [f"M{i}" for i in range(1, 7)] + sorted(d.name for d in POLICIES.glob("residual_*") if d.is_dir())

@@ -25,8 +25,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _bootstrap import bootstrap  # noqa: E402
+from _bootstrap import bootstrap
 
 
 def parse(argv=None):

@@ -11,8 +11,7 @@ import argparse
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _bootstrap import bootstrap  # noqa: E402
+from _bootstrap import bootstrap
 
 
 def main(argv=None) -> int:

@@ -18,7 +18,7 @@ the plan and the CoM path), the nodes' logs and, with --record, bag/ (rosbag2, M
 3D scene). --foxglove serves the same topics and scene live to Foxglove (docs/seeing_the_robot.md). Exit status 0 means the goal was reached.
 The trajectory is written as the run goes, and summary.json says "interrupted" until the run
 ends, so a killed run leaves both readable. The nodes die with run_stack.py, even on SIGKILL
-(scripts/stack_processes.py); --restart-policy restart starts a crashed /local_nav or /planner again.
+(cobra_bringup.stack_processes); --restart-policy restart starts a crashed /local_nav or /planner again.
 A stalled lockstep stack (a node waiting past its lockstep_warn_after) shows "stalled: waiting
 for X" on the progress line, and summary.json counts the stalls and their wall time.
 
@@ -39,8 +39,7 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _bootstrap import ROOT, bootstrap  # noqa: E402
+from _bootstrap import ROOT, bootstrap
 
 
 def parse_args(argv=None):
@@ -108,7 +107,7 @@ def parse_args(argv=None):
 def main(argv=None) -> int:
     parser, args = parse_args(argv)
     bootstrap()
-    from stack_runner import StackRun       # imported after the bootstrap: it needs rclpy
+    from cobra_bringup.stack_runner import StackRun       # imported after the bootstrap: it needs rclpy
     os.environ.setdefault("ROS_DOMAIN_ID", str(args.domain_id if args.domain_id is not None
                                                  else 1 + os.getpid() % 100))
     if args.domain_id is not None:

@@ -19,8 +19,7 @@ import os
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _bootstrap import ROOT, bootstrap  # noqa: E402
+from _bootstrap import ROOT, bootstrap
 
 
 def parse_args(argv=None):
@@ -88,7 +87,7 @@ def main(argv=None) -> int:
     if "MUJOCO_GL" not in os.environ and not os.environ.get("DISPLAY"):
         os.environ["MUJOCO_GL"] = "egl"          # headless offscreen rendering
     import numpy as np
-    from cobra_local_nav.scripted import GaitRunner, speed
+    from cobra_local_nav.open_loop import GaitRunner, speed
     from cobra_sim.core import CobraSim
     from cobra_sim.params import ParamError
     from cobra_sim.worlds import make_world
@@ -129,7 +128,7 @@ def main(argv=None) -> int:
             print(f"  {100 * (k + 1) // ticks:3d} %  t = {sim.time:6.1f} s", flush=True)
     log = {k: np.asarray(v) for k, v in log.items()}
 
-    from cobra_local_nav.scripted import GaitLog
+    from cobra_local_nav.open_loop import GaitLog
     v = speed(GaitLog(time=list(log["time"]), com=list(log["com"])), skip=min(2.0, args.seconds / 4))
     png = args.out / f"{name}.png"
     draw(png, world, log, sim.layout, f"{args.gait} on {world.name}: {v:.2f} m/s "

@@ -13,10 +13,8 @@ import os
 import subprocess
 import sys
 import time
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _bootstrap import ROOT, WS, bootstrap, say  # noqa: E402
+from _bootstrap import ROOT, WS, bootstrap, say
 
 
 def main() -> int:

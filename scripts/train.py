@@ -34,8 +34,7 @@ import shutil
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _bootstrap import ROOT, bootstrap  # noqa: E402
+from _bootstrap import ROOT, bootstrap
 
 CURRICULUM = [f"T{i}" for i in range(1, 7)]
 POLICIES = ROOT / "ros_ws" / "src" / "cobra_local_nav" / "policies"
@@ -159,7 +158,7 @@ def judge(env_spec: dict, actor_spec: dict, actor, teacher: str | None = None) -
     gait it started from (``teacher``): the numbers that say whether a policy beats them."""
     import numpy as np
     from cobra_local_nav.gaits import gait_names
-    from cobra_local_nav.learning.evaluate import run_episodes, scripted
+    from cobra_local_nav.learning.episodes import run_episodes, SteeredGait
     from cobra_local_nav.learning.rollout import RolloutWorker, flatten_obs
     worker = RolloutWorker(env_spec, actor_spec, seed=0)
     worker.set_weights(actor.state_dict(), 0)
@@ -170,10 +169,10 @@ def judge(env_spec: dict, actor_spec: dict, actor, teacher: str | None = None) -
     policies = {"policy": learned}
     scripted_env = None
     if env_spec["id"] == "CobraCPG-v0":
-        policies.update({f"scripted_{g}": scripted(g) for g in gait_names()})
+        policies.update({f"scripted_{g}": SteeredGait(g) for g in gait_names()})
         scripted_env = plain_cpg_env(env_spec)
     if teacher is not None:
-        from cobra_local_nav.learning.evaluate import actor_policy
+        from cobra_local_nav.learning.episodes import actor_policy
         from cobra_local_nav.library import load_teacher
         policies[teacher] = actor_policy(load_teacher(teacher, env))
     out = {}
@@ -203,10 +202,10 @@ def best_scripted(env_spec: dict, episodes: int) -> tuple[str, dict]:
     10000+, the trainer's), and every gait's mean return there."""
     import numpy as np
     from cobra_local_nav.gaits import gait_names
-    from cobra_local_nav.learning.evaluate import run_episodes, scripted
+    from cobra_local_nav.learning.episodes import run_episodes, SteeredGait
     env = plain_cpg_env(env_spec)
     seeds = [10_000 + i for i in range(episodes)]
-    returns = {f"scripted_{g}": float(np.mean([e["return"] for e in run_episodes(env, scripted(g), seeds)]))
+    returns = {f"scripted_{g}": float(np.mean([e["return"] for e in run_episodes(env, SteeredGait(g), seeds)]))
                for g in gait_names()}
     env.close()
     return max(returns, key=returns.get), returns
@@ -288,11 +287,11 @@ def main(argv=None) -> int:
         # never ships worse than it started on the selection episodes). Measured on the
         # selection episodes that the trained Mi is chosen on; every candidate's return is kept.
         from cobra_local_nav.gaits import gait_names
-        from cobra_local_nav.learning.evaluate import actor_policy, run_episodes, scripted
+        from cobra_local_nav.learning.episodes import actor_policy, run_episodes, SteeredGait
         from cobra_local_nav.learning.rollout import make_env
         from cobra_local_nav.library import LIBRARY, load_teacher
         env = make_env(env_spec)
-        candidates = {f"scripted_{g}": scripted(g) for g in gait_names()}
+        candidates = {f"scripted_{g}": SteeredGait(g) for g in gait_names()}
         if cfg.warmup == "auto_library":
             try:
                 candidates = {m: actor_policy(load_teacher(m, env)) for m in LIBRARY}

@@ -1,7 +1,6 @@
-"""The in-process cave evaluation (scripts/evaluation/caves.py, evaluate.py caves)."""
+"""The in-process cave evaluation (cobra_bringup.evaluation.caves, evaluate.py caves)."""
 
 import json
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -9,9 +8,8 @@ import pytest
 
 from conftest import ROOT, run_script
 
-sys.path.insert(0, str(ROOT / "scripts"))
-from evaluation.caves import InProcessStack, cave_table, corners  # noqa: E402
-from cobra_sim.worlds import make_world  # noqa: E402
+from cobra_bringup.evaluation.caves import InProcessStack, cave_table, corners
+from cobra_sim.worlds import make_world
 
 
 def neighbour_goal(world, start):
@@ -65,8 +63,8 @@ def test_the_in_process_run_is_the_ros_stacks_run(tmp_path, policy):
     the CoM positions agree to the trajectory file's 12 digits. The learned policies read the
     IMU (and the Adaptors the taxels) stamped t, whichever topic arrived first at /local_nav;
     rj decides every 0.1 s, its own policy step."""
-    from evaluation.caves import ros_check
-    check = ros_check(0, policy, 3.0, tmp_path / "ros")
+    from cobra_bringup.evaluation.caves import ros_check
+    check = ros_check(0, policy, 3.0, tmp_path / "ros", ROOT / "scripts" / "run_stack.py")
     assert check["rows"] >= 30 and check["times"][-1] >= 2.9, check["ros_output"]
     assert check["max_gap_m"] < 1e-6 and check["apart_from_s"] is None
     # It moved: the CoM's path, not its net displacement (decSAC's first seconds on cave 0
@@ -94,8 +92,8 @@ def test_evaluate_all_quick_writes_a_well_formed_report(tmp_path):
 
 
 def test_the_tables_and_claims_show_missing_cells_as_missing():
-    from evaluation.generalization import table
-    from evaluation.report import claims
+    from cobra_bringup.evaluation.generalization import table
+    from cobra_bringup.evaluation.report import claims
     returns = {"M1": {"T1": {"mean": 50.0, "std": 5.0, "n": 10}}, "adaptive": {"T7": {"mean": 30.0, "std": 1.0, "n": 10}}}
     text = table(returns, ["M1", "adaptive", "dr"], ["T1", "T7"])
     assert "| M1 | 50.0 ± 5.0 | missing |" in text and "| dr | missing | missing |" in text
@@ -120,8 +118,8 @@ def test_the_claims_count_only_leads_of_two_paired_standard_errors():
     """The diagonal holds on a terrain by the mean, and counts as reproduced only where Mi
     leads the runner-up by 2 paired standard errors over at least 40 episodes."""
     import numpy as np
-    from cobra_local_nav.learning.evaluate import summary
-    from evaluation.report import claims
+    from cobra_local_nav.learning.episodes import summary
+    from cobra_bringup.evaluation.report import claims
     rng = np.random.default_rng(0)
     noise = rng.normal(0.0, 10.0, 40)
     returns = {}

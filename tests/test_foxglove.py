@@ -44,7 +44,7 @@ def test_a_protocol_client_sees_the_topics_and_a_scene_that_matches_odom(tmp_pat
     from cobra_sim.params import load_robot_params
     from cobra_viz import schemas
     from cobra_viz.scene import SCENE_TOPICS
-    from stack_recorder import LIVE_TOPICS
+    from cobra_bringup.stack_recorder import LIVE_TOPICS
     port = free_port()
     # --serve: the stack stays up (walking to a far goal) until the checks are done and SIGTERM ends it
     proc = stack(tmp_path, "--foxglove", port, "--serve", "--goal", "far", "--timeout", 300,

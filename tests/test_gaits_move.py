@@ -3,7 +3,7 @@
 import pytest
 
 from cobra_local_nav.gaits import gait_names
-from cobra_local_nav.scripted import GaitRunner, speed
+from cobra_local_nav.open_loop import GaitRunner, speed
 from cobra_sim.core import CobraSim
 from cobra_sim.worlds import make_terrain
 

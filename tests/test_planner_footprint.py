@@ -12,7 +12,7 @@ GAITS = ["sidewinding", "lateral_rolling", "helical_rolling", "tumbling"]
 
 def body_extent(world, gait, ticks=800):
     """Largest distance of a link centre sideways of the body's principal axis, and from the CoM."""
-    from cobra_local_nav.scripted import GaitRunner
+    from cobra_local_nav.open_loop import GaitRunner
     from cobra_sim.core import CobraSim
     sim = CobraSim(world)
     sim.reset()

@@ -14,9 +14,12 @@ import pytest
 
 from conftest import ROOT
 
-sys.path.insert(0, str(ROOT / "scripts"))
-
 STACK = [sys.executable, str(ROOT / "scripts" / "run_stack.py")]
+# The default lockstep run's first 5 s (cave 0, the default goal and policy), recorded by
+# run_stack.py. On the machine that recorded it the run gives these rows to the bit (the check
+# that a refactor changed nothing, docs/layout.md); another CPU's last-bit differences may grow
+# in a chaotic run, so the test allows 1 cm of CoM.
+RECORDED = ROOT / "tests" / "data" / "default_lockstep_5s.csv"
 
 
 def domain(offset: int) -> int:
@@ -78,6 +81,15 @@ def test_lockstep_is_deterministic(tmp_path):
     common = sorted(set(runs[0]) & set(runs[1]), key=float)
     assert len(common) >= 40 and max(len(r) for r in runs) - len(common) <= 1   # 10 Hz over 5 s
     assert [runs[0][t] for t in common] == [runs[1][t] for t in common]          # every column, every row
+    # And the same run as before: the default lockstep run's first 5 s, recorded (tests/data).
+    recorded = {r[0]: r for r in list(csv.reader(open(RECORDED)))[1:]}
+    assert set(common) <= set(recorded), sorted(set(common) - set(recorded))
+    ours, theirs = [runs[0][t] for t in common], [recorded[t] for t in common]
+    assert [r[5:] for r in ours] == [r[5:] for r in theirs]     # the waypoints and gait selection
+    gap = max(math.hypot(float(a[1]) - float(b[1]), float(a[2]) - float(b[2])) for a, b in zip(ours, theirs))
+    assert gap <= 0.01, (f"the default lockstep run is {gap:.4f} m from {RECORDED.name}: its behaviour changed "
+                         f"(if that is meant: python3 scripts/run_stack.py --sim-time 5 --out DIR, and copy the "
+                         f"first 51 rows of DIR/trajectory.csv there)")
 
 
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
@@ -120,7 +132,7 @@ def test_record_writes_every_contract_topic_and_the_scene(tmp_path):
     with Reader(tmp_path / "bag") as reader:
         topics = {c.topic: c.msgtype for c in reader.connections}
         counts = {c.topic: c.msgcount for c in reader.connections}
-    from stack_runner import CONTRACT_TOPICS
+    from cobra_bringup.stack_runner import CONTRACT_TOPICS
     from cobra_viz.scene import SCENE_TOPICS
     assert topics == {**CONTRACT_TOPICS, **SCENE_TOPICS}
     assert all(counts[t] > 0 for t in topics), counts

@@ -3,7 +3,7 @@ each ring, sidewinding keeps it on one side and lifts whole links off the ground
 
 import numpy as np
 
-from cobra_local_nav.scripted import GaitRunner
+from cobra_local_nav.open_loop import GaitRunner
 from cobra_sim.core import CobraSim
 
 

@@ -280,7 +280,6 @@ def test_a_residual_gait_trains_ships_its_base_and_loads_as_a_gait(tmp_path):
     assert m["env"]["kwargs"]["base_gait"] == best.removeprefix("scripted_")
     assert m["env"]["kwargs"]["terrain_seeds"] == [0, 9999]                  # trained on the training fields
     assert {"policy", "scripted_sidewinding"} <= set(m["test"])
-    sys.path.insert(0, str(ROOT / "ros_ws" / "src" / "cobra_local_nav"))
     from cobra_local_nav.library import GaitActor
     gait = GaitActor(run / "policy")
     assert gait.residual is not None and gait.residual.gait_name == m["env"]["kwargs"]["base_gait"]

@@ -19,16 +19,12 @@ run_stack.py has built the workspace; or through scripts/ with the bootstrap's p
 """
 
 import json
-import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent.parent / "scripts"))
-for pkg in ("cobra_common", "cobra_sim", "cobra_local_nav", "cobra_joint_ctrl"):
-    sys.path.insert(0, str(HERE.parent.parent / "ros_ws" / "src" / pkg))
 
-from cobra_local_nav.learning.evaluate import paired  # noqa: E402
-from evaluation.generalization import table, winners_table  # noqa: E402
+from cobra_local_nav.learning.episodes import paired
+from cobra_bringup.evaluation.generalization import table, winners_table
 
 data = json.loads((HERE / "library.json").read_text())
 res = data["returns"]

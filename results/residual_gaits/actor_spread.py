@@ -11,13 +11,11 @@ from pathlib import Path
 import yaml
 
 HERE = Path(__file__).resolve().parent
-for pkg in ("cobra_common", "cobra_sim", "cobra_local_nav", "cobra_joint_ctrl"):
-    sys.path.insert(0, str(HERE.parent.parent / "ros_ws" / "src" / pkg))
-import numpy as np  # noqa: E402
-import torch  # noqa: E402
-from cobra_local_nav.learning.evaluate import run_episodes  # noqa: E402
-from cobra_local_nav.learning.rollout import flatten_obs, make_env  # noqa: E402
-from cobra_local_nav.learning.sac import SquashedGaussianActor  # noqa: E402
+import numpy as np
+import torch
+from cobra_local_nav.learning.episodes import run_episodes
+from cobra_local_nav.learning.rollout import flatten_obs, make_env
+from cobra_local_nav.learning.sac import SquashedGaussianActor
 
 run, terrain = Path(sys.argv[1]), sys.argv[2]
 torch.set_num_threads(1)

@@ -15,14 +15,12 @@ from pathlib import Path
 import yaml
 
 HERE = Path(__file__).resolve().parent
-for pkg in ("cobra_common", "cobra_sim", "cobra_local_nav", "cobra_joint_ctrl"):
-    sys.path.insert(0, str(HERE.parent.parent / "ros_ws" / "src" / pkg))
-import numpy as np  # noqa: E402
-import torch  # noqa: E402
-from cobra_local_nav.gaits import FIELDS  # noqa: E402
-from cobra_local_nav.learning.evaluate import run_episodes  # noqa: E402
-from cobra_local_nav.learning.rollout import make_env  # noqa: E402
-from cobra_sim.worlds import seed_range  # noqa: E402
+import numpy as np
+import torch
+from cobra_local_nav.gaits import FIELDS
+from cobra_local_nav.learning.episodes import run_episodes
+from cobra_local_nav.learning.rollout import make_env
+from cobra_sim.worlds import seed_range
 
 run, std, n = Path(sys.argv[1]), float(sys.argv[2]), int(sys.argv[3])
 terrain = sys.argv[4] if len(sys.argv) > 4 else run.name.split("_")[0]

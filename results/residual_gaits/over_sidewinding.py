@@ -16,13 +16,10 @@ Run: .venv/bin/python results/residual_gaits/over_sidewinding.py
 
 import csv
 import json
-import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-for pkg in ("cobra_common", "cobra_sim", "cobra_local_nav", "cobra_joint_ctrl"):
-    sys.path.insert(0, str(HERE.parent.parent / "ros_ws" / "src" / pkg))
-from cobra_local_nav.learning.evaluate import paired  # noqa: E402
+from cobra_local_nav.learning.episodes import paired
 
 base = json.loads((HERE.parent / "heldout_baseline" / "library.json").read_text())["returns"]
 across = json.loads((HERE / "across_terrains.json").read_text())["returns"]

@@ -13,13 +13,10 @@ held-out comparison, 40 paired episodes on fields 100000-100039, from heldout_T1
 
 import csv
 import json
-import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-for pkg in ("cobra_common", "cobra_sim", "cobra_local_nav", "cobra_joint_ctrl"):
-    sys.path.insert(0, str(HERE.parent.parent / "ros_ws" / "src" / pkg))
-from cobra_local_nav.learning.evaluate import paired  # noqa: E402
+from cobra_local_nav.learning.episodes import paired
 
 runs = {"white": HERE / "white_T1", "pink": HERE / "pink_T1"}
 evals, meta = {}, {}

@@ -13,15 +13,11 @@ table is the current T1-T8 with the steered tumbling in place of the old one.
 
 import argparse
 import json
-import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-for pkg in ("cobra_common", "cobra_sim", "cobra_local_nav", "cobra_joint_ctrl"):
-    sys.path.insert(0, str(ROOT / "ros_ws" / "src" / pkg))
 
-from evaluation.generalization import table, winners_table  # noqa: E402
+from cobra_bringup.evaluation.generalization import table, winners_table
 
 p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 p.add_argument("files", nargs="+", type=Path)

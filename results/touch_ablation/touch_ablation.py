@@ -10,12 +10,10 @@ actor also reads the robot state; a third run gives it the mean touch and a stat
 positions and IMU are their means too (the goal kept), to show what is left without touch.
 """
 import json
-import sys
 from multiprocessing import Pool
 
 import numpy as np
 
-sys.path.insert(0, "scripts")
 SEEDS = list(range(30000, 30010))
 TERRAINS = ["P1", "P2", "P3", "P4", "P5", "P6"]
 
@@ -24,8 +22,8 @@ def job(args):
     method, terrain = args
     import torch
     torch.set_num_threads(1)
-    from evaluation.generalization import deterministic, load_worker
-    from cobra_local_nav.learning.evaluate import run_episodes
+    from cobra_bringup.evaluation.generalization import deterministic, load_worker
+    from cobra_local_nav.learning.episodes import run_episodes
     worker, _ = load_worker(method, terrain)
     act = deterministic(worker)
     seen = []

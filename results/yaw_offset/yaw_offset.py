@@ -18,7 +18,7 @@ import numpy as np
 
 from cobra_local_nav.cpg_env import make_cpg_env
 from cobra_local_nav.gaits import get_gait
-from cobra_local_nav.learning.evaluate import run_episodes, scripted
+from cobra_local_nav.learning.episodes import run_episodes, SteeredGait
 
 YAW = np.arange(11) % 2 == 0
 
@@ -59,7 +59,7 @@ def returns(terrain, cs=(0.0, 0.05, 0.1, 0.15, -0.1, -0.15), episode_time=60.0, 
     for c in cs:
         env = (env_with_wide_offsets(terrain, episode_time=episode_time) if wide else
                make_cpg_env(tactile=False, action="full", terrain=terrain, episode_time=episode_time))
-        base = scripted("sidewinding")
+        base = SteeredGait("sidewinding")
 
         class Offset:
             def reset(self):

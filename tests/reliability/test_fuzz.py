@@ -10,7 +10,6 @@ clouds and maps. /clock is left out: it is rclpy's own TimeSource, not a node's 
 
 import math
 import os
-import sys
 import time
 
 import pytest
@@ -22,7 +21,7 @@ from rcl_interfaces.srv import GetParameters, ListParameters, SetParameters
 from rclpy.parameter import Parameter
 from sensor_msgs.msg import Imu, JointState, PointCloud2, PointField
 
-from harness import ROOT, Probe, domain, start_node, stop
+from harness import Probe, domain, start_node, stop
 
 NAMES = [f"joint_{i}" for i in range(1, 12)]
 NODES = ("cobra_sim", "joint_ctrl", "local_nav", "planner")
@@ -71,9 +70,8 @@ def stack(tmp_path_factory):
 
 
 def far_goal():
-    sys.path.insert(0, str(ROOT / "scripts"))
     from cobra_sim.worlds import make_cave
-    from stack_runner import choose_goal
+    from cobra_bringup.stack_runner import choose_goal
     return choose_goal(make_cave(0), "far")
 
 

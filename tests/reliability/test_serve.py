@@ -28,7 +28,6 @@ def goal(x, y, frame="map"):
 def test_serve_mode_outlives_failed_and_hostile_goals(tmp_path):
     from cobra_common.spin_ros import TICK_QOS
     from cobra_sim.worlds import make_cave
-    sys.path.insert(0, str(ROOT / "tests"))
     from test_stack import short_goal
     world = make_cave(0)
     rows, cols = world.blocks.shape

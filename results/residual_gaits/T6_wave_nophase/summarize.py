@@ -5,13 +5,10 @@ shipped gaits on the first 40 (heldout_T6_diagonal.json). Run:
 .venv/bin/python results/residual_gaits/T6_wave_nophase/summarize.py"""
 
 import json
-import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-for pkg in ("cobra_common", "cobra_sim", "cobra_local_nav", "cobra_joint_ctrl"):
-    sys.path.insert(0, str(HERE.parents[2] / "ros_ws" / "src" / pkg))
-from cobra_local_nav.learning.evaluate import paired  # noqa: E402
+from cobra_local_nav.learning.episodes import paired
 
 
 def returns(path, method):

@@ -4,8 +4,9 @@ colcon installs each package's ``config/`` into ``share/<package>/config``. The 
 (``AMENT_PREFIX_PATH``, set by the scripts and by ``install/setup.bash``) finds it. A package
 shipped to a Ray cluster carries its share/ folders inside it, as ``<package>/_share/``
 (cobra_local_nav.learning.cluster): those come first, so that shipped code reads the files
-shipped with it. When the index is not set up, for example when a module is run from the
-source tree, the package's source folder is used instead.
+shipped with it. When the index is not set up, the install layout (share/ beside lib/, for
+an installed package that .venv's cobra_ws.pth put on the path) or, in the source tree, the
+package's source folder is used instead.
 """
 
 from __future__ import annotations
@@ -34,7 +35,14 @@ def share_file(package: str, *parts: str) -> Path:
     except ImportError:  # ament_index_python comes with the ros-jazzy wheels
         pass
     if spec is not None and spec.origin is not None:
-        candidate = Path(spec.origin).resolve().parent.parent.joinpath(*parts)
+        origin = Path(spec.origin).resolve()
+        # colcon's install layout, <prefix>/lib/pythonX.Y/site-packages/<package>/, with its
+        # share/<package>/ beside lib/ (an installed package imported without the index)
+        if len(origin.parents) > 4 and origin.parents[3].name == "lib":
+            candidate = origin.parents[4].joinpath("share", package, *parts)
+            if candidate.exists():
+                return candidate
+        candidate = origin.parent.parent.joinpath(*parts)       # the source tree
         if candidate.exists():
             return candidate
     raise FileNotFoundError(

@@ -1,5 +1,5 @@
 """/local_nav's logic without ROS: what local_nav_node.py wraps, and what the in-process cave
-evaluation (scripts/evaluation/caves.py) drives, so both run the same code.
+evaluation (cobra_bringup.evaluation.caves) drives, so both run the same code.
 
 Every policy step (``policy_period``, 0.5 s of sim time, or the policy's own ``period``: rj's
 0.1 s) the policy (cobra_local_nav.policies) decides the CPG inputs of one or more gaits from

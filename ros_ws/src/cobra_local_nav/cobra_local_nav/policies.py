@@ -8,7 +8,7 @@ follows, given the robot's pose and the waypoint. Names (BRIEF §3):
   ``sac``, ``cpg``, ``dr``, ``tac``, the library's gaits ``M1``..``M6``, ``residual_T1`` (a
   residual correction of steered sidewinding, trained on T1: docs/residual_gaits.md; the
   stack's default), ``residual_T3`` (the same recipe trained on T3's slope) and ``residual_T6``
-  (over T6's CMA-ES wave of tumbling, the phase lags held): the trained policies (cobra_local_nav.learned), loaded
+  (over T6's CMA-ES wave of tumbling, the phase lags held): the trained policies (cobra_local_nav.trained), loaded
   from the shipped policies folder. A missing, corrupt or mismatched file is refused with the
   reason (and /local_nav keeps its running policy). ``rj`` answers joint targets (no CPG)
   every 0.1 s, its own policy step (a policy's ``period``, where it has one).
@@ -107,9 +107,9 @@ def make_policy(name: str, n: int = N_JOINTS, first_is_yaw: bool = True):
     if not isinstance(name, str) or name not in policy_names():
         raise PolicyError(f"unknown policy {name!r}; choose one of {policy_names()}")
     if name in TRAINED:
-        from cobra_local_nav.learned import make_learned
+        from cobra_local_nav.trained import make_trained
         try:
-            return make_learned(name, n)
+            return make_trained(name, n)
         except ValueError as exc:             # PolicyFileError and bad shapes alike
             raise PolicyError(str(exc)) from None
     return ScriptedSteering(name.removeprefix("scripted_"), n, first_is_yaw)

@@ -19,7 +19,7 @@ input ranges of cpg_env.action_bounds (BRIEF's |delta| <= 0.1).
 
 The policy sees the 21-D state and ``features()``: the base's direction sign and whether it
 is moving (0 within the stop radius), the two things about the base that the state does not
-hold. CobraCPG-v0 (``action="residual"``) and /local_nav (learned.GaitPolicy) both run this
+hold. CobraCPG-v0 (``action="residual"``) and /local_nav (trained.GaitPolicy) both run this
 class, so the gait trained is the gait run.
 """
 

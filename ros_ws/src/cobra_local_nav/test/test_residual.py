@@ -4,7 +4,7 @@ in CobraCPG-v0 (action: residual) and in /local_nav's GaitActor alike."""
 import numpy as np
 import pytest
 
-from cobra_local_nav.learning.evaluate import run_episodes, scripted
+from cobra_local_nav.learning.episodes import run_episodes, SteeredGait
 from cobra_local_nav.learning.rollout import make_env
 from cobra_local_nav.residual import FEATURES, RESIDUAL_DIM, ResidualWave
 
@@ -18,7 +18,7 @@ def test_a_zero_residual_is_the_steered_scripted_gait_exactly():
     assert res.observation_space.shape == (21 + FEATURES,) and res.action_space.shape == (RESIDUAL_DIM,)
     episodes = [(5, 1), (6, 2)]
     a = run_episodes(res, lambda env, obs: np.zeros(RESIDUAL_DIM), episodes)
-    b = run_episodes(full, scripted("sidewinding"), episodes)
+    b = run_episodes(full, SteeredGait("sidewinding"), episodes)
     assert [e["return"] for e in a] == [e["return"] for e in b]
     c = run_episodes(res, lambda env, obs: np.r_[np.zeros(RESIDUAL_DIM - 1), 1.0], episodes)
     assert [e["return"] for e in c] != [e["return"] for e in a]          # the offset acts

@@ -249,22 +249,39 @@ def test_the_smoothness_term_holds_the_action_across_consecutive_states():
     assert spread(0.0) > 1.0 and abs(spread(50.0)) < 0.3
 
 
+def prior_bandit(weight: float, slope: float, start: float | None = None) -> np.ndarray:
+    """The deterministic action at s = -0.5 and 0.5 after 600 updates on a bandit whose return
+    is ``slope`` x a, with the prior term of ``weight``; ``start``: the actor's first action
+    everywhere, anchored there by set_prior (else the residual's 0)."""
+    sac = SAC(1, 1, SACConfig(hidden=(32, 32), batch_size=128, lr=3e-3, init_alpha=0.01, prior_weight=weight,
+                              zero_mean_init=True), seed=0)
+    if start is not None:
+        with torch.no_grad():
+            sac.actor.mu.bias.fill_(float(np.arctanh(start)))
+        sac.set_prior(sac.actor)
+    rng = np.random.default_rng(0)
+    s = rng.uniform(-1, 1, (2000, 1)).astype(np.float32)
+    a = rng.uniform(-1, 1, (2000, 1)).astype(np.float32)
+    buf = ReplayBuffer(1, 1, 5000, seed=0)
+    buf.add_batch({"obs": s, "act": a, "rew": slope * a[:, 0], "next_obs": s, "done": np.ones(2000)})
+    for _ in range(600):
+        sac.update(buf.sample(128))
+    with torch.no_grad():
+        act, _ = sac.actor(torch.tensor([[-0.5], [0.5]]), deterministic=True)
+    return act[:, 0].numpy()
+
+
 def test_the_prior_term_holds_a_residual_near_its_base():
     """A bandit whose return grows a little with the action (r = 0.1 a): without the prior the
     deterministic action goes to the edge; with prior_weight 1 it stays where the pull and
     the critic's slope balance, about 0.1 / (2 x 1) = 0.05 from the base (action 0)."""
-    def action(weight):
-        sac = SAC(1, 1, SACConfig(hidden=(32, 32), batch_size=128, lr=3e-3, init_alpha=0.01, prior_weight=weight,
-                                  zero_mean_init=True), seed=0)
-        rng = np.random.default_rng(0)
-        s = rng.uniform(-1, 1, (2000, 1)).astype(np.float32)
-        a = rng.uniform(-1, 1, (2000, 1)).astype(np.float32)
-        buf = ReplayBuffer(1, 1, 5000, seed=0)
-        buf.add_batch({"obs": s, "act": a, "rew": 0.1 * a[:, 0], "next_obs": s, "done": np.ones(2000)})
-        for _ in range(600):
-            sac.update(buf.sample(128))
-        with torch.no_grad():
-            act, _ = sac.actor(torch.tensor([[-0.5], [0.5]]), deterministic=True)
-        return act[:, 0].numpy()
-    free, held = action(0.0), action(1.0)
+    free, held = prior_bandit(0.0, 0.1), prior_bandit(1.0, 0.1)
     assert free.min() > 0.8 and np.all(np.abs(held) < 0.15), (free, held)
+
+
+def test_the_prior_term_holds_a_fine_tune_near_the_gait_it_started_from():
+    """set_prior anchors the term at a trained actor's action (here 0.5 everywhere) instead of
+    0: against a critic's slope toward -1 (r = -0.1 a) the fine-tune stays about 0.05 below
+    its start with the anchor, and runs to the edge without the term."""
+    free, held = prior_bandit(0.0, -0.1, start=0.5), prior_bandit(1.0, -0.1, start=0.5)
+    assert free.max() < -0.8 and np.all(np.abs(held - 0.5) < 0.15), (free, held)

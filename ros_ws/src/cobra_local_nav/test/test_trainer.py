@@ -157,3 +157,34 @@ def test_a_run_resumed_from_its_compact_checkpoint_continues_counters_and_curve(
     assert again["counters"]["env_steps"] == 90 and again["counters"]["sessions"] == 2
     steps = [int(r["env_steps"]) for r in csv.DictReader(open(second / "progress.csv"))]
     assert steps == list(range(10, 100, 10))
+
+
+@pytest.mark.parametrize("weight", [0.0, 1.0])
+def test_a_fine_tune_is_anchored_at_the_gait_it_starts_from(tmp_path, monkeypatch, weight):
+    """With sac.prior_weight and a shipped gait as the warm-up (its actor the run's first one),
+    the prior term is anchored at a frozen copy of that gait (SAC.set_prior); without the
+    weight there is no anchor (the term is off)."""
+    import numpy as np
+    import torch
+    from gymnasium import spaces
+
+    from cobra_local_nav import library
+    from cobra_local_nav.learning.rollout import make_env
+    from cobra_local_nav.learning.sac import SquashedGaussianActor
+    env = make_env(SPEC)
+    obs_dim, act_dim = int(spaces.flatdim(env.observation_space)), int(np.prod(env.action_space.shape))
+    env.close()
+    torch.manual_seed(3)
+    teacher = SquashedGaussianActor(obs_dim, act_dim, (8, 8))
+    monkeypatch.setattr(trainer, "gait_teachers", lambda: ("teacher",))
+    monkeypatch.setattr(trainer, "load_teacher", lambda name, env: teacher)
+    monkeypatch.setattr(library, "load_teacher", lambda name, env: teacher)     # the warm-up's own copy
+    cfg = TrainConfig.from_dict({"total_steps": 30, "start_steps": 20, "chunk": 10, "eval_episodes": 1,
+                                 "eval_every": 100_000, "checkpoint_every": 100_000, "warmup": "teacher",
+                                 "sac": {"hidden": [8, 8], "batch_size": 8, "prior_weight": weight}})
+    prior = train(tmp_path / "run", SPEC, cfg, progress=False)["sac"].prior
+    if weight == 0.0:
+        assert prior is None
+        return
+    assert prior is not teacher and not any(p.requires_grad for p in prior.parameters())
+    assert all(torch.equal(a, b) for a, b in zip(prior.state_dict().values(), teacher.state_dict().values()))

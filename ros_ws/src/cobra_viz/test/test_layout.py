@@ -8,7 +8,7 @@ from pathlib import Path
 from cobra_viz.scene import SCENE_TOPICS
 
 LAYOUT = Path(__file__).resolve().parents[1] / "config" / "foxglove_layout.json"
-# what run_stack.py --foxglove advertises (scripts/stack_recorder.py LIVE_TOPICS): the contract
+# what run_stack.py --foxglove advertises (cobra_bringup.stack_recorder LIVE_TOPICS): the contract
 # topics of BRIEF §3 and /diagnostics
 LIVE = {"/clock", "/joint_states", "/imu/data", "/tactile", "/odom", "/map", "/goal_pose", "/plan", "/waypoint",
         "/navigation/status", "/joint_targets", "/joint_commands", "/local_nav/gait_selection", "/diagnostics"}

@@ -10,7 +10,7 @@ from std_msgs.msg import UInt8MultiArray
 
 from cobra_common.contract import N_JOINTS, N_LINKS, N_TAXELS
 from cobra_local_nav.gaits import gait_names
-from cobra_local_nav.scripted import GaitRunner
+from cobra_local_nav.open_loop import GaitRunner
 from cobra_sim import ros_io
 from cobra_sim.env import CobraTerrainEnv
 from cobra_viz import schemas

@@ -108,7 +108,7 @@ class RolloutWorker:
         ``warmup_noise`` (coherent gaits, so the critics see what each gait is worth where,
         and the deviations from agreement around them; for the softmax mixing, logits of +1
         on the chosen gait and -1 elsewhere); for SAC, ``scripted_<gait>``: that
-        scripted gait steered toward the goal (evaluate.scripted, the teacher of the
+        scripted gait steered toward the goal (episodes.SteeredGait, the teacher of the
         behaviour-cloning start), or a shipped library gait ``M<i>`` (the curriculum's next
         round), plus Gaussian noise of std ``warmup_noise``, in [-1, 1]."""
         if warmup == "base":            # a residual action: the base gait, plus noise
@@ -143,8 +143,8 @@ class RolloutWorker:
         the goal (stateful: a fresh one per episode), or a shipped gait (library.gait_teachers:
         its deterministic actor, loaded once: the curriculum's next round starts from it)."""
         if warmup.startswith("scripted_"):
-            from cobra_local_nav.learning.evaluate import scripted
-            gait = scripted(warmup.removeprefix("scripted_"))
+            from cobra_local_nav.learning.episodes import SteeredGait
+            gait = SteeredGait(warmup.removeprefix("scripted_"))
             return lambda obs: unscale_action(gait(self.env, obs), self.low, self.high)
         if warmup not in self.gait_teachers:
             from cobra_local_nav.library import load_teacher

@@ -56,8 +56,9 @@ class SACConfig:
     zero_mean_init: bool = False           # the actor's mean layer starts at zero (a residual's base)
     init_log_std: float | None = None      # the actor's first log-std (its bias; weights zeroed)
     smooth_weight: float = 0.0             # lambda_T of CAPS' temporal smoothness term (below; 0: off)
-    prior_weight: float = 0.0              # a pull of the deterministic action toward 0 (a residual's
-                                           # base; below; 0: off)
+    prior_weight: float = 0.0              # a pull of the deterministic action toward the prior's:
+                                           # 0 (a residual's base), or the gait the run started
+                                           # from (set_prior; below; 0: off)
 
 
 def mlp(sizes, out_act=None, layer_norm: bool = False) -> nn.Sequential:
@@ -151,7 +152,15 @@ class SAC:
         self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=config.lr, **FAST_ADAM)
         self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=config.lr, **FAST_ADAM)
         self.updates = 0
+        self.prior = None                      # the prior_weight term's anchor (None: action 0)
         self._views()
+
+    def set_prior(self, actor: nn.Module) -> None:
+        """Anchor the prior_weight term at ``actor``'s deterministic action (a frozen copy): a
+        fine-tune from a shipped gait is pulled toward that gait, as a run from zero is pulled
+        toward its base."""
+        import copy
+        self.prior = copy.deepcopy(actor).requires_grad_(False).eval()
 
     def reset_log_std(self) -> None:
         """The actor's spread to ``init_log_std`` (if set): its first one, and again after it
@@ -230,12 +239,17 @@ class SAC:
             actor_loss = actor_loss + self.config.smooth_weight * (a_now - a_next).pow(2).sum(-1).mean()
         if self.config.prior_weight > 0:
             # A residual's prior: the base gait (action 0) until the critics say otherwise,
-            # beta ||tanh(mu(s))||^2: the policy regularization of behaviour-regularized
+            # beta ||tanh(mu(s)) - a_0(s)||^2, with a_0 = 0, or the deterministic action of the
+            # gait a fine-tune started from (set_prior): the policy regularization of behaviour-regularized
             # actor-critic (Wu et al. 2019, "Behavior Regularized Offline Reinforcement
             # Learning"), with the base as the behaviour policy and a squared distance as the
             # divergence. The mean moves by about dQ/da / (2 beta), so a critic that is still
             # poorly fit cannot carry the gait far from its base.
-            actor_loss = actor_loss + self.config.prior_weight * a_now.pow(2).sum(-1).mean()
+            a_0 = 0.0
+            if self.prior is not None:
+                with torch.no_grad():
+                    a_0, _ = self.prior(obs, deterministic=True)
+            actor_loss = actor_loss + self.config.prior_weight * (a_now - a_0).pow(2).sum(-1).mean()
         bc_frac = 0.0
         if demo is not None and bc_weight > 0:
             # Behaviour cloning with the Q-filter (Nair et al. 2018, "Overcoming Exploration

@@ -89,7 +89,7 @@ class WaveEpisodes:
         self.wave = ResidualWave(cfg.base_gait, scale=1.0, yaw_offset=YAW_OFFSET)
 
     def returns(self, x: np.ndarray, seeds) -> list[float]:
-        from cobra_local_nav.learning.evaluate import run_episodes
+        from cobra_local_nav.learning.episodes import run_episodes
         return [e["return"] for e in run_episodes(self.env, wave_policy(self.base_gait, x), seeds)]
 
 
@@ -140,7 +140,7 @@ def scan(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], step: flo
     at a time (the rest 0), against x = 0 on the same ``cfg.episodes`` episodes (common random
     numbers), as a paired difference with its standard error. Writes ``out``/scan.csv."""
     from cobra_local_nav.gaits import FIELDS
-    from cobra_local_nav.learning.evaluate import paired
+    from cobra_local_nav.learning.episodes import paired
     cfg.check()
     if not 0 < step <= 1:
         raise ValueError(f"wave scan: 0 < step <= 1, got {step!r}")

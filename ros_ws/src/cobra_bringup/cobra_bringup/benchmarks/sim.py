@@ -134,7 +134,7 @@ def bench_gaits(args) -> dict:
     """Speed of every scripted gait on flat ground and on each terrain (seeded, open loop)."""
     import numpy as np
     from cobra_local_nav.gaits import gait_names
-    from cobra_local_nav.scripted import GaitRunner, speed
+    from cobra_local_nav.open_loop import GaitRunner, speed
     from cobra_sim.core import CobraSim
     from cobra_sim.worlds import World, make_terrain, terrain_names
     flat = World(name="flat", description="flat plane", heights=np.zeros((161, 161)), cell=0.1,

@@ -144,7 +144,7 @@ class JointTargetsPolicy:
                         targets=self.scale(a[0].numpy().astype(float), self.low, self.high))
 
 
-def make_learned(name: str, n: int = N_JOINTS):
+def make_trained(name: str, n: int = N_JOINTS):
     """The trained policy ``name``; PolicyFileError (a ValueError) says what is missing or wrong."""
     if name in ("adaptive", "sac"):
         return AdaptivePolicy(name, n)

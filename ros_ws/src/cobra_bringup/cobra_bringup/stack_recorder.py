@@ -14,6 +14,8 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from cobra_common.contract import TOPIC_TYPES, Topic
 from cobra_common.spin_ros import LATCHED_QOS
 
+RECORD_DEPTH = 1000       # messages a tap's reader queue holds while this process is behind
+
 
 # Every topic of the interface contract (BRIEF §3), for --record.
 CONTRACT_TOPICS = TOPIC_TYPES
@@ -72,9 +74,13 @@ class ContractTap:
             pkg, sub, name = self.topics[topic].split("/")
             cls = getattr(importlib.import_module(f"{pkg}.{sub}"), name)
             latched = topic in (Topic.MAP, Topic.PLAN)
+            # A lockstep stack runs as fast as its nodes, not as fast as this process takes
+            # messages: under load (CPU shared with a training) a reader queue of 100 dropped
+            # a third of /joint_states' 100 Hz over 3 s. RECORD_DEPTH holds 10 s of it.
             self.subscriptions[topic] = self.node.create_subscription(
                 cls, topic, lambda data, t=topic: self.on_message(t, data),
-                LATCHED_QOS if latched else QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE), raw=True)
+                LATCHED_QOS if latched else QoSProfile(depth=RECORD_DEPTH, reliability=ReliabilityPolicy.RELIABLE),
+                raw=True)
 
     def on_message(self, topic: str, data: bytes) -> None:
         self._send(topic, data)

@@ -234,9 +234,10 @@ def cave_table(runs: list[dict], methods) -> str:
     return "\n".join(lines)
 
 
-def ros_check(cave_seed: int, method: str, sim_time: float, out) -> dict:
-    """The same run through the real ROS stack (scripts/run_stack.py, lockstep) and in process:
-    the CoM positions at the ROS run's 10 Hz trajectory rows, and how far apart they are."""
+def ros_check(cave_seed: int, method: str, sim_time: float, out, run_stack) -> dict:
+    """The same run through the real ROS stack (``run_stack``: the path of scripts/run_stack.py,
+    the user's command, run in lockstep) and in process: the CoM positions at the ROS run's
+    10 Hz trajectory rows, and how far apart they are."""
     import csv
     import subprocess
     import sys
@@ -244,8 +245,7 @@ def ros_check(cave_seed: int, method: str, sim_time: float, out) -> dict:
     from cobra_sim.worlds import make_world
     start, goal = corners(make_world("cave", "T1", cave_seed))
     out = Path(out)
-    script = Path(__file__).resolve().parent.parent / "run_stack.py"
-    cmd = [sys.executable, str(script), "--cave-seed", str(cave_seed), "--policy", method, "--start", *map(str, start),
+    cmd = [sys.executable, str(run_stack), "--cave-seed", str(cave_seed), "--policy", method, "--start", *map(str, start),
            "--goal", *map(str, goal), "--sim-time", str(sim_time), "--timeout", str(max(120.0, 3 * sim_time)),
            "--out", str(out), "--quiet"]
     ros = subprocess.run(cmd, capture_output=True, text=True)

@@ -2,13 +2,13 @@ import gymnasium as gym
 import numpy as np
 
 import cobra_local_nav  # noqa: F401
-from cobra_local_nav.learning.evaluate import run_episodes, scripted
+from cobra_local_nav.learning.episodes import run_episodes, SteeredGait
 
 
 def test_scripted_steering_runs_as_an_env_policy_and_beats_standing_still():
     env = gym.make("CobraCPG-v0", tactile=False, terrain="T1", episode_time=8.0)
     seeds = [10_000, 10_001]
-    moving = run_episodes(env, scripted("sidewinding"), seeds)
+    moving = run_episodes(env, SteeredGait("sidewinding"), seeds)
     still = run_episodes(env, lambda e, o: np.zeros(43, np.float32), seeds)   # R = 0: no motion
     assert [r["length"] for r in still] == [16, 16]
     assert np.mean([r["return"] for r in moving]) > np.mean([r["return"] for r in still])
@@ -33,7 +33,7 @@ def test_paired_episodes_and_their_statistics():
     """episode_pairs cycles the held-out fields; paired() is the mean difference on the same
     episodes with its standard error (std ddof 1 / sqrt n); summary() keeps the returns."""
     import pytest
-    from cobra_local_nav.learning.evaluate import episode_pairs, paired, summary
+    from cobra_local_nav.learning.episodes import episode_pairs, paired, summary
     assert episode_pairs(30_000, 5, (100, 102)) == [(100, 30_000), (101, 30_001), (102, 30_002), (100, 30_003),
                                                    (101, 30_004)]
     a, b = [10.0, 12.0, 14.0, 16.0], [9.0, 10.0, 11.0, 12.0]
@@ -48,6 +48,6 @@ def test_paired_episodes_and_their_statistics():
 
 def test_run_episodes_runs_each_pair_on_its_heightfield():
     env = gym.make("CobraCPG-v0", tactile=False, terrain="T2", episode_time=1.0)
-    eps = run_episodes(env, scripted("sidewinding"), [(100_000, 5), (100_001, 5), 7])
+    eps = run_episodes(env, SteeredGait("sidewinding"), [(100_000, 5), (100_001, 5), 7])
     assert [(e["terrain_seed"], e["seed"]) for e in eps] == [(100_000, 5), (100_001, 5), (0, 7)]
     assert eps[0]["return"] != eps[1]["return"]              # same reset seed, another field

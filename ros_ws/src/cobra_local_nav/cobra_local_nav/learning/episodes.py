@@ -1,7 +1,7 @@
 """Episode returns of a policy on CobraCPG-v0 with fixed reset seeds: the measure the
 trainers' evaluation, the shipped manifests and scripts/evaluate.py share.
 
-A policy is ``act(env) -> CPG action in env units``. ``scripted(gait)`` gives the scripted
+A policy is ``act(env) -> CPG action in env units``. ``SteeredGait(gait)`` gives the scripted
 steering of cobra_local_nav.policies on the env's own robot pose and goal (privileged, as the
 stack's /odom is ground truth), so a learned gait is compared with the presets on the very
 same episodes.
@@ -78,7 +78,7 @@ def actor_policy(actor):
     return policy
 
 
-class scripted:
+class SteeredGait:
     """ScriptedSteering of ``gait`` as a CobraCPG-v0 policy."""
 
     def __init__(self, gait: str):

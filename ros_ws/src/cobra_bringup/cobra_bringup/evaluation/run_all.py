@@ -1,4 +1,4 @@
-"""evaluate.py all: every part of the evaluation, then REPORT.md (evaluation/report.py).
+"""evaluate.py all: every part of the evaluation, then REPORT.md (cobra_bringup.evaluation.report).
 
 Full: every method on T1-T8 (``--episodes``, default 10), the mixing ablation, five caves
 with RJ, CPG, DR, SAC, Ours and the stack's default, Ours through the ROS stack in cave 0,
@@ -29,7 +29,7 @@ def log(msg: str) -> None:
 def tactile_patterns(seconds: float) -> dict:
     """Each scripted gait on flat ground (T1) and on the slope (T3): (ticks / 2, 207) forces."""
     from cobra_local_nav.gaits import gait_names
-    from cobra_local_nav.scripted import GaitRunner
+    from cobra_local_nav.open_loop import GaitRunner
     from cobra_sim.core import CobraSim
     from cobra_sim.worlds import make_terrain
     out = {}
@@ -46,14 +46,14 @@ def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
     from cobra_local_nav.learning.policy_io import git_commit
     from cobra_local_nav.policies import PolicyError, make_policy
     from cobra_sim.worlds import make_world, terrain_names
-    from evaluation import figures, report
-    from evaluation.caves import ros_check, run_job, write_run
-    from evaluation.generalization import cell, mixing_cell
+    from cobra_bringup.evaluation import figures, report
+    from cobra_bringup.evaluation.caves import ros_check, run_job, write_run
+    from cobra_bringup.evaluation.generalization import cell, mixing_cell
     t_start = time.monotonic()
     out = Path(args.report)
     (out / "figures").mkdir(parents=True, exist_ok=True)
     (out / "caves").mkdir(exist_ok=True)
-    from evaluation.generalization import load_worker
+    from cobra_bringup.evaluation.generalization import load_worker
     unavailable = {}
     for m in methods_all:                        # what cannot load is a missing row, with its reason
         if not m.startswith("scripted_"):
@@ -76,7 +76,7 @@ def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
             cave_methods.append(m)
         except PolicyError as exc:               # shown as missing in the table, with the reason here
             log(f"caves: {m} cannot run ({exc})")
-    from cobra_local_nav.learning.evaluate import episode_pairs, summary
+    from cobra_local_nav.learning.episodes import episode_pairs, summary
     from cobra_sim.worlds import seed_range
     terrain_seeds = tuple(args.terrain_seeds) if getattr(args, "terrain_seeds", None) else seed_range("terrain_eval")
     seeds = episode_pairs(args.seeds, episodes, terrain_seeds)      # held-out fields, paired
@@ -117,7 +117,7 @@ def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
     if ref is not None:
         sim_time = 3.0 if q else max(ref["time_s"], 1.0)
         log(f"ROS check: {ours} in cave {cave_seeds[0]} through run_stack.py for {sim_time:.0f} s of sim time")
-        rc = ros_check(cave_seeds[0], ours, sim_time, out / "ros_check")
+        rc = ros_check(cave_seeds[0], ours, sim_time, out / "ros_check", root / "scripts" / "run_stack.py")
         res["ros_check"] = {k: v for k, v in rc.items() if k not in ("ros_xy", "inproc_xy", "times", "ros_output")}
     # Figures.
     figures.heatmap(returns, gen_methods, terrains, out / "figures" / "generalization.png")
@@ -145,8 +145,8 @@ def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
     log("learning curves")
     subprocess.run([sys.executable, str(root / "scripts" / "plot_learning.py"), "--out",
                     str(out / "figures" / "learning_curves.png")], check=True, capture_output=True)
-    log("simulator speed (benchmarks/sim.py)")
-    from benchmarks.sim import bench_sim
+    log("simulator speed (cobra_bringup.benchmarks.sim)")
+    from cobra_bringup.benchmarks.sim import bench_sim
     res["speed"] = bench_sim(SimpleNamespace(seconds=0.5 if q else 10.0, repeats=1 if q else 5, terrain="T2",
                                              json=True))
     changed = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root, capture_output=True,

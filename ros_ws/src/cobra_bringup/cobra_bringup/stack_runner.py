@@ -1,4 +1,6 @@
-"""The process supervisor and observer behind scripts/run_stack.py (runs inside the venv)."""
+"""The process supervisor and observer behind scripts/run_stack.py: StackRun starts the four
+nodes (the installed executables, found through the ament index), sends the goal and follows
+the run into its run folder."""
 
 from __future__ import annotations
 
@@ -13,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import rclpy
 import yaml
+from ament_index_python.packages import get_package_prefix
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry, Path as PathMsg
@@ -20,14 +23,14 @@ from rclpy.node import Node
 from std_msgs.msg import UInt8MultiArray
 
 from cobra_common.contract import Topic, yaw_of
+from cobra_common.share import share_file
 from cobra_common.health_ros import Health
 from cobra_common.msg_checks import StampGate, finite_values
 from cobra_common.tick_sync import stamp_ns
 from cobra_common.spin_ros import LATCHED_QOS, TICK_QOS, executor_kind, make_executor
-from _bootstrap import WS
-from stack_processes import NodeProcesses
-from stack_recorder import CONTRACT_TOPICS, RunTaps  # noqa: F401  (CONTRACT_TOPICS: the tests read it here)
-from stack_watch import GoalBook, StallMeter, choose_goal
+from cobra_bringup.stack_processes import NodeProcesses
+from cobra_bringup.stack_recorder import CONTRACT_TOPICS, RunTaps  # noqa: F401  (CONTRACT_TOPICS: the tests read it here)
+from cobra_bringup.stack_watch import GoalBook, StallMeter, choose_goal
 
 LOCALIZATION_LOST = "214"        # cobra_planner's PlanError: not the end of a run (the sim is watched itself)
 TRAJECTORY_COLUMNS = ["time", "com_x", "com_y", "com_z", "yaw", "waypoint_x", "waypoint_y", "waypoint", "gait_selection"]
@@ -43,7 +46,7 @@ NODES = {"cobra_sim": ("cobra_sim", "cobra_sim_node"),
 def node_parameter_files(package: str) -> list[Path]:
     """The package's config/*.yaml that hold ros__parameters (others are data files)."""
     files = []
-    for path in sorted((WS / "install" / package / "share" / package / "config").glob("*.yaml")):
+    for path in sorted(share_file(package, "config").glob("*.yaml")):
         data = yaml.safe_load(path.read_text()) or {}
         if isinstance(data, dict) and any(isinstance(v, dict) and "ros__parameters" in v for v in data.values()):
             files.append(path)
@@ -180,7 +183,7 @@ class StackRun:
             overrides["cobra_sim"]["viewer"] = True
         commands = {}
         for name, (package, exe) in NODES.items():
-            cmd = [str(WS / "install" / package / "lib" / package / exe), "--ros-args"]
+            cmd = [str(Path(get_package_prefix(package)) / "lib" / package / exe), "--ros-args"]
             for f in node_parameter_files(package):
                 cmd += ["--params-file", str(f)]
             for k, v in overrides[name].items():

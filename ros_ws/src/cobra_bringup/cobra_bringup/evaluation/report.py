@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from evaluation import paper
-from evaluation.caves import cave_table
-from evaluation.generalization import table
+from cobra_bringup.evaluation import paper
+from cobra_bringup.evaluation.caves import cave_table
+from cobra_bringup.evaluation.generalization import table
 
 LIBRARY = [f"M{i}" for i in range(1, 7)]
 
@@ -37,9 +37,9 @@ MIN_EPISODES, MIN_Z = 40, 2.0      # DEVELOPERS' rule: "A beats B" at 2 paired s
 
 
 def lead(returns, a, b, t):
-    """The paired difference a - b on terrain t (learning.evaluate.paired), or None where a
+    """The paired difference a - b on terrain t (learning.episodes.paired), or None where a
     cell or its per-episode returns are missing."""
-    from cobra_local_nav.learning.evaluate import paired
+    from cobra_local_nav.learning.episodes import paired
     ca, cb = returns.get(a, {}).get(t), returns.get(b, {}).get(t)
     if not ca or not cb or "returns" not in ca or "returns" not in cb or len(ca["returns"]) != len(cb["returns"]):
         return None
@@ -161,7 +161,7 @@ def write(folder, header: dict, res: dict) -> str:
               "![tactile](figures/tactile_patterns.png)", "", "![selection](figures/gait_selection.png)", ""]
     lines += ["## 6. Simulator speed (paper Table 3)", "",
               "Real-time factor of physics + PID + skin while sidewinding, from `scripts/bench.py sim` "
-              "(benchmarks/sim.py) on this machine; the paper's rows are quoted from its Table 3 "
+              "(cobra_bringup.benchmarks.sim) on this machine; the paper's rows are quoted from its Table 3 "
               "(its hardware and model).", "", speed_table(res.get("speed", {})), ""]
     text = "\n".join(lines) + "\n"
     (folder / "REPORT.md").write_text(text)

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import torch
 
-import cobra_local_nav.learned as learned
+import cobra_local_nav.trained as trained
 from cobra_local_nav.cpg_env import make_cpg_env
 from cobra_local_nav.learning.adaptors import DecentralizedAdaptors, joint_taxels
 from cobra_local_nav.learning.policy_io import save_policy
@@ -32,7 +32,7 @@ def shipped(tmp_path, monkeypatch):
                 {"name": "adaptive", "kind": "adaptors", "terrains": ["P1"], "steps": 1, "seed": 0,
                  "final_eval_return": 0.0, "obs_dim": 2091, "act_dim": 11, "hidden": [],
                  "actor": {"kind": "adaptors", "arch": "dec"}, "env": {"kwargs": {}}, "library_sha256": gaits})
-    monkeypatch.setattr(learned, "policies_dir", lambda: tmp_path)
+    monkeypatch.setattr(trained, "policies_dir", lambda: tmp_path)
     import cobra_local_nav.library as library
     monkeypatch.setattr(library, "policies_dir", lambda: tmp_path)
     return tmp_path
@@ -46,7 +46,7 @@ def test_the_node_side_state_is_the_env_state():
     base = env.unwrapped
     x, y, z, yaw = base.sim.robot_frame()
     imu = base.sim.data.sensordata[base.sim._imu_slices["imu_orientation"]]
-    nav = learned.NavObservation(x, y, z, yaw, base.goal_pos[0], base.goal_pos[1], mdp.quat_yaw(base.goal_quat),
+    nav = trained.NavObservation(x, y, z, yaw, base.goal_pos[0], base.goal_pos[1], mdp.quat_yaw(base.goal_quat),
                                  base.sim.joint_positions(), imu, np.zeros((50, 207)))
     state = nav.state()
     keep = [i for i in range(21) if i != 16]          # 16: the goal's height (the node takes the robot's)
@@ -55,14 +55,14 @@ def test_the_node_side_state_is_the_env_state():
 
 def test_taxel_history_takes_the_newest_frames_every_kth():
     tac = np.arange(50)[:, None] * np.ones((1, 207))
-    nav = learned.NavObservation(0, 0, 0, 0, 1, 0, 0, np.zeros(11), np.array([1.0, 0, 0, 0]), tac)
+    nav = trained.NavObservation(0, 0, 0, 0, 1, 0, 0, np.zeros(11), np.array([1.0, 0, 0, 0]), tac)
     assert nav.taxels(10, 5)[:, 0].tolist() == [4, 9, 14, 19, 24, 29, 34, 39, 44, 49]
-    short = learned.NavObservation(0, 0, 0, 0, 1, 0, 0, np.zeros(11), np.array([1.0, 0, 0, 0]), tac[:3])
+    short = trained.NavObservation(0, 0, 0, 0, 1, 0, 0, np.zeros(11), np.array([1.0, 0, 0, 0]), tac[:3])
     assert short.taxels(4, 1)[:, 0].tolist() == [0, 0, 1, 2]
 
 
 def test_gait_and_adaptive_policies_decide(shipped):
-    nav = learned.NavObservation(0, 0, 0.05, 0.3, 2.0, -1.0, 0.0, np.zeros(11), np.array([1.0, 0, 0, 0]),
+    nav = trained.NavObservation(0, 0, 0.05, 0.3, 2.0, -1.0, 0.0, np.zeros(11), np.array([1.0, 0, 0, 0]),
                                  np.random.default_rng(0).uniform(0, 5, (50, 207)))
     d = make_policy("M3").decide(nav)
     assert d.R.shape == (1, 11) and d.gait_selection.tolist() == [2] * 11
@@ -76,7 +76,7 @@ def test_rj_answers_joint_targets_inside_the_range_every_0_1_s(shipped):
                 {**GAIT, "name": "rj", "terrains": ["T1"], "kind": "baseline", "act_dim": 11,
                  "env": {"id": "CobraJoint-v0", "kwargs": {"policy_dt": 0.1}}})
     policy = make_policy("rj")
-    nav = learned.NavObservation(0, 0, 0.05, 0.3, 2.0, -1.0, 0.0, np.zeros(11), np.array([1.0, 0, 0, 0]),
+    nav = trained.NavObservation(0, 0, 0.05, 0.3, 2.0, -1.0, 0.0, np.zeros(11), np.array([1.0, 0, 0, 0]),
                                  np.zeros((0, 207)))
     d = policy.decide(nav)
     assert policy.period == 0.1 and d.targets.shape == (11,) and np.abs(d.targets).max() <= 1.5708
@@ -127,10 +127,10 @@ def test_the_shipped_residual_T6_runs_as_it_was_trained():
     manifest's env kwargs: its base_offset and per-field scale) applied for the same actor,
     the steering's choice of direction included."""
     import json
-    from cobra_local_nav.learning.evaluate import actor_policy
+    from cobra_local_nav.learning.episodes import actor_policy
     from cobra_local_nav.library import GaitActor
     policy = make_policy("residual_T6")
-    folder = learned.policies_dir() / "residual_T6"
+    folder = trained.policies_dir() / "residual_T6"
     kwargs = json.loads((folder / "manifest.json").read_text())["env"]["kwargs"]
     assert kwargs["residual_scale"][2:4] == [0.0, 0.0] and len(kwargs["base_offset"]) == 7
     env = make_cpg_env(**{**{k: v for k, v in kwargs.items() if k != "terrain_seeds"}, "terrain_seed": 100000,
@@ -141,7 +141,7 @@ def test_the_shipped_residual_T6_runs_as_it_was_trained():
         base = env.unwrapped
         x, y, z, yaw = base.sim.robot_frame()
         imu = base.sim.data.sensordata[base.sim._imu_slices["imu_orientation"]]
-        nav = learned.NavObservation(x, y, z, yaw, base.goal_pos[0], base.goal_pos[1], mdp.quat_yaw(base.goal_quat),
+        nav = trained.NavObservation(x, y, z, yaw, base.goal_pos[0], base.goal_pos[1], mdp.quat_yaw(base.goal_quat),
                                      base.sim.joint_positions(), imu, np.zeros((50, 207)))
         d = policy.decide(nav)
         obs, *_ = env.step(act(env, obs))

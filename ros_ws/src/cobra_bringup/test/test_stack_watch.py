@@ -1,12 +1,9 @@
-"""run_stack.py's view of stalls and of a serve-mode run's goals (scripts/stack_watch.py)."""
+"""run_stack.py's view of stalls and of a serve-mode run's goals (cobra_bringup.stack_watch)."""
 
 import json
 import math
-import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
-from stack_watch import ERROR, OK, WARN, GoalBook, StallMeter  # noqa: E402
+from cobra_bringup.stack_watch import ERROR, OK, WARN, GoalBook, StallMeter
 
 
 def test_a_stall_is_what_a_node_says_and_it_is_counted_with_its_wall_time():

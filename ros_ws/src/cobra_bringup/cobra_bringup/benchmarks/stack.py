@@ -21,7 +21,7 @@ def bench_stack(args) -> dict:
     import os
     import tempfile
     from types import SimpleNamespace
-    from stack_runner import StackRun
+    from cobra_bringup.stack_runner import StackRun
     from cobra_common.spin_ros import EXECUTORS
     # the live view's run right after the plain one it is compared with
     runs = [("lockstep", EXECUTORS[0]), ("foxglove", EXECUTORS[0])] + [("lockstep", kind) for kind in EXECUTORS[1:]] \

@@ -32,17 +32,17 @@ def deterministic(worker):
 
 def cell(job: tuple) -> tuple:
     """(method, terrain, returns) of one method on one terrain; ``seeds`` are reset seeds (on
-    heightfield 0) or (terrain seed, reset seed) pairs (learning.evaluate.episode_pairs). A
+    heightfield 0) or (terrain seed, reset seed) pairs (learning.episodes.episode_pairs). A
     fourth element, the path of a wave search's result.json, makes the method that wave."""
     method, terrain, seeds, *wave = job
     import torch
     torch.set_num_threads(1)
-    from cobra_local_nav.learning.evaluate import run_episodes, scripted
+    from cobra_local_nav.learning.episodes import run_episodes, SteeredGait
     from cobra_local_nav.learning.rollout import make_env
     if method.startswith("scripted_") or (wave and wave[0]):
         from cobra_local_nav.learning.wave_search import load_wave, wave_policy
         env = make_env({"id": "CobraCPG-v0", "kwargs": {"tactile": False, "terrain": terrain, **EPISODE}})
-        policy = wave_policy(*load_wave(wave[0])) if wave and wave[0] else scripted(method.removeprefix("scripted_"))
+        policy = wave_policy(*load_wave(wave[0])) if wave and wave[0] else SteeredGait(method.removeprefix("scripted_"))
         eps = run_episodes(env, policy, seeds)
         return method, terrain, [e["return"] for e in eps]
     worker, kwargs = load_worker(method, terrain)
@@ -61,7 +61,7 @@ def mixing_cell(job: tuple) -> tuple:
     import numpy as np
     import torch
     torch.set_num_threads(1)
-    from cobra_local_nav.learning.evaluate import run_episodes
+    from cobra_local_nav.learning.episodes import run_episodes
     worker, _ = load_worker(method, terrain)
     act, weights_of = deterministic(worker), worker.env.get_wrapper_attr("weights")
     weights = []
@@ -91,7 +91,7 @@ def table(results: dict, methods, terrains) -> str:
 def paired_table(results: dict, methods, terrains, against: str) -> str:
     """Each method's paired difference from ``against`` on the same episodes: diff ± its
     standard error, bold where |diff| >= 2 standard errors."""
-    from cobra_local_nav.learning.evaluate import paired
+    from cobra_local_nav.learning.episodes import paired
     lines = [f"| method - {against} | " + " | ".join(terrains) + " |", "|---" * (len(terrains) + 1) + "|"]
     for m in methods:
         if m == against:
@@ -125,7 +125,7 @@ def mixing_table(results: dict, methods, terrains) -> str:
 def winners_table(results: dict, methods, terrains) -> str:
     """Per terrain: the best method, the runner-up and the winner's paired lead over it (± its
     standard error; 'leads' at 2 standard errors or more)."""
-    from cobra_local_nav.learning.evaluate import paired
+    from cobra_local_nav.learning.episodes import paired
     lines = ["| terrain | best | runner-up | lead | z | leads |", "|---|---|---|---|---|---|"]
     for t in terrains:
         cells = sorted(((results[m][t]["mean"], m) for m in methods if t in results.get(m, {})), reverse=True)
