@@ -8,7 +8,7 @@ follows, given the robot's pose and the waypoint. Names (BRIEF §3):
   ``sac``, ``cpg``, ``dr``, ``tac``, the library's gaits ``M1``..``M6``, ``residual_T1`` (a
   residual correction of steered sidewinding, trained on T1: docs/residual_gaits.md; the
   stack's default), ``residual_T3`` (the same recipe trained on T3's slope) and ``residual_T6``
-  (over T6's CMA-ES wave of tumbling, the phase lags held): the trained policies (cobra_local_nav.trained), loaded
+  (residual_T1 fine-tuned on T6, anchored at its start): the trained policies (cobra_local_nav.trained), loaded
   from the shipped policies folder. A missing, corrupt or mismatched file is refused with the
   reason (and /local_nav keeps its running policy). ``rj`` answers joint targets (no CPG)
   every 0.1 s, its own policy step (a policy's ``period``, where it has one).

@@ -121,18 +121,20 @@ def test_a_waypoint_beyond_the_training_goals_is_shown_at_their_distance_on_its_
         assert np.allclose(a.omega, b.omega) and np.allclose(a.delta, b.delta)
 
 
-def test_the_shipped_residual_T6_runs_as_it_was_trained():
-    """residual_T6 (a residual over T6's CMA-ES wave, phase lags held): /local_nav's policy,
-    fed the env's state and pose, answers each step the CPG inputs that CobraCPG-v0 (with the
-    manifest's env kwargs: its base_offset and per-field scale) applied for the same actor,
-    the steering's choice of direction included."""
+@pytest.mark.parametrize("name", ["residual_T1", "residual_T6"])
+def test_a_shipped_residual_gait_runs_as_it_was_trained(name):
+    """A shipped residual gait (residual_T1 over steered sidewinding; residual_T6, residual_T1
+    fine-tuned on T6): /local_nav's policy, fed the env's pose, answers each step the CPG
+    inputs that CobraCPG-v0 (with the manifest's env kwargs: its base, offsets and scale)
+    applied for the same actor, the steering's choice of direction included. The node takes
+    the robot's height as the goal's (test_the_node_side_state_is_the_env_state), so the env's
+    actor is given the node's goal height too: then both sides agree to float precision."""
     import json
     from cobra_local_nav.learning.episodes import actor_policy
     from cobra_local_nav.library import GaitActor
-    policy = make_policy("residual_T6")
-    folder = trained.policies_dir() / "residual_T6"
+    policy = make_policy(name)
+    folder = trained.policies_dir() / name
     kwargs = json.loads((folder / "manifest.json").read_text())["env"]["kwargs"]
-    assert kwargs["residual_scale"][2:4] == [0.0, 0.0] and len(kwargs["base_offset"]) == 7
     env = make_cpg_env(**{**{k: v for k, v in kwargs.items() if k != "terrain_seeds"}, "terrain_seed": 100000,
                           "episode_time": 3.0})
     act = actor_policy(GaitActor(folder).actor)
@@ -144,11 +146,9 @@ def test_the_shipped_residual_T6_runs_as_it_was_trained():
         nav = trained.NavObservation(x, y, z, yaw, base.goal_pos[0], base.goal_pos[1], mdp.quat_yaw(base.goal_quat),
                                      base.sim.joint_positions(), imu, np.zeros((50, 207)))
         d = policy.decide(nav)
-        obs, *_ = env.step(act(env, obs))
+        seen = np.array(obs, dtype=np.float32)
+        seen[16] = nav.state()[16]                   # the goal's height, as the node has it
+        obs, *_ = env.step(act(env, seen))
         cpg = env.cpg
-        # The phase lags are the wave's alone (their scale is 0): the same to the bit. The other
-        # fields are the actor's too, which the node feeds the robot's height as the goal's
-        # (test_the_node_side_state_is_the_env_state): within 0.02.
-        assert np.asarray(d.theta)[0] == pytest.approx(cpg.theta, abs=1e-6)
-        for name in ("R", "omega", "delta"):
-            assert np.asarray(getattr(d, name))[0] == pytest.approx(getattr(cpg, name), abs=0.02), name
+        for field in ("R", "omega", "theta", "delta"):
+            assert np.asarray(getattr(d, field))[0] == pytest.approx(getattr(cpg, field), abs=1e-5), field

@@ -1,49 +1,38 @@
-# The residual recipe over T6's own wave, the phase lags held (session 21): the base is steered
-# tumbling plus the CMA-ES correction of results/wave_search/cma_T6_tumbling_result.json
-# (base_offset, its x at scale 1). The residual moves the amplitudes, omega, delta and the yaw
-# offset (lambda 0.1 of each half range) but not kappa and psi: noise redrawn every policy step
-# on kappa or psi alone took this base from 93 to 25 and 31 on the selection episodes, on any
-# other field it cost nothing (results/residual_gaits/T6_wave/noise_scan.csv), so a residual that
-# moves the phase lags from state to state breaks the gait it corrects.
-# Phase 1, the residual recipe (README "Phase 1"): each Mi is a correction of the steered
-# scripted gait that scores best on Ti (base_gait: auto, measured on the selection episodes):
-# action = base(s) + lambda * a on the 6 wave parameters, plus a yaw-only offset, all in the
-# direction of travel (cobra_local_nav.residual). The actor's mean layer starts at zero, so
-# the run starts exactly at the base, which is the step-0 selection candidate: a run never
-# ships below its base on the selection episodes. The warm-up is the base with noise (warmup:
-# base), the critics learn its values first (critic_warmup), then SAC with LayerNorm critics
-# and two updates per env step. Training fields: a fresh heightfield per episode from
-# worlds.yaml seeds.terrain_train (scripts/train.py's default).
-# config/train_gaits.yaml (cloning the teacher) and results/plain_sac_long/config.yaml (SAC
-# from scratch, the paper's recipe) stay runnable beside it.
+# residual_T1 fine-tuned on T6, held near where it starts (session 22): residual_T1 (the
+# residual over steered sidewinding trained on T1) scores 119.6 on held-out T6, ahead of
+# residual_T6 (106.4, z 1.6), so T6's library gait starts from it. Fine-tuning residual_T1 on T2
+# (results/residual_gaits/finetune_T2) fell from 123 to 77-85 within 5k steps: new critics fit on
+# 5k steps around one good gait carried the actor away from it. Here sac.prior_weight anchors
+# the actor at residual_T1's own deterministic action (SAC.set_prior: beta ||tanh(mu(s)) -
+# a_T1(s)||^2), so it moves by about dQ/da / (2 beta) from it. The rest is from_T1.yaml.
 # Keys: cobra_local_nav.learning.trainer.TrainConfig (an unknown key is an error).
 env:
   id: CobraCPG-v0
   kwargs:
     tactile: false
     action: residual
-    base_gait: tumbling
-    base_offset: [-0.017418, -0.166418, -0.002562, 0.085497, 0.162611, -0.019131, 0.055879]
-    residual_scale: [0.1, 0.1, 0.0, 0.0, 0.1, 0.1]   # lambda per field: R_yaw R_pitch kappa psi omega delta
+    base_gait: sidewinding       # residual_T1's base
+    residual_scale: 0.25        # lambda: a quarter of each wave field's half range
     yaw_offset: 0.1             # rad at a = 1 (BRIEF's delta bound)
     episode_time: 30.0          # s of sim time: 60 policy steps
 train:
   total_steps: 200000           # env (policy) steps; 0.5 s of sim time each
-  start_steps: 5000             # the base with noise
-  warmup: base
-  warmup_noise: 0.3             # std of the residual action during the warm-up
-  critic_warmup: 5000           # critic-only updates on the base's data before the actor moves
+  start_steps: 5000             # the teacher with noise
+  warmup: residual_T1           # the actor starts as the T1 residual (same base), warm-up = it + noise
+  warmup_noise: 0.3             # std of the residual action during the warm-up (as from the base)
+  critic_warmup: 5000           # critic-only updates on the teacher's data before the actor moves
   updates_per_step: 2.0
   buffer_size: 300000
   chunk: 50
   sync_every: 50
-  checkpoint_every: 10000
+  checkpoint_every: 5000
   log_every: 1000
   eval_episodes: 20             # selection episodes (seeds 10000+, training fields)
-  eval_every: 10000
+  eval_every: 5000
   sac:
     hidden: [256, 256]
     lr: 0.0003
+    actor_lr: 0.00003           # the actor starts as a trained gait, its critics as new ones
     gamma: 0.95                 # a 10 s horizon: the goal is 2-4 m away
     tau: 0.005
     batch_size: 256
@@ -51,3 +40,4 @@ train:
     layer_norm: true
     zero_mean_init: true
     init_log_std: -1.0          # a first spread of 0.37 in the residual's [-1, 1] units
+    prior_weight: 5.0           # the anchor: residual_T1's action (as T6_wave_prior's 5 toward 0)
