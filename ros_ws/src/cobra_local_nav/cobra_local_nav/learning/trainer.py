@@ -159,7 +159,9 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
         sac.actor.load_state_dict(load_teacher(cfg.warmup, probe).state_dict())
         sac.reset_log_std()                   # its mean, and sac.init_log_std's spread (if set)
     if teacher and cfg.algo == "sac" and cfg.sac.prior_weight > 0:
-        sac.set_prior(load_teacher(cfg.warmup, probe))    # held near the gait it started from
+        # Held near the gait it started from. A resumed run loads the anchor again by its name
+        # (the anchor is not in the checkpoint): the shipped gait of that name at the time.
+        sac.set_prior(load_teacher(cfg.warmup, probe))
     probe.close()
     batch_size = cfg.sac.batch_size if cfg.algo == "sac" else cfg.discrete.batch_size
     counters = {"env_steps": 0, "episodes": 0, "version": 0, "wall_s": 0.0, "sessions": 1}
