@@ -150,17 +150,21 @@ def test_colored_noise_is_unit_and_correlated_in_time():
     assert abs(lag1[0.0]) < 0.05 < lag1[1.0] < lag1[2.0]
 
 
-@pytest.mark.parametrize("layer_norm,autotune", [(False, True), (True, True), (False, False)])
-def test_the_update_is_the_textbook_step(layer_norm, autotune):
+@pytest.mark.parametrize("layer_norm,autotune,regularized", [(False, True, False), (True, True, False),
+                                                             (False, False, False), (True, True, True)])
+def test_the_update_is_the_textbook_step(layer_norm, autotune, regularized):
     """SAC.update (fused Adam, critics held in the actor loss, one backward for actor and
-    temperature, foreach Polyak) takes the step of the plain formulation: module calls,
-    autograd, a stock torch.optim.Adam, eqs. 3, 5, 7 and 18 as the docstring writes them."""
+    temperature, the regularizers' deterministic action from the sampling pass, foreach
+    Polyak) takes the step of the plain formulation: module calls, autograd, a stock
+    torch.optim.Adam, eqs. 3, 5, 7 and 18 and the prior and smoothness terms as the
+    docstring writes them."""
     import copy
     rng = np.random.default_rng(0)
     buf = ReplayBuffer(5, 3, 256, seed=0)
     buf.add_batch({"obs": rng.normal(size=(256, 5)), "act": rng.uniform(-1, 1, (256, 3)), "rew": rng.normal(size=256),
                    "next_obs": rng.normal(size=(256, 5)), "done": (rng.random(256) < 0.2).astype(np.float32)})
-    cfg = SACConfig(hidden=(16, 16), autotune=autotune, lr=1e-3, layer_norm=layer_norm)
+    cfg = SACConfig(hidden=(16, 16), autotune=autotune, lr=1e-3, layer_norm=layer_norm,
+                    prior_weight=2.0 if regularized else 0.0, smooth_weight=1.0 if regularized else 0.0)
     sac = SAC(5, 3, cfg, seed=4)
     actor, critic, target = (copy.deepcopy(m) for m in (sac.actor, sac.critic, sac.critic_target))
     log_alpha = sac.log_alpha.detach().clone().requires_grad_(True)
@@ -180,7 +184,13 @@ def test_the_update_is_the_textbook_step(layer_norm, autotune):
         opts[1].step()
         a, logp = actor(batch["obs"])
         opts[0].zero_grad()
-        (alpha * logp - torch.min(*critic(batch["obs"], a))).mean().backward()
+        actor_loss = (alpha * logp - torch.min(*critic(batch["obs"], a))).mean()
+        if regularized:
+            a_now, _ = actor(batch["obs"], deterministic=True)
+            a_next, _ = actor(batch["next_obs"], deterministic=True)
+            actor_loss = actor_loss + cfg.smooth_weight * (a_now - a_next).pow(2).sum(-1).mean() \
+                + cfg.prior_weight * a_now.pow(2).sum(-1).mean()
+        actor_loss.backward()
         opts[0].step()
         if autotune:
             opts[2].zero_grad()

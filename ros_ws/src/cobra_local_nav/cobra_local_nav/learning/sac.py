@@ -21,7 +21,8 @@ layer of the critics (as in DroQ / CrossQ, which keeps several updates per env s
 Implementation (speed only; the same losses and equations): Adam's fused kernel, the
 actor's loss through the critics' values without their parameters' gradients (which the
 plain version computes and throws away), one backward pass for the actor's and the
-temperature's losses, the Polyak step as one foreach lerp, one conversion of the stats.
+temperature's losses, the regularizers' deterministic action from the sampling pass (not
+a second one), the Polyak step as one foreach lerp, one conversion of the stats.
 """
 
 from __future__ import annotations
@@ -91,6 +92,12 @@ class SquashedGaussianActor(nn.Module):
     def forward(self, obs: torch.Tensor, deterministic: bool = False, eps: torch.Tensor | None = None):
         """(action in [-1, 1], log pi(action|obs)) per eqs. 11 and 21; ``eps`` is the standard
         normal draw of eq. 11 when the caller has its own (colored_noise: correlated in time)."""
+        a, log_prob, _ = self.sample(obs, deterministic, eps)
+        return a, log_prob
+
+    def sample(self, obs: torch.Tensor, deterministic: bool = False, eps: torch.Tensor | None = None):
+        """forward's (action, log pi) and the deterministic action tanh(mu(s)) of the same
+        pass (the actor loss's regularizers need both: one pass instead of two)."""
         h = self.body(obs)
         mu = self.mu(h)
         log_std = torch.clamp(self.log_std(h), LOG_STD_MIN, LOG_STD_MAX)
@@ -98,7 +105,8 @@ class SquashedGaussianActor(nn.Module):
         if eps is None and not deterministic:
             eps = torch.randn_like(mu)
         u = mu if deterministic else mu + std * eps                            # eq. 11
-        return torch.tanh(u), squashed_log_prob(u, mu, log_std)
+        mean = torch.tanh(mu)
+        return (mean if deterministic else torch.tanh(u)), squashed_log_prob(u, mu, log_std), mean
 
 
     def log_prob(self, obs: torch.Tensor, a: torch.Tensor, spread_only: bool = False) -> torch.Tensor:
@@ -225,12 +233,10 @@ class SAC:
             return {"critic_loss": critic_loss, "q": q, "alpha": self.alpha}
         # Actor (eq. 7), through the reparameterized sample (eq. 11); the critics' parameters
         # are held (their gradient would be thrown away).
-        a, logp = self.actor(obs)
+        a, logp, a_now = self.actor.sample(obs)         # a_now = tanh(mu(s)), for the regularizers
         held = {k: v.detach() for k, v in self.critic.named_parameters()}
         q1p, q2p = torch.func.functional_call(self.critic, held, (obs, a))
         actor_loss = (alpha * logp - torch.min(q1p, q2p)).mean()
-        if self.config.smooth_weight > 0 or self.config.prior_weight > 0:     # the deterministic action
-            a_now, _ = self.actor(obs, deterministic=True)
         if self.config.smooth_weight > 0:
             # Temporal smoothness (Mysore et al. 2021, "Regularizing Action Policies for Smooth
             # Control with Reinforcement Learning" (CAPS), eq. 4): the deterministic action
