@@ -159,6 +159,25 @@ def test_a_run_resumed_from_its_compact_checkpoint_continues_counters_and_curve(
     assert steps == list(range(10, 100, 10))
 
 
+@pytest.mark.parametrize("zero_mean_init", [True, False])
+def test_the_gait_a_run_starts_from_is_the_curves_first_point(tmp_path, zero_mean_init):
+    """A run that starts as a gait (a residual at its base, a shipped gait) logs that gait's
+    selection return at step 0, before any update: the first point of its curve is what it
+    has to beat. A run from scratch has no such row."""
+    import csv
+    cfg = TrainConfig.from_dict({"total_steps": 30, "start_steps": 20, "chunk": 10, "eval_episodes": 1,
+                                 "eval_every": 100_000, "checkpoint_every": 100_000, "log_every": 10,
+                                 "sac": {"hidden": [8, 8], "batch_size": 8, "zero_mean_init": zero_mean_init}})
+    counters = train(tmp_path / "run", SPEC, cfg, progress=False)["counters"]
+    rows = list(csv.DictReader(open(tmp_path / "run" / "progress.csv")))
+    if not zero_mean_init:
+        assert "start_eval_return" not in counters and [int(r["env_steps"]) for r in rows] == [10, 20, 30]
+        return
+    assert [int(r["env_steps"]) for r in rows] == [0, 10, 20, 30]
+    assert int(rows[0]["updates"]) == 0
+    assert float(rows[0]["eval_return"]) == pytest.approx(counters["start_eval_return"], abs=1e-4)
+
+
 @pytest.mark.parametrize("weight", [0.0, 1.0])
 def test_a_fine_tune_is_anchored_at_the_gait_it_starts_from(tmp_path, monkeypatch, weight):
     """With sac.prior_weight and a shipped gait as the warm-up (its actor the run's first one),

@@ -217,10 +217,38 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
             os.replace(run / "best_actor.safetensors.tmp", run / "best_actor.safetensors")
         return ret
 
+    def log(steps: int) -> None:
+        """One progress.csv row and its TensorBoard scalars: the counters, the last 20 training
+        episodes, the learner's last stats and ``eval_return`` (NaN where no evaluation ran)."""
+        nonlocal steps_at_log, time_at_log, stale
+        now = time.monotonic()
+        row = {"env_steps": steps, "updates": sac.updates, "wall_s": round(wall0 + now - t0, 1),
+               "episodes": counters["episodes"],
+               "return_mean": np.mean([e["return"] for e in recent]) if recent else float("nan"),
+               "success_rate": np.mean([e["success"] for e in recent]) if recent else float("nan"),
+               "alpha": stats.get("alpha", sac.alpha), "critic_loss": stats.get("critic_loss", float("nan")),
+               "actor_loss": stats.get("actor_loss", float("nan")), "entropy": stats.get("entropy", float("nan")),
+               "env_steps_per_s": (steps - steps_at_log) / max(now - time_at_log, 1e-9),
+               "staleness": float(np.mean(stale)) if stale else 0.0, "eval_return": eval_return}
+        writer.writerow({k: (round(v, 5) if isinstance(v, float) else v) for k, v in row.items()})
+        csv_file.flush()
+        for k, v in row.items():
+            if k != "env_steps" and isinstance(v, (int, float)) and np.isfinite(v):
+                tb.add_scalar(k, v, steps)
+        tb.flush()
+        if bar is not None:
+            bar.set_postfix(sps=f"{row['env_steps_per_s']:.0f}", ret=f"{row['return_mean']:.2f}",
+                            alpha=f"{row['alpha']:.3f}")
+        steps_at_log, time_at_log, stale = steps, now, []
+
     try:
         starts_as_teacher = teacher or (cfg.algo == "sac" and cfg.sac.zero_mean_init)
         if starts_as_teacher and counters["env_steps"] == 0:
-            evaluate(0)             # the gait it starts from (library gait, residual's base) is a candidate too
+            # The gait it starts from (library gait, residual's base) is a candidate too, and
+            # the curve's first point: what the run has to beat.
+            eval_return = counters["start_eval_return"] = evaluate(0)
+            log(0)
+            eval_return = float("nan")
         while counters["env_steps"] < cfg.total_steps:
             out = pool.next_chunk(cfg.chunk, cfg.warmup if counters["env_steps"] < cfg.start_steps else None)
             n = len(out["batch"]["rew"])
@@ -265,26 +293,8 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
                 last_eval = steps
                 eval_return = evaluate(steps)
             if steps - last_log >= cfg.log_every or steps >= cfg.total_steps:
-                now = time.monotonic()
-                row = {"env_steps": steps, "updates": sac.updates, "wall_s": round(wall0 + now - t0, 1),
-                       "episodes": counters["episodes"],
-                       "return_mean": np.mean([e["return"] for e in recent]) if recent else float("nan"),
-                       "success_rate": np.mean([e["success"] for e in recent]) if recent else float("nan"),
-                       "alpha": stats.get("alpha", sac.alpha), "critic_loss": stats.get("critic_loss", float("nan")),
-                       "actor_loss": stats.get("actor_loss", float("nan")), "entropy": stats.get("entropy", float("nan")),
-                       "env_steps_per_s": (steps - steps_at_log) / max(now - time_at_log, 1e-9),
-                       "staleness": float(np.mean(stale)) if stale else 0.0, "eval_return": eval_return}
-                writer.writerow({k: (round(v, 5) if isinstance(v, float) else v) for k, v in row.items()})
-                csv_file.flush()
-                for k, v in row.items():
-                    if k != "env_steps" and isinstance(v, (int, float)) and np.isfinite(v):
-                        tb.add_scalar(k, v, steps)
-                tb.flush()
-                if bar is not None:
-                    bar.set_postfix(sps=f"{row['env_steps_per_s']:.0f}", ret=f"{row['return_mean']:.2f}",
-                                    alpha=f"{row['alpha']:.3f}")
-                last_log, steps_at_log, time_at_log, stale = steps, steps, now, []
-                eval_return = float("nan")
+                log(steps)
+                last_log, eval_return = steps, float("nan")
             if steps - last_ckpt >= cfg.checkpoint_every or steps >= cfg.total_steps:
                 last_ckpt = steps
                 counters["wall_s"] = wall0 + time.monotonic() - t0
