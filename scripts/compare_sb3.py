@@ -42,9 +42,10 @@ def evaluate(env, policy, seeds) -> float:
 
 def run_ours(env_id, steps, start, every, seed, eval_seeds):
     import gymnasium as gym
-    import cobra_local_nav  # noqa: F401
+    import cobra_local_nav.learning  # noqa: F401  (registers CobraCPG-v0, CobraAdaptive-v0)
     from cobra_local_nav.learning.replay import ReplayBuffer
-    from cobra_local_nav.learning.sac import SAC, SACConfig, act, scale_action
+    from cobra_local_nav.learning.sac import SAC, SACConfig
+    from cobra_local_nav.networks import act, scale_action
     import numpy as np
     env, eval_env = gym.make(env_id, **env_kwargs(env_id)), gym.make(env_id, **env_kwargs(env_id))
     low, high = env.action_space.low, env.action_space.high
@@ -67,7 +68,7 @@ def run_ours(env_id, steps, start, every, seed, eval_seeds):
 
 def run_sb3(env_id, steps, start, every, seed, eval_seeds):
     import gymnasium as gym
-    import cobra_local_nav  # noqa: F401
+    import cobra_local_nav.learning  # noqa: F401  (registers CobraCPG-v0, CobraAdaptive-v0)
     from stable_baselines3 import SAC
     from stable_baselines3.common.callbacks import BaseCallback
     env, eval_env = gym.make(env_id, **env_kwargs(env_id)), gym.make(env_id, **env_kwargs(env_id))

@@ -61,6 +61,9 @@ def parse(argv=None):
     p.add_argument("--stds", type=float, nargs=7, metavar="F",
                    help="wave: a factor on --sigma0 per field (R_yaw R_pitch kappa psi omega delta yaw_offset): "
                    "small where --scan found a sharp field")
+    p.add_argument("--x0", type=Path, metavar="RESULT_JSON",
+                   help="wave: start at a previous search's wave (its result.json) instead of the preset, "
+                        "to carry that search on (give it another --seed: new episodes)")
     p.add_argument("--terrain", help="gaits: the curriculum terrain T1..T6")
     p.add_argument("--arch", choices=["dec", "central"], default="dec",
                    help="adaptors: decentralized actors (decSAC) or one centralized actor (SAC)")
@@ -218,9 +221,22 @@ def wave(parser, args) -> int:
     from cobra_sim.worlds import seed_range
     if args.base not in gait_names():
         parser.error(f"--base: unknown gait {args.base!r}; choose one of {gait_names()}")
-    cfg = SearchConfig(terrain=args.terrain, base_gait=args.base, generations=args.generations,
-                       popsize=args.popsize, episodes=args.episodes, sigma0=args.sigma0,
-                       seed=args.seed, stds=tuple(args.stds) if args.stds else None)
+    x0 = None
+    if args.x0 is not None:
+        from cobra_local_nav.learning.wave_search import load_wave
+        try:
+            base, x0 = load_wave(args.x0)
+        except ValueError as exc:
+            parser.error(f"--x0: {exc}")
+        if base != args.base:
+            parser.error(f"--x0: {args.x0} is a wave over {base!r}, not --base {args.base!r}")
+        x0 = tuple(float(v) for v in x0)
+    try:
+        cfg = SearchConfig(terrain=args.terrain, base_gait=args.base, generations=args.generations,
+                           popsize=args.popsize, episodes=args.episodes, sigma0=args.sigma0,
+                           seed=args.seed, stds=tuple(args.stds) if args.stds else None, x0=x0).check()
+    except ValueError as exc:
+        parser.error(str(exc))
     out = args.out or ROOT / "out" / "wave" / f"{args.terrain}_{args.base}_seed{args.seed}"
     if args.scan is not None:
         print(f"the {args.base} preset on {args.terrain}, each wave field at +-{args.scan} (of its half range), "
@@ -243,7 +259,7 @@ def main(argv=None) -> int:
         return wave(parser, args)
     import numpy as np
     import yaml
-    from cobra_local_nav.learning.policy_io import git_commit, save_policy
+    from cobra_local_nav.policy_files import git_commit, save_policy
     from cobra_local_nav.learning.trainer import TrainConfig, actor_spec, train
     from cobra_common.share import share_file
     name, kind, cfg_name = job(args)

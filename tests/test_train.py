@@ -179,8 +179,8 @@ def test_bad_arguments_are_refused(tmp_path):
 @pytest.fixture
 def fake_library(tmp_path):
     """Six untrained gait actors in the shipped layout, for the phase-2 trainer."""
-    from cobra_local_nav.learning.policy_io import save_policy
-    from cobra_local_nav.learning.sac import SquashedGaussianActor
+    from cobra_local_nav.policy_files import save_policy
+    from cobra_local_nav.networks import SquashedGaussianActor
     for i in range(1, 7):
         save_policy(tmp_path / "lib" / f"M{i}", SquashedGaussianActor(21, 6, (8, 8)).state_dict(),
                     {"name": f"M{i}", "kind": "gait", "terrains": [f"T{i}"], "steps": 1, "seed": 0,

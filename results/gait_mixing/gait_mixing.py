@@ -16,7 +16,7 @@ import sys
 
 import numpy as np
 
-from cobra_local_nav.adaptive_env import make_adaptive_env
+from cobra_local_nav.learning.adaptive_env import make_adaptive_env
 
 CHOICES = {"all M4": np.full(11, 3), "front M4, back M1": np.array([3] * 6 + [0] * 5),
            "alternating M4/M1": np.array([3, 0] * 5 + [3])}

@@ -15,7 +15,7 @@ import numpy as np
 import torch
 from cobra_local_nav.learning.episodes import run_episodes
 from cobra_local_nav.learning.rollout import flatten_obs, make_env
-from cobra_local_nav.learning.sac import SquashedGaussianActor
+from cobra_local_nav.networks import SquashedGaussianActor
 
 run, terrain = Path(sys.argv[1]), sys.argv[2]
 torch.set_num_threads(1)

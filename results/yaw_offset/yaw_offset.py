@@ -16,7 +16,7 @@ import sys
 
 import numpy as np
 
-from cobra_local_nav.cpg_env import make_cpg_env
+from cobra_local_nav.learning.cpg_env import make_cpg_env
 from cobra_local_nav.gaits import get_gait
 from cobra_local_nav.learning.episodes import run_episodes, SteeredGait
 

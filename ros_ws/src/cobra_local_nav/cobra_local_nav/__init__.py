@@ -1,8 +1,5 @@
-"""Local navigation for COBRA: CPG (eqs. 1-2), scripted gaits and the CobraCPG-v0 env."""
-
-import gymnasium as gym
-
-if "CobraCPG-v0" not in gym.registry:
-    gym.register(id="CobraCPG-v0", entry_point="cobra_local_nav.cpg_env:make_cpg_env")
-if "CobraAdaptive-v0" not in gym.registry:
-    gym.register(id="CobraAdaptive-v0", entry_point="cobra_local_nav.adaptive_env:make_adaptive_env")
+"""Local navigation for COBRA: the /local_nav runtime (the CPG of eqs. 1-2, the scripted
+gaits, the gait library and the trained policies that drive it) and, in ``learning``, the
+training envs and the learning code. The runtime imports nothing from ``learning``, no
+Gymnasium and no Ray (test_runtime_imports.py); importing ``cobra_local_nav.learning``
+registers the training envs (CobraCPG-v0, CobraAdaptive-v0) with Gymnasium."""

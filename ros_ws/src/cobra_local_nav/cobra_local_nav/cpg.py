@@ -203,3 +203,19 @@ class CPGBank:
         w = np.zeros((m, len(sel)))
         w[sel, np.arange(len(sel))] = 1.0
         return w
+
+
+def action_bounds(n: int = N_JOINTS) -> tuple[np.ndarray, np.ndarray]:
+    """The box of the CPG inputs as one vector [R (n), omega (n), theta (n - 1), delta (n)]:
+    the full action of CobraCPG-v0 and what a gait actor's [-1, 1] output is scaled onto."""
+    low = np.concatenate([np.zeros(n), np.full(n, -5.0), np.full(n - 1, -np.pi), np.full(n, -0.1)])
+    high = np.concatenate([np.full(n, 1.5), np.full(n, 5.0), np.full(n - 1, np.pi), np.full(n, 0.1)])
+    return low, high
+
+
+def split_action(action: np.ndarray, n: int = N_JOINTS):
+    """[R, omega, theta, delta] from one action vector."""
+    action = np.asarray(action, dtype=float)
+    if action.shape != (4 * n - 1,):
+        raise ValueError(f"action: expected {4 * n - 1} values, got shape {action.shape}")
+    return action[:n], action[n:2 * n], action[2 * n:3 * n - 1], action[3 * n - 1:]

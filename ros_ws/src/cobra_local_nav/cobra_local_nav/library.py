@@ -18,10 +18,10 @@ import numpy as np
 import torch
 
 from cobra_common.contract import N_JOINTS
-from cobra_local_nav.cpg_env import action_bounds, split_action
+from cobra_local_nav.cpg import action_bounds, split_action
 from cobra_local_nav.gaits import FIELDS, wave_inputs
-from cobra_local_nav.learning.policy_io import PolicyFileError, check_shapes, load_policy
-from cobra_local_nav.learning.sac import SquashedGaussianActor, scale_action
+from cobra_local_nav.policy_files import PolicyFileError, check_shapes, load_policy
+from cobra_local_nav.networks import SquashedGaussianActor, scale_action
 from cobra_local_nav.residual import RESIDUAL_DIM, ResidualWave
 from cobra_sim import mdp
 

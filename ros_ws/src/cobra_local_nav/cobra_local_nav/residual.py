@@ -15,7 +15,7 @@ the robot. At a = 0 the CPG inputs are exactly the base's: a residual actor whos
 starts at zero starts as its teacher. The yaw-only offset is the lever that the wave action
 cannot say (its one delta offsets yaw and pitch joints alike): README "Phase 1" measured that
 a yaw offset of c x sign(omega) straightens sidewinding. The result is clipped to the CPG
-input ranges of cpg_env.action_bounds (BRIEF's |delta| <= 0.1).
+input ranges of cpg.action_bounds (BRIEF's |delta| <= 0.1).
 
 The policy sees the 21-D state and ``features()``: the base's direction sign and whether it
 is moving (0 within the stop radius), the two things about the base that the state does not
@@ -28,6 +28,7 @@ from __future__ import annotations
 import numpy as np
 
 from cobra_common.contract import N_JOINTS
+from cobra_local_nav.cpg import action_bounds
 from cobra_local_nav.gaits import FIELDS, wave_inputs
 
 RESIDUAL_DIM = len(FIELDS) + 1          # the 6 wave fields and the yaw offset
@@ -37,7 +38,6 @@ FEATURES = 2                            # direction sign, moving
 class ResidualWave:
     def __init__(self, gait: str, scale: float = 0.25, yaw_offset: float = 0.1, n: int = N_JOINTS,
                  first_is_yaw: bool = True, offset=None):
-        from cobra_local_nav.cpg_env import action_bounds
         from cobra_local_nav.gaits import get_gait
         scales = np.asarray(scale, float) if isinstance(scale, (list, tuple, np.ndarray)) else None
         if scales is None and not (isinstance(scale, (int, float)) and not isinstance(scale, bool)):

@@ -25,7 +25,7 @@ import torch
 
 from cobra_common.contract import N_JOINTS
 from cobra_local_nav.cpg import PHASES
-from cobra_local_nav.learning.policy_io import PolicyFileError, check_shapes, load_policy
+from cobra_local_nav.policy_files import PolicyFileError, check_shapes, load_policy
 from cobra_local_nav.library import LIBRARY, GaitActor, adaptor_library, policies_dir
 from cobra_local_nav.observation import N_TAXELS, NavObservation  # noqa: F401  (re-exported)
 from cobra_sim import mdp
@@ -34,8 +34,7 @@ from cobra_sim import mdp
 def goal_horizon(manifest: dict) -> float:
     """The farthest goal the policy was trained on (m): its env's goal_distance maximum, or
     CobraTerrainEnv's default when the training config left it alone."""
-    from cobra_sim.env import GOAL_DISTANCE
-    return float(manifest.get("env", {}).get("kwargs", {}).get("goal_distance", GOAL_DISTANCE)[1])
+    return float(manifest.get("env", {}).get("kwargs", {}).get("goal_distance", mdp.GOAL_DISTANCE)[1])
 
 
 def _decision(parts, rows, selection):
@@ -71,7 +70,7 @@ class AdaptivePolicy:
     """The gait library M1..M6 and the Adaptors' choice per joint (most likely gait)."""
 
     def __init__(self, name: str, n: int = N_JOINTS):
-        from cobra_local_nav.learning.adaptors import CentralizedHeads, DecentralizedAdaptors, joint_taxels
+        from cobra_local_nav.networks import CentralizedHeads, DecentralizedAdaptors, joint_taxels
         from cobra_sim.params import load_robot_params
         from cobra_sim.tactile import TaxelLayout
         folder = policies_dir() / name
@@ -116,7 +115,7 @@ class JointTargetsPolicy:
     ``period`` s (its training env's policy_dt, 0.1 s), scaled onto +/- the joint range."""
 
     def __init__(self, name: str, n: int = N_JOINTS):
-        from cobra_local_nav.learning.sac import SquashedGaussianActor, scale_action
+        from cobra_local_nav.networks import SquashedGaussianActor, scale_action
         from cobra_sim.params import load_robot_params
         tensors, manifest = load_policy(policies_dir() / name, {"kind": "baseline"})
         if manifest.get("env", {}).get("id") != "CobraJoint-v0" or manifest["act_dim"] != n \

@@ -1,7 +1,7 @@
 # Phase 1 (the gait library, paper section 3.1): one SAC agent per curriculum terrain T1-T6
 # on CobraCPG-v0 with the 21-D robot state (no touch) and reward r1 + r2, a random goal
 # 2-4 m away each episode. The action is the 6 parameters of a travelling wave, expanded into
-# the 43 CPG inputs (cpg_env.py; README "Learning" says why not the 43 inputs themselves:
+# the 43 CPG inputs (learning/cpg_env.py; README "Learning" says why not the 43 inputs themselves:
 # config/train_gaits_full.yaml is that variant). SAC starts from the scripted gait that scores
 # best on the terrain (warmup: auto): its steered episodes fill the warm-up, the actor clones
 # them (squared error of its deterministic action), the critics learn their values, and the

@@ -1,5 +1,5 @@
 # Phase 1 as config/train_gaits.yaml, but with the paper's action: the 43 CPG inputs
-# [R (11), omega (11), theta (10), delta (11)] themselves (cpg_env.py gives their ranges).
+# [R (11), omega (11), theta (10), delta (11)] themselves (cpg.action_bounds gives their ranges).
 # Keys: cobra_local_nav.learning.trainer.TrainConfig (an unknown key is an error).
 env:
   id: CobraCPG-v0

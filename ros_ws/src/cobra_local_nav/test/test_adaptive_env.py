@@ -5,11 +5,11 @@ import numpy as np
 import pytest
 import torch
 
-import cobra_local_nav  # noqa: F401
-from cobra_local_nav.learning.adaptors import DecentralizedAdaptors, joint_taxels
-from cobra_local_nav.learning.policy_io import save_policy
+import cobra_local_nav.learning  # noqa: F401  (registers CobraCPG-v0, CobraAdaptive-v0)
+from cobra_local_nav.networks import DecentralizedAdaptors, joint_taxels
+from cobra_local_nav.policy_files import save_policy
 from cobra_local_nav.learning.rollout import flatten_obs, make_actor
-from cobra_local_nav.learning.sac import SquashedGaussianActor
+from cobra_local_nav.networks import SquashedGaussianActor
 
 
 @pytest.fixture(scope="module")

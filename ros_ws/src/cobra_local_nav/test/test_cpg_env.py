@@ -4,7 +4,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium.utils.env_checker import check_env
 
-import cobra_local_nav  # noqa: F401  registers CobraCPG-v0
+import cobra_local_nav.learning  # noqa: F401  (registers CobraCPG-v0, CobraAdaptive-v0)
 from cobra_local_nav.gaits import get_gait
 
 

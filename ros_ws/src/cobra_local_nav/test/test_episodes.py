@@ -1,7 +1,7 @@
 import gymnasium as gym
 import numpy as np
 
-import cobra_local_nav  # noqa: F401
+import cobra_local_nav.learning  # noqa: F401  (registers CobraCPG-v0, CobraAdaptive-v0)
 from cobra_local_nav.learning.episodes import run_episodes, SteeredGait
 
 
@@ -18,7 +18,7 @@ def test_teacher_warmup_follows_the_scripted_gait_in_the_env_action_kind():
     """The rollout worker's scripted warm-up emits the teacher's wave parameters (+ noise)."""
     from cobra_local_nav.gaits import get_gait
     from cobra_local_nav.learning.rollout import RolloutWorker
-    from cobra_local_nav.learning.sac import scale_action
+    from cobra_local_nav.networks import scale_action
     spec = {"id": "CobraCPG-v0", "kwargs": {"tactile": False, "action": "wave", "terrain": "T1", "episode_time": 2.0}}
     worker = RolloutWorker(spec, {"kind": "gaussian", "hidden": [8, 8]}, seed=0, warmup_noise=0.0)
     out = worker.collect(6, "scripted_sidewinding")

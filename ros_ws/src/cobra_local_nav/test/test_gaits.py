@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from cobra_local_nav.cpg_env import action_bounds, split_action
+from cobra_local_nav.cpg import action_bounds, split_action
 from cobra_local_nav.gaits import gait_names, get_gait
 
 

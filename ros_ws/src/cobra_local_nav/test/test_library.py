@@ -3,8 +3,8 @@ import pytest
 import torch
 
 from cobra_local_nav.gaits import get_gait
-from cobra_local_nav.learning.policy_io import PolicyFileError, save_policy
-from cobra_local_nav.learning.sac import SquashedGaussianActor
+from cobra_local_nav.policy_files import PolicyFileError, save_policy
+from cobra_local_nav.networks import SquashedGaussianActor
 from cobra_local_nav.library import GaitActor, check_library, library_sha256, load_library, load_teacher
 
 BASE = {"kind": "gait", "terrains": ["T1"], "steps": 10, "seed": 0, "final_eval_return": 1.0,
@@ -45,7 +45,7 @@ def test_scripted_wave_action_is_the_preset():
 
 def cpg_env(action):
     import gymnasium as gym
-    import cobra_local_nav  # noqa: F401  (registers CobraCPG-v0)
+    import cobra_local_nav.learning  # noqa: F401  (registers CobraCPG-v0, CobraAdaptive-v0)
     return gym.make("CobraCPG-v0", tactile=False, action=action, terrain="T1", episode_time=2.0)
 
 
@@ -90,7 +90,7 @@ def test_the_curriculum_starts_from_a_library_gait_and_its_warmup_follows_it(tmp
     deterministic actor (no noise here), and the learner's actor starts as a copy of it."""
     import cobra_local_nav.library as library
     from cobra_local_nav.learning.rollout import RolloutWorker
-    from cobra_local_nav.learning.sac import act
+    from cobra_local_nav.networks import act
     from cobra_local_nav.learning.trainer import TrainConfig, train
     actor = ship(tmp_path, "M4", 6, "wave")
     monkeypatch.setattr(library, "policies_dir", lambda: tmp_path)
@@ -133,7 +133,7 @@ def test_a_residual_gait_actor_runs_as_its_training_env_does(tmp_path):
     """A residual library gait (action: residual) gives /local_nav the CPG inputs its env
     computed in training: the steered base from the pose and goal, plus the actor's correction."""
     from cobra_local_nav.learning.rollout import make_env
-    from cobra_local_nav.learning.sac import act
+    from cobra_local_nav.networks import act
     from cobra_local_nav.residual import RESIDUAL_DIM
     kwargs = {"tactile": False, "terrain": "T1", "episode_time": 2.0, "action": "residual", "base_gait": "lateral_rolling",
               "residual_scale": 0.3, "yaw_offset": 0.05}

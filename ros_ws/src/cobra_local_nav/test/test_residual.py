@@ -81,7 +81,7 @@ def test_the_wave_search_writes_its_log_and_a_wave(tmp_path):
     cfg = SearchConfig(terrain="T1", base_gait="sidewinding", generations=2, popsize=2, episodes=1, episode_time=1.0)
     result = search(cfg, tmp_path, (0, 9), log=lambda *_: None)
     rows = (tmp_path / "search.csv").read_text().splitlines()
-    assert len(rows) == 3 and rows[0].startswith("generation,best,mean,preset")
+    assert len(rows) == 3 and rows[0].startswith("generation,best,mean,preset,start")
     assert len(result["x"]) == RESIDUAL_DIM and all(-1 <= v <= 1 for v in result["x"])
     assert json.loads((tmp_path / "result.json").read_text())["x"] == result["x"]
     base, x = load_wave(tmp_path / "result.json")
@@ -102,6 +102,22 @@ def test_the_wave_search_steps_each_field_by_its_own_factor(tmp_path):
                        sigma0=0.2, stds=(1.0, 1.0, 1e-3, 1.0, 1.0, 1.0, 1.0))
     x = search(cfg, tmp_path, (0, 9), log=lambda *_: None)["x"]
     assert abs(x[2]) < 2e-3 and max(abs(v) for i, v in enumerate(x) if i != 2) > 0.02, x
+
+
+def test_a_wave_search_carries_on_from_a_previous_ones_mean(tmp_path):
+    """x0: the search starts at a previous wave (its distribution's mean) and logs that wave's
+    return beside the preset's on each generation's episodes."""
+    import csv
+    from cobra_local_nav.learning.wave_search import SearchConfig, search
+    x0 = (0.3, -0.2, 0.0, 0.05, -0.3, 0.1, 0.2)
+    cfg = SearchConfig(terrain="T1", base_gait="sidewinding", generations=1, popsize=2, episodes=1, episode_time=0.5,
+                       sigma0=1e-4, x0=x0)
+    x = search(cfg, tmp_path, (0, 9), log=lambda *_: None)["x"]
+    assert np.allclose(x, x0, atol=1e-3)
+    row = next(csv.DictReader(open(tmp_path / "search.csv")))
+    assert row["start"] != row["preset"]               # the start is not the preset here
+    with pytest.raises(ValueError, match="x0"):
+        SearchConfig(x0=(2.0,) * RESIDUAL_DIM).check()
 
 
 def test_the_wave_scan_pairs_each_field_with_the_preset(tmp_path):

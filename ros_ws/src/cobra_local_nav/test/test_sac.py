@@ -7,7 +7,8 @@ from torch.distributions import Normal, TransformedDistribution
 from torch.distributions.transforms import TanhTransform
 
 from cobra_local_nav.learning.replay import ReplayBuffer
-from cobra_local_nav.learning.sac import SAC, SACConfig, SquashedGaussianActor, scale_action
+from cobra_local_nav.learning.sac import SAC, SACConfig
+from cobra_local_nav.networks import SquashedGaussianActor, scale_action
 
 
 def test_squashed_log_prob_matches_torch_distributions():

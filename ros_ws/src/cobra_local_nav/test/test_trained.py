@@ -6,10 +6,10 @@ import pytest
 import torch
 
 import cobra_local_nav.trained as trained
-from cobra_local_nav.cpg_env import make_cpg_env
-from cobra_local_nav.learning.adaptors import DecentralizedAdaptors, joint_taxels
-from cobra_local_nav.learning.policy_io import save_policy
-from cobra_local_nav.learning.sac import SquashedGaussianActor
+from cobra_local_nav.learning.cpg_env import make_cpg_env
+from cobra_local_nav.networks import DecentralizedAdaptors, joint_taxels
+from cobra_local_nav.policy_files import save_policy
+from cobra_local_nav.networks import SquashedGaussianActor
 from cobra_local_nav.policies import PolicyError, make_policy
 from cobra_sim import mdp
 

@@ -189,7 +189,7 @@ def test_a_fine_tune_is_anchored_at_the_gait_it_starts_from(tmp_path, monkeypatc
 
     from cobra_local_nav import library
     from cobra_local_nav.learning.rollout import make_env
-    from cobra_local_nav.learning.sac import SquashedGaussianActor
+    from cobra_local_nav.networks import SquashedGaussianActor
     env = make_env(SPEC)
     obs_dim, act_dim = int(spaces.flatdim(env.observation_space)), int(np.prod(env.action_space.shape))
     env.close()

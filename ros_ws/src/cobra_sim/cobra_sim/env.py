@@ -45,6 +45,7 @@ from gymnasium import spaces
 
 from cobra_joint_ctrl.pid import JointPID, load_gains
 from cobra_sim import mdp
+from cobra_sim.mdp import GOAL_DISTANCE
 from cobra_sim.core import CobraSim, SimulationDiverged
 from cobra_sim.params import ParamError, load_robot_params
 from cobra_sim.worlds import check_seed, make_terrain
@@ -74,7 +75,6 @@ def _check_randomize(spec):
     return out
 
 
-GOAL_DISTANCE = (2.0, 4.0)   # m: the default range of an episode's goal distance
 SIM_CACHE = 8                # built (world, sim) pairs kept by CobraTerrainEnv
 
 
@@ -341,3 +341,9 @@ class JointTargetsEnv(gym.Wrapper):
 
 def make_joint_env(policy_dt: float = 0.1, **terrain_kwargs) -> JointTargetsEnv:
     return JointTargetsEnv(CobraTerrainEnv(**terrain_kwargs), policy_dt)
+
+
+if "CobraTerrain-v0" not in gym.registry:
+    gym.register(id="CobraTerrain-v0", entry_point="cobra_sim.env:CobraTerrainEnv")
+if "CobraJoint-v0" not in gym.registry:
+    gym.register(id="CobraJoint-v0", entry_point="cobra_sim.env:make_joint_env")

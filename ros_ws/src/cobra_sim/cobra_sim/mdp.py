@@ -18,6 +18,8 @@ import numba
 import numpy as np
 
 STATE_DIM = 21
+GOAL_DISTANCE = (2.0, 4.0)   # m: the default range of an episode's goal distance (the env's, the
+                             # horizon of a policy trained on it)
 
 
 # The helpers are compiled (numba): they sit on the env's per-tick path, where numpy's

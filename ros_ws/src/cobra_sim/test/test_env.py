@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-import cobra_sim  # noqa: F401  registers CobraTerrain-v0
+import cobra_sim.env  # noqa: F401  (registers CobraTerrain-v0)
 from cobra_sim.params import ParamError
 
 

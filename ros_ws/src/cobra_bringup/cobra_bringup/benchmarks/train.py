@@ -52,7 +52,7 @@ def sb3_updates_per_s(updates: int) -> float:
     import gymnasium as gym
     import numpy as np
     from stable_baselines3 import SAC
-    import cobra_local_nav  # noqa: F401
+    import cobra_local_nav.learning  # noqa: F401  (registers CobraCPG-v0, CobraAdaptive-v0)
     env = gym.make(SPEC["id"], **SPEC["kwargs"])
     model = SAC("MlpPolicy", env, batch_size=256, buffer_size=10_000, ent_coef="auto_0.2",
                 policy_kwargs={"net_arch": list(HIDDEN)}, device="cpu", verbose=0)
@@ -69,7 +69,7 @@ def sb3_updates_per_s(updates: int) -> float:
 
 def bench_train(args) -> dict:
     import torch
-    from cobra_local_nav.learning.sac import SquashedGaussianActor
+    from cobra_local_nav.networks import SquashedGaussianActor
     from cobra_local_nav.learning.cluster import Workers
     torch.set_num_threads(1)
     weights = SquashedGaussianActor(21, 43, HIDDEN).state_dict()

@@ -8,7 +8,7 @@ EPISODE = {"episode_time": 30.0}
 
 def load_worker(method: str, terrain: str):
     """A rollout worker with the shipped policy ``method`` in its training env on ``terrain``."""
-    from cobra_local_nav.learning.policy_io import load_policy
+    from cobra_local_nav.policy_files import load_policy
     from cobra_local_nav.learning.rollout import RolloutWorker
     from cobra_local_nav.library import policies_dir
     tensors, manifest = load_policy(policies_dir() / method)

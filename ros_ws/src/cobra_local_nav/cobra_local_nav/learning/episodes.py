@@ -67,7 +67,7 @@ def paired(a, b) -> dict:
 def actor_policy(actor):
     """A SAC actor (cobra_local_nav.learning.sac) as a policy: its most likely action, in env units."""
     from cobra_local_nav.learning.rollout import flatten_obs
-    from cobra_local_nav.learning.sac import act, scale_action
+    from cobra_local_nav.networks import act, scale_action
 
     def policy(env, obs):
         # The bounds in float64, as RolloutWorker scales them: in this chaotic simulation a

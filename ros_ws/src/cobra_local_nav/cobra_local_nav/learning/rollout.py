@@ -14,7 +14,9 @@ import uuid
 import numpy as np
 import torch
 
-from cobra_local_nav.learning.sac import SquashedGaussianActor, act, colored_noise, scale_action, unscale_action
+from cobra_local_nav.learning.sac import colored_noise
+
+from cobra_local_nav.networks import SquashedGaussianActor, act, scale_action, unscale_action
 
 NOISE = {"white": 0.0, "pink": 1.0, "red": 2.0}     # exploration: the beta of colored_noise
 NOISE_STEPS = 256                                    # the noise drawn at once (then drawn afresh)
@@ -36,7 +38,7 @@ def make_actor(spec: dict, env):
     if spec["kind"] == "gaussian":
         return SquashedGaussianActor(obs_dim, int(np.prod(env.action_space.shape)), tuple(spec["hidden"]))
     if spec["kind"] == "adaptors":
-        from cobra_local_nav.learning.adaptors import CentralizedHeads, DecentralizedAdaptors, joint_taxels
+        from cobra_local_nav.networks import CentralizedHeads, DecentralizedAdaptors, joint_taxels
         history, n_tax = env.observation_space["tactile"].shape
         K, m = len(env.action_space.nvec), int(env.action_space.nvec[0])
         if spec["arch"] == "dec":
@@ -51,8 +53,7 @@ def make_actor(spec: dict, env):
 def make_env(spec: dict):
     """An env from a picklable spec {"id": gym id, "kwargs": {...}}; imports register the ids."""
     import gymnasium as gym
-    import cobra_local_nav  # noqa: F401  (registers CobraCPG-v0, CobraAdaptive-v0)
-    import cobra_sim  # noqa: F401  (registers CobraTerrain-v0, CobraJoint-v0)
+    import cobra_sim.env  # noqa: F401  (registers CobraTerrain-v0, CobraJoint-v0; this package the others)
     return gym.make(spec["id"], **spec.get("kwargs", {}))
 
 

@@ -35,7 +35,8 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-LOG_STD_MIN, LOG_STD_MAX = -5.0, 2.0
+from cobra_local_nav.networks import SquashedGaussianActor, mlp
+
 FAST_ADAM = {"fused": True, "foreach": None}      # the Adam kernel of the learner's optimizers
 
 
@@ -60,62 +61,6 @@ class SACConfig:
     prior_weight: float = 0.0              # a pull of the deterministic action toward the prior's:
                                            # 0 (a residual's base), or the gait the run started
                                            # from (set_prior; below; 0: off)
-
-
-def mlp(sizes, out_act=None, layer_norm: bool = False) -> nn.Sequential:
-    layers = []
-    for i, (a, b) in enumerate(zip(sizes[:-1], sizes[1:])):
-        layers.append(nn.Linear(a, b))
-        if i < len(sizes) - 2:
-            if layer_norm:
-                layers.append(nn.LayerNorm(b))
-            layers.append(nn.ReLU())
-    if out_act is not None:
-        layers.append(out_act)
-    return nn.Sequential(*layers)
-
-
-def squashed_log_prob(u, mu, log_std):
-    """log pi(tanh u) for u ~ N(mu, exp(log_std)), summed over the action (eq. 21, with the
-    stable form log(1 - tanh(u)^2) = 2 (log 2 - u - softplus(-2 u)))."""
-    log_prob = (-0.5 * ((u - mu) / log_std.exp()) ** 2 - log_std - 0.5 * math.log(2 * math.pi)).sum(-1)
-    return log_prob - (2 * (math.log(2) - u - F.softplus(-2 * u))).sum(-1)
-
-
-class SquashedGaussianActor(nn.Module):
-    def __init__(self, obs_dim: int, act_dim: int, hidden=(256, 256)):
-        super().__init__()
-        self.body = mlp([obs_dim, *hidden], nn.ReLU())
-        self.mu = nn.Linear(hidden[-1], act_dim)
-        self.log_std = nn.Linear(hidden[-1], act_dim)
-
-    def forward(self, obs: torch.Tensor, deterministic: bool = False, eps: torch.Tensor | None = None):
-        """(action in [-1, 1], log pi(action|obs)) per eqs. 11 and 21; ``eps`` is the standard
-        normal draw of eq. 11 when the caller has its own (colored_noise: correlated in time)."""
-        a, log_prob, _ = self.sample(obs, deterministic, eps)
-        return a, log_prob
-
-    def sample(self, obs: torch.Tensor, deterministic: bool = False, eps: torch.Tensor | None = None):
-        """forward's (action, log pi) and the deterministic action tanh(mu(s)) of the same
-        pass (the actor loss's regularizers need both: one pass instead of two)."""
-        h = self.body(obs)
-        mu = self.mu(h)
-        log_std = torch.clamp(self.log_std(h), LOG_STD_MIN, LOG_STD_MAX)
-        std = log_std.exp()
-        if eps is None and not deterministic:
-            eps = torch.randn_like(mu)
-        u = mu if deterministic else mu + std * eps                            # eq. 11
-        mean = torch.tanh(mu)
-        return (mean if deterministic else torch.tanh(u)), squashed_log_prob(u, mu, log_std), mean
-
-
-    def log_prob(self, obs: torch.Tensor, a: torch.Tensor, spread_only: bool = False) -> torch.Tensor:
-        """log pi(a|obs) of given actions in (-1, 1) (eq. 21 at u = atanh a), for cloning;
-        ``spread_only``: its gradient reaches only the log-std head (mean and body held)."""
-        h = self.body(obs)
-        mu, h_std = (self.mu(h).detach(), h.detach()) if spread_only else (self.mu(h), h)
-        log_std = torch.clamp(self.log_std(h_std), LOG_STD_MIN, LOG_STD_MAX)
-        return squashed_log_prob(torch.atanh(torch.clamp(a, -0.995, 0.995)), mu, log_std)
 
 
 class TwinQ(nn.Module):
@@ -323,15 +268,6 @@ class SAC:
         self._views()
 
 
-def act(actor: SquashedGaussianActor, obs: np.ndarray, deterministic: bool = False,
-        eps: np.ndarray | None = None) -> np.ndarray:
-    """One action in [-1, 1] for one observation (numpy in, numpy out); ``eps``: eq. 11's draw."""
-    with torch.no_grad():
-        e = None if eps is None else torch.as_tensor(eps, dtype=torch.float32).unsqueeze(0)
-        a, _ = actor(torch.as_tensor(obs, dtype=torch.float32).unsqueeze(0), deterministic, e)
-    return a.squeeze(0).numpy()
-
-
 def colored_noise(beta: float, steps: int, dim: int, rng: np.random.Generator) -> np.ndarray:
     """(steps, dim) Gaussian noise with power spectrum ~ 1/f^beta along the steps, each column
     of zero mean and unit variance: beta 0 is white, 1 pink, 2 red (Eberhard et al., "Pink
@@ -345,13 +281,3 @@ def colored_noise(beta: float, steps: int, dim: int, rng: np.random.Generator) -
     x = np.fft.irfft(spec, n=steps, axis=0)
     x -= x.mean(axis=0)
     return x / np.maximum(x.std(axis=0), 1e-12)
-
-
-def scale_action(a: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
-    """[-1, 1] -> [low, high], elementwise."""
-    return low + 0.5 * (np.asarray(a) + 1.0) * (high - low)
-
-
-def unscale_action(x: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
-    """[low, high] -> [-1, 1], the inverse of scale_action."""
-    return 2.0 * (np.asarray(x, dtype=float) - low) / (high - low) - 1.0

@@ -127,7 +127,8 @@ def make_learner(cfg: TrainConfig, env, seed: int):
     from gymnasium import spaces
     if cfg.algo == "sac":
         return SAC(int(spaces.flatdim(env.observation_space)), int(np.prod(env.action_space.shape)), cfg.sac, seed)
-    from cobra_local_nav.learning.adaptors import CentralizedHeads, JointActionCritic
+    from cobra_local_nav.learning.adaptors import JointActionCritic
+    from cobra_local_nav.networks import CentralizedHeads
     torch.manual_seed(seed)
     history, n_tax = env.observation_space["tactile"].shape
     K, m = len(env.action_space.nvec), int(env.action_space.nvec[0])

@@ -35,12 +35,16 @@ class SearchConfig:
     seed: int = 0
     stds: tuple | None = None              # per field (the 6 wave fields, the yaw offset), a factor on
                                            # sigma0 (cma's CMA_stds): small where a scan found a sharp field
+    x0: tuple | None = None                # where the search starts (None: the preset, x = 0); a previous
+                                           # search's mean carries that search on (with a new seed)
 
     def check(self) -> "SearchConfig":
         if not (self.generations >= 1 and self.popsize >= 2 and self.episodes >= 1 and 0 < self.sigma0 <= 1):
             raise ValueError(f"wave search: generations >= 1, popsize >= 2, episodes >= 1, 0 < sigma0 <= 1; got {self}")
         if self.stds is not None and not (len(self.stds) == RESIDUAL_DIM and all(0 < v <= 10 for v in self.stds)):
             raise ValueError(f"wave search: stds must be {RESIDUAL_DIM} factors in (0, 10], got {self.stds!r}")
+        if self.x0 is not None and not (len(self.x0) == RESIDUAL_DIM and all(abs(v) <= 1 for v in self.x0)):
+            raise ValueError(f"wave search: x0 must be {RESIDUAL_DIM} numbers in [-1, 1], got {self.x0!r}")
         return self
 
 
@@ -103,28 +107,31 @@ def search(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], log=pri
     options = {"bounds": [-1.0, 1.0], "popsize": cfg.popsize, "seed": cfg.seed + 1, "verbose": -9}
     if cfg.stds is not None:
         options["CMA_stds"] = list(cfg.stds)
-    es = cma.CMAEvolutionStrategy(np.zeros(RESIDUAL_DIM), cfg.sigma0, options)
-    rows, best = [], (-np.inf, np.zeros(RESIDUAL_DIM))
+    start = np.zeros(RESIDUAL_DIM) if cfg.x0 is None else np.asarray(cfg.x0, float)
+    es = cma.CMAEvolutionStrategy(start, cfg.sigma0, options)
+    rows, best = [], (-np.inf, start)
     with open(out / "search.csv", "w", newline="") as f:
-        writer = csv.DictWriter(f, ["generation", "best", "mean", "preset", "sigma", "x_mean"])
+        writer = csv.DictWriter(f, ["generation", "best", "mean", "preset", "start", "sigma", "x_mean"])
         writer.writeheader()
         for g in range(cfg.generations):
             seeds = [1_000_000 * (cfg.seed + 1) + g * cfg.episodes + k for k in range(cfg.episodes)]
             xs = es.ask()
             scores = [float(np.mean(runner.returns(np.asarray(x), seeds))) for x in xs]
             preset = float(np.mean(runner.returns(np.zeros(RESIDUAL_DIM), seeds)))   # the preset, same episodes
+            at_start = preset if cfg.x0 is None else float(np.mean(runner.returns(start, seeds)))   # and x0
             es.tell(xs, [-s for s in scores])
             i = int(np.argmax(scores))
             if scores[i] > best[0]:
                 best = (scores[i], np.asarray(xs[i]))
             row = {"generation": g, "best": round(max(scores), 3), "mean": round(float(np.mean(scores)), 3),
-                   "preset": round(preset, 3), "sigma": round(float(es.sigma), 4),
+                   "preset": round(preset, 3), "start": round(at_start, 3), "sigma": round(float(es.sigma), 4),
                    "x_mean": json.dumps([round(float(v), 4) for v in es.mean])}
             writer.writerow(row)
             f.flush()
             rows.append(row)
             log(f"generation {g + 1}/{cfg.generations}: best {row['best']:.1f}, mean {row['mean']:.1f}, "
-                f"preset {preset:.1f} on the same {cfg.episodes} episodes, sigma {es.sigma:.3f}")
+                f"preset {preset:.1f}" + ("" if cfg.x0 is None else f", start {at_start:.1f}")
+                + f" on the same {cfg.episodes} episodes, sigma {es.sigma:.3f}")
     x = np.asarray(es.mean)                         # the distribution's mean: less lucky than the best draw
     R, omega, theta, delta = runner.wave.inputs(runner.wave.base(0, 0, 0, 0, 1), x)
     result = {"config": asdict(cfg), "terrain_seeds": list(terrain_seeds), "x": [float(v) for v in x],

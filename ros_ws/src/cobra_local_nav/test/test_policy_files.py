@@ -4,8 +4,8 @@ import pickle
 import pytest
 import torch
 
-from cobra_local_nav.learning.policy_io import PolicyFileError, check_shapes, load_policy, save_policy
-from cobra_local_nav.learning.sac import SquashedGaussianActor
+from cobra_local_nav.policy_files import PolicyFileError, check_shapes, load_policy, save_policy
+from cobra_local_nav.networks import SquashedGaussianActor
 
 MANIFEST = {"name": "M1", "kind": "gait", "terrains": ["T1"], "steps": 10, "seed": 0,
             "final_eval_return": 1.0, "obs_dim": 21, "act_dim": 43, "hidden": [8, 8]}

@@ -25,7 +25,7 @@ import numpy as np
 from gymnasium import spaces
 
 from cobra_local_nav.cpg import CPGBank
-from cobra_local_nav.cpg_env import TactileHistory
+from cobra_local_nav.learning.cpg_env import TactileHistory
 from cobra_local_nav.gaits import cpg_config
 from cobra_local_nav.library import LIBRARY, load_library
 from cobra_sim import mdp

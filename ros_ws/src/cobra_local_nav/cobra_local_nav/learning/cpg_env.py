@@ -29,8 +29,7 @@ import numpy as np
 import gymnasium as gym
 from gymnasium import spaces
 
-from cobra_common.contract import N_JOINTS
-from cobra_local_nav.cpg import CPG
+from cobra_local_nav.cpg import CPG, action_bounds, split_action
 from cobra_local_nav.gaits import FIELDS, cpg_config, wave_inputs
 from cobra_sim import mdp
 from cobra_sim.env import CobraTerrainEnv
@@ -51,20 +50,6 @@ class TactileHistory:
 
     def read(self) -> np.ndarray:
         return self.frames.copy()
-
-
-def action_bounds(n: int = N_JOINTS) -> tuple[np.ndarray, np.ndarray]:
-    low = np.concatenate([np.zeros(n), np.full(n, -5.0), np.full(n - 1, -np.pi), np.full(n, -0.1)])
-    high = np.concatenate([np.full(n, 1.5), np.full(n, 5.0), np.full(n - 1, np.pi), np.full(n, 0.1)])
-    return low, high
-
-
-def split_action(action: np.ndarray, n: int = N_JOINTS):
-    """[R, omega, theta, delta] from one action vector."""
-    action = np.asarray(action, dtype=float)
-    if action.shape != (4 * n - 1,):
-        raise ValueError(f"action: expected {4 * n - 1} values, got shape {action.shape}")
-    return action[:n], action[n:2 * n], action[2 * n:3 * n - 1], action[3 * n - 1:]
 
 
 class CobraCPGEnv(gym.Wrapper):
