@@ -131,89 +131,6 @@ def job(args) -> tuple[str, str, str]:
     return args.method, "baseline", f"train_baseline_{args.method}.yaml"
 
 
-def plot_curves(run: Path, out_png: Path, title: str, eval_episodes: int) -> None:
-    import csv
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    rows = list(csv.DictReader(open(run / "progress.csv")))
-    steps = [int(r["env_steps"]) for r in rows]
-    fig, ax = plt.subplots(figsize=(6, 3.5))
-    ax.plot(steps, [float(r["return_mean"]) for r in rows], label="training episodes (last 20)")
-    ev = [(s, float(r["eval_return"])) for s, r in zip(steps, rows) if r["eval_return"] not in ("", "nan")]
-    if ev:
-        ax.plot(*zip(*ev), "o-", label=f"evaluation (deterministic, {eval_episodes} fixed goals)")
-    ax.set_xlabel("env steps (0.5 s each)")
-    ax.set_ylabel("episode return (r1 + r2)")
-    ax.set_title(title)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out_png, dpi=100)
-    plt.close(fig)
-
-
-TEST_SEEDS = [20_000 + i for i in range(10)]    # held out: not the selection episodes (10000+)
-
-
-def judge(env_spec: dict, actor_spec: dict, actor, teacher: str | None = None) -> dict:
-    """Mean return (and success rate) of the shipped actor on the held-out test episodes
-    (TEST_SEEDS), beside each scripted gait's where the env takes CPG inputs and the library
-    gait it started from (``teacher``): the numbers that say whether a policy beats them."""
-    import numpy as np
-    from cobra_local_nav.gaits import gait_names
-    from cobra_local_nav.learning.episodes import run_episodes, SteeredGait
-    from cobra_local_nav.learning.rollout import RolloutWorker, flatten_obs
-    worker = RolloutWorker(env_spec, actor_spec, seed=0)
-    worker.set_weights(actor.state_dict(), 0)
-    env, space = worker.env, worker.env.observation_space
-
-    def learned(e, obs):
-        return worker.env_action(worker.policy_action(flatten_obs(space, obs), deterministic=True))
-    policies = {"policy": learned}
-    scripted_env = None
-    if env_spec["id"] == "CobraCPG-v0":
-        policies.update({f"scripted_{g}": SteeredGait(g) for g in gait_names()})
-        scripted_env = plain_cpg_env(env_spec)
-    if teacher is not None:
-        from cobra_local_nav.learning.episodes import actor_policy
-        from cobra_local_nav.library import load_teacher
-        policies[teacher] = actor_policy(load_teacher(teacher, env))
-    out = {}
-    for name, pol in policies.items():
-        eps = run_episodes(scripted_env if name.startswith("scripted_") else env, pol, TEST_SEEDS)
-        out[name] = {"return": round(float(np.mean([e["return"] for e in eps])), 3),
-                     "success": round(float(np.mean([e["success"] for e in eps])), 3)}
-    env.close()
-    if scripted_env is not None:
-        scripted_env.close()
-    return {"seeds": [TEST_SEEDS[0], TEST_SEEDS[-1]], **out}
-
-
-RESIDUAL_KEYS = ("base_gait", "residual_scale", "yaw_offset", "base_offset")
-
-
-def plain_cpg_env(env_spec: dict):
-    """CobraCPG-v0 on the same terrains and episodes as ``env_spec``, with the 43 CPG inputs as
-    action: where the scripted gaits run (a residual env's action is a correction, not a gait)."""
-    from cobra_local_nav.learning.rollout import make_env
-    kwargs = {k: v for k, v in env_spec["kwargs"].items() if k not in RESIDUAL_KEYS}
-    return make_env({"id": "CobraCPG-v0", "kwargs": {**kwargs, "action": "full"}})
-
-
-def best_scripted(env_spec: dict, episodes: int) -> tuple[str, dict]:
-    """The scripted gait that scores best on the training env's selection episodes (seeds
-    10000+, the trainer's), and every gait's mean return there."""
-    import numpy as np
-    from cobra_local_nav.gaits import gait_names
-    from cobra_local_nav.learning.episodes import run_episodes, SteeredGait
-    env = plain_cpg_env(env_spec)
-    seeds = [10_000 + i for i in range(episodes)]
-    returns = {f"scripted_{g}": float(np.mean([e["return"] for e in run_episodes(env, SteeredGait(g), seeds)]))
-               for g in gait_names()}
-    env.close()
-    return max(returns, key=returns.get), returns
-
-
 def wave(parser, args) -> int:
     """CMA-ES over the steered ``--base`` gait's wave on ``--terrain``'s training fields."""
     from cobra_local_nav.gaits import gait_names
@@ -257,13 +174,13 @@ def main(argv=None) -> int:
     bootstrap()
     if args.what == "wave":
         return wave(parser, args)
-    import numpy as np
     import yaml
-    from cobra_local_nav.policy_files import git_commit, save_policy
-    from cobra_local_nav.learning.trainer import TrainConfig, actor_spec, train
     from cobra_common.share import share_file
-    name, kind, cfg_name = job(args)
+    from cobra_local_nav.learning import jobs
     from cobra_local_nav.learning.cluster import ClusterError, connect
+    from cobra_local_nav.learning.trainer import train
+    from cobra_local_nav.policy_files import git_commit
+    name, kind, cfg_name = job(args)
     if args.workers:
         try:            # before anything is measured or written: a cluster that can't run the job fails fast
             connect(args.address, args.workers, args.worker_resource)
@@ -272,59 +189,33 @@ def main(argv=None) -> int:
             return 2
     cfg_path = args.config or share_file("cobra_local_nav", "config", cfg_name)
     try:
-        from cobra_common.yaml_config import load, record
-        raw = load(cfg_path, record({"env": record({"id": {"type": "string"}}, {"kwargs": {"type": "object"}}),
-                                     "train": {"type": "object"}}))
-        cfg = TrainConfig.from_dict(raw["train"])
+        raw, cfg = jobs.load_job_config(cfg_path)
     except (OSError, yaml.YAMLError, ValueError, TypeError, KeyError) as exc:
         parser.error(f"--config {cfg_path}: {exc}")
     if args.steps is not None:
         cfg.total_steps = args.steps
-    from cobra_sim.worlds import seed_range
-    fields = ({"terrain_seed": args.terrain_seed} if args.terrain_seed is not None
-              else {"terrain_seeds": list(seed_range("terrain_train"))})
-    env_spec = {"id": raw["env"]["id"], "kwargs": {**raw["env"].get("kwargs", {}), **fields}}
-    if args.terrain:
-        env_spec["kwargs"]["terrain"] = args.terrain
-    terrains = env_spec["kwargs"].get("terrain", "T1")
-    terrains = [terrains] if isinstance(terrains, str) else list(terrains)
+    env_spec = jobs.env_spec_of(raw, args.terrain, args.terrain_seed)
+    terrains = "+".join(jobs.terrains_of(env_spec))
     teacher_returns = {}
     if env_spec["kwargs"].get("base_gait") == "auto":
         # A residual gait's base: the scripted gait that scores best here, measured on the
         # selection episodes (training fields), as the warm-up teacher of warmup: auto is.
-        best, teacher_returns = best_scripted(env_spec, cfg.eval_episodes)
+        best, teacher_returns = jobs.best_scripted(env_spec, cfg.eval_episodes)
         env_spec["kwargs"]["base_gait"] = best.removeprefix("scripted_")
-        print(f"base candidates on {'+'.join(terrains)}: " + ", ".join(f"{c} {r:.1f}" for c, r in teacher_returns.items())
+        print(f"base candidates on {terrains}: " + ", ".join(f"{c} {r:.1f}" for c, r in teacher_returns.items())
               + f"; base {best}", flush=True)
     if cfg.warmup in ("auto", "auto_library"):
-        # The teacher of the warm start, i.e. the curriculum. Round 1 (auto): the scripted gait
-        # that scores best on this terrain. A next round (auto_library): the shipped library
-        # gait that scores best here (copied, and a selection candidate itself, so the round
-        # never ships worse than it started on the selection episodes). Measured on the
-        # selection episodes that the trained Mi is chosen on; every candidate's return is kept.
-        from cobra_local_nav.gaits import gait_names
-        from cobra_local_nav.learning.episodes import actor_policy, run_episodes, SteeredGait
-        from cobra_local_nav.learning.rollout import make_env
-        from cobra_local_nav.library import LIBRARY, load_teacher
-        env = make_env(env_spec)
-        candidates = {f"scripted_{g}": SteeredGait(g) for g in gait_names()}
-        if cfg.warmup == "auto_library":
-            try:
-                candidates = {m: actor_policy(load_teacher(m, env)) for m in LIBRARY}
-            except ValueError as exc:              # PolicyFileError: missing, corrupt, mismatched
-                parser.error(f"warmup auto_library: {exc}")
-        seeds = [10_000 + i for i in range(cfg.eval_episodes)]
-        for c, policy in candidates.items():
-            teacher_returns[c] = float(np.mean([e["return"] for e in run_episodes(env, policy, seeds)]))
-        env.close()
-        cfg.warmup = max(teacher_returns, key=teacher_returns.get)
-        print(f"teacher candidates on {'+'.join(terrains)}: " + ", ".join(f"{c} {r:.1f}" for c, r in teacher_returns.items())
+        try:
+            cfg.warmup, teacher_returns = jobs.pick_teacher(env_spec, cfg.warmup, cfg.eval_episodes)
+        except ValueError as exc:              # PolicyFileError: missing, corrupt, mismatched
+            parser.error(f"warmup {cfg.warmup}: {exc}")
+        print(f"teacher candidates on {terrains}: " + ", ".join(f"{c} {r:.1f}" for c, r in teacher_returns.items())
               + f"; teacher {cfg.warmup}", flush=True)
     run = args.out or ROOT / "out" / "train" / f"{name}_seed{args.seed}"
     run.mkdir(parents=True, exist_ok=True)
     (run / "commit.txt").write_text(git_commit(ROOT) + "\n")
     shutil.copy(cfg_path, run / "config.yaml")
-    print(f"training {name} on {'+'.join(terrains)} for {cfg.total_steps} env steps, {args.workers} workers; "
+    print(f"training {name} on {terrains} for {cfg.total_steps} env steps, {args.workers} workers; "
           f"run folder {run}", flush=True)
     try:
         result = train(run, env_spec, cfg, seed=args.seed, workers=args.workers, address=args.address,
@@ -340,38 +231,11 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print(f"\ninterrupted: resume with --resume --out {run}", file=sys.stderr)
         return 130
-    sac, counters = result["sac"], result["counters"]
-    actor = sac.actor
-    if (run / "best_actor.safetensors").is_file():
-        from safetensors.torch import load_file
-        actor.load_state_dict(load_file(str(run / "best_actor.safetensors")))
-    from cobra_local_nav.library import gait_teachers
-    test = judge(env_spec, actor_spec(cfg), actor, cfg.warmup if cfg.warmup in gait_teachers() else None)
-    manifest = {"name": name, "kind": kind, "terrains": terrains, "steps": counters["env_steps"],
-                "seed": args.seed, "final_eval_return": result["final_eval_return"],
-                "best_eval_return": counters.get("best_eval_return"), "selected_step": counters.get("best_step"),
-                "obs_dim": result["obs_dim"], "act_dim": result["act_dim"], "hidden": list(cfg.sac.hidden),
-                "actor": actor_spec(cfg),
-                "env": env_spec, "wall_s": round(counters["wall_s"], 1), "sessions": counters.get("sessions", 1),
-                "workers": args.workers,
-                "worker_restarts": result["worker_restarts"], "teacher": cfg.warmup,
-                "teacher_returns": teacher_returns, "test": test}
-    if kind == "adaptors":                          # the gaits its one-hot choices index
-        from cobra_local_nav.library import LIBRARY, library_sha256, load_library
-        kw = env_spec["kwargs"]
-        lib = load_library(tuple(kw.get("library", LIBRARY)), kw.get("library_dir"))
-        manifest["library_sha256"] = library_sha256(lib)
-    save_policy(run / "policy", actor.state_dict(), manifest)
-    plot_curves(run, run / "curves.png", f"{name} on {'+'.join(terrains)}", cfg.eval_episodes)
-    print(json.dumps({k: manifest[k] for k in ("name", "steps", "best_eval_return", "selected_step", "test",
-                                              "wall_s")}), flush=True)
+    manifest = jobs.export_policy(run, result, cfg, env_spec, name, kind, args.seed, args.workers, teacher_returns)
+    print(jobs.summary(manifest), flush=True)
     if args.ship:
-        dest = POLICIES / name
-        shutil.rmtree(dest, ignore_errors=True)
-        shutil.copytree(run / "policy", dest)
-        for f in ("progress.csv", "curves.png", "config.yaml"):
-            shutil.copy(run / f, dest / f)
-        print(f"shipped to {dest}")
+        jobs.ship(run, POLICIES / name)
+        print(f"shipped to {POLICIES / name}")
     return 0
 
 
