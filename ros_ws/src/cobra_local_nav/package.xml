@@ -19,6 +19,7 @@
   <exec_depend>python3-ray</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-cma</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>std_msgs</exec_depend>

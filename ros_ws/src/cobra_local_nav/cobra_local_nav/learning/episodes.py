@@ -65,7 +65,7 @@ def paired(a, b) -> dict:
 
 
 def actor_policy(actor):
-    """A SAC actor (cobra_local_nav.learning.sac) as a policy: its most likely action, in env units."""
+    """A SAC actor (cobra_local_nav.networks) as a policy: its most likely action, in env units."""
     from cobra_local_nav.learning.rollout import flatten_obs
     from cobra_local_nav.networks import act, scale_action
 
