@@ -84,6 +84,7 @@ def test_the_wave_search_writes_its_log_and_a_wave(tmp_path):
     assert len(rows) == 3 and rows[0].startswith("generation,best,mean,preset,start")
     assert len(result["x"]) == RESIDUAL_DIM and all(-1 <= v <= 1 for v in result["x"])
     assert json.loads((tmp_path / "result.json").read_text())["x"] == result["x"]
+    assert result["generations_done"] == 2 and not (tmp_path / "result.json.tmp").exists()
     base, x = load_wave(tmp_path / "result.json")
     assert base == "sidewinding" and x.tolist() == result["x"]
     (tmp_path / "bad.json").write_text('{"config": {"base_gait": "sidewinding"}, "x": [3, 0]}')
@@ -102,6 +103,22 @@ def test_the_wave_search_steps_each_field_by_its_own_factor(tmp_path):
                        sigma0=0.2, stds=(1.0, 1.0, 1e-3, 1.0, 1.0, 1.0, 1.0))
     x = search(cfg, tmp_path, (0, 9), log=lambda *_: None)["x"]
     assert abs(x[2]) < 2e-3 and max(abs(v) for i, v in enumerate(x) if i != 2) > 0.02, x
+
+
+def test_a_cut_off_wave_search_leaves_a_wave_to_carry_on_from(tmp_path):
+    """result.json is written after every generation: a search killed after its first one (here
+    by its log, which runs after the write) leaves that generation's wave for ``x0``."""
+    import json
+    from cobra_local_nav.learning.wave_search import SearchConfig, load_wave, search
+
+    def stop(_):
+        raise KeyboardInterrupt
+    cfg = SearchConfig(terrain="T1", base_gait="sidewinding", generations=3, popsize=2, episodes=1, episode_time=0.5)
+    with pytest.raises(KeyboardInterrupt):
+        search(cfg, tmp_path, (0, 9), log=stop)
+    base, x = load_wave(tmp_path / "result.json")
+    assert base == "sidewinding" and json.loads((tmp_path / "result.json").read_text())["generations_done"] == 1
+    assert len((tmp_path / "search.csv").read_text().splitlines()) == 2
 
 
 def test_a_wave_search_carries_on_from_a_previous_ones_mean(tmp_path):

@@ -129,16 +129,27 @@ def search(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], log=pri
             writer.writerow(row)
             f.flush()
             rows.append(row)
+            write_result(out, cfg, terrain_seeds, runner, es.mean, best, g + 1)
             log(f"generation {g + 1}/{cfg.generations}: best {row['best']:.1f}, mean {row['mean']:.1f}, "
                 f"preset {preset:.1f}" + ("" if cfg.x0 is None else f", start {at_start:.1f}")
                 + f" on the same {cfg.episodes} episodes, sigma {es.sigma:.3f}")
-    x = np.asarray(es.mean)                         # the distribution's mean: less lucky than the best draw
+    return write_result(out, cfg, terrain_seeds, runner, es.mean, best, cfg.generations)
+
+
+def write_result(out: Path, cfg: SearchConfig, terrain_seeds, runner: WaveEpisodes, mean, best, done: int) -> dict:
+    """result.json: the distribution's mean (less lucky than the best draw) as the wave, after
+    ``done`` generations. Written after every generation (atomically), so that a search cut off
+    by a session's end leaves a wave that ``x0`` carries on from."""
+    x = np.asarray(mean)
     R, omega, theta, delta = runner.wave.inputs(runner.wave.base(0, 0, 0, 0, 1), x)
-    result = {"config": asdict(cfg), "terrain_seeds": list(terrain_seeds), "x": [float(v) for v in x],
+    result = {"config": asdict(cfg), "terrain_seeds": list(terrain_seeds), "generations_done": done,
+              "x": [float(v) for v in x],
               "best_draw": {"return": best[0], "x": [float(v) for v in best[1]]},
               "cpg_inputs_going_left": {"R": R.tolist(), "omega": omega.tolist(), "theta": theta.tolist(),
                                         "delta": delta.tolist()}}
-    (out / "result.json").write_text(json.dumps(result, indent=1))
+    tmp = out / "result.json.tmp"
+    tmp.write_text(json.dumps(result, indent=1))
+    tmp.replace(out / "result.json")
     return result
 
 
