@@ -178,10 +178,13 @@ def test_bad_arguments_are_refused(tmp_path):
 
 @pytest.fixture
 def fake_library(tmp_path):
-    """Six untrained gait actors in the shipped layout, for the phase-2 trainer."""
+    """Six untrained gait actors in the shipped layout, for the phase-2 trainer; seeded, so that
+    a test over them does not depend on what the tests before it drew from torch's RNG."""
+    import torch
     from cobra_local_nav.policy_files import save_policy
     from cobra_local_nav.networks import SquashedGaussianActor
     for i in range(1, 7):
+        torch.manual_seed(i)
         save_policy(tmp_path / "lib" / f"M{i}", SquashedGaussianActor(21, 6, (8, 8)).state_dict(),
                     {"name": f"M{i}", "kind": "gait", "terrains": [f"T{i}"], "steps": 1, "seed": 0,
                      "final_eval_return": 0.0, "obs_dim": 21, "act_dim": 6, "hidden": [8, 8],
