@@ -54,7 +54,6 @@ def plain_cpg_env(env_spec: dict):
 def best_scripted(env_spec: dict, episodes: int) -> tuple[str, dict]:
     """The scripted gait that scores best on the training env's selection episodes (seeds
     10000+, the trainer's), and every gait's mean return there."""
-    import numpy as np
     from cobra_local_nav.gaits import gait_names
     from cobra_local_nav.learning.episodes import run_episodes, SteeredGait
     env = plain_cpg_env(env_spec)
@@ -96,7 +95,6 @@ def judge(env_spec: dict, actor_spec: dict, actor, teacher: str | None = None) -
     """Mean return (and success rate) of the shipped actor on the held-out test episodes
     (TEST_SEEDS), beside each scripted gait's where the env takes CPG inputs and the library
     gait it started from (``teacher``): the numbers that say whether a policy beats them."""
-    import numpy as np
     from cobra_local_nav.gaits import gait_names
     from cobra_local_nav.learning.episodes import run_episodes, SteeredGait
     from cobra_local_nav.learning.rollout import RolloutWorker, flatten_obs
