@@ -61,6 +61,12 @@ def parse(argv=None):
     p.add_argument("--stds", type=float, nargs=7, metavar="F",
                    help="wave: a factor on --sigma0 per field (R_yaw R_pitch kappa psi omega delta yaw_offset): "
                    "small where --scan found a sharp field")
+    p.add_argument("--export", metavar="NAME",
+                   help="wave: instead of searching, write the wave of --searches as the policy folder NAME "
+                        "(--out, default out/wave/NAME; --ship copies it into the shipped policies)")
+    p.add_argument("--searches", type=Path, nargs="+", metavar="DIR",
+                   help="wave --export: search folders in order, each carried on from the last (its --x0): the "
+                        "last one's mean is the wave, their logs its curve")
     p.add_argument("--x0", type=Path, metavar="RESULT_JSON",
                    help="wave: start at a previous search's wave (its result.json) instead of the preset, "
                         "to carry that search on (give it another --seed: new episodes)")
@@ -94,8 +100,15 @@ def parse(argv=None):
                                     and (args.stds is None or all(0 < v <= 10 for v in args.stds))):
         p.error("wave: --generations >= 1, --popsize >= 2, --episodes >= 1, 0 < --sigma0 <= 1, 0 < --scan <= 1, "
                 "0 < --stds <= 10")
-    if args.what in ("gaits", "wave") and args.terrain not in CURRICULUM:
+    if args.export is not None and not (args.what == "wave" and args.searches
+                                        and re.fullmatch(r"[A-Za-z][\w\-]{0,40}", args.export)):
+        p.error("--export NAME (letters, digits, _ and -) is for wave, with --searches DIR [DIR ...]")
+    if args.searches and args.export is None:
+        p.error("--searches is for wave --export")
+    if (args.what == "gaits" or (args.what == "wave" and args.export is None)) and args.terrain not in CURRICULUM:
         p.error(f"--terrain: phase 1 trains on the curriculum terrains {CURRICULUM}, got {args.terrain!r}")
+    if args.export is not None and args.terrain is not None:
+        p.error("wave --export: the terrain is the searches' own, not --terrain")
     if args.what not in ("gaits", "wave") and args.terrain is not None:
         p.error("--terrain is for gaits; the adaptors and baselines train on their config's terrains")
     if args.what == "baseline" and args.method is None:
@@ -136,6 +149,20 @@ def wave(parser, args) -> int:
     from cobra_local_nav.gaits import gait_names
     from cobra_local_nav.learning.wave_search import SearchConfig, scan, search
     from cobra_sim.worlds import seed_range
+    if args.export is not None:
+        from cobra_local_nav.learning.wave_search import export_wave
+        dest = args.out or ROOT / "out" / "wave" / args.export
+        try:
+            manifest = export_wave(args.searches, dest, args.export)
+        except (OSError, ValueError, KeyError) as exc:
+            parser.error(f"--searches: {exc}")
+        print(json.dumps({k: manifest[k] for k in ("name", "terrains", "episodes", "steps", "wall_s")}
+                         | {"folder": str(dest)}))
+        if args.ship:
+            shutil.rmtree(POLICIES / args.export, ignore_errors=True)
+            shutil.copytree(dest, POLICIES / args.export)
+            print(f"shipped to {POLICIES / args.export}")
+        return 0
     if args.base not in gait_names():
         parser.error(f"--base: unknown gait {args.base!r}; choose one of {gait_names()}")
     x0 = None

@@ -100,17 +100,23 @@ def test_compare_sb3_writes_both_curves(tmp_path):
 
 
 def test_evaluate_generalization_json_and_bad_args(tmp_path):
-    """Two shipped gaits, a scripted one and a CMA-ES wave on one terrain, 2 episodes: the JSON
-    shape, the same seeds give the same numbers, and a wave with no correction is its gait."""
-    wave = tmp_path / "result.json"
+    """Two shipped gaits, a scripted one, a CMA-ES wave and a shipped wave on one terrain, 2
+    episodes: the JSON shape, the same seeds give the same numbers, a wave with no correction
+    is its gait, and the shipped wave_T3 scores what its search's result does."""
+    from cobra_local_nav.library import GaitActor, policies_dir
+    wave, shipped = tmp_path / "result.json", tmp_path / "wave_T3.json"
     wave.write_text(json.dumps({"config": {"base_gait": "sidewinding"}, "x": [0.0] * 7}))
-    args = ("generalization", "--methods", "M1", "scripted_sidewinding", "--terrains", "T1", "--episodes", "2",
-            "--workers", "2", "--wave", f"W={wave}", "--json")
+    x = GaitActor(policies_dir() / "wave_T3").wave
+    shipped.write_text(json.dumps({"config": {"base_gait": "lateral_rolling"}, "x": x.tolist()}))
+    args = ("generalization", "--methods", "M1", "scripted_sidewinding", "wave_T3", "--terrains", "T1",
+            "--episodes", "2", "--workers", "2", "--wave", f"W={wave}", "--wave", f"S={shipped}", "--json")
     first, second = run_script("evaluate.py", *args), run_script("evaluate.py", *args)
     assert first.returncode == 0, first.stderr
     out = json.loads(first.stdout)
-    assert set(out["returns"]) == {"M1", "scripted_sidewinding", "W"} and out["returns"]["M1"]["T1"]["n"] == 2
+    assert set(out["returns"]) == {"M1", "scripted_sidewinding", "wave_T3", "W", "S"}
+    assert out["returns"]["M1"]["T1"]["n"] == 2
     assert out["returns"]["W"]["T1"]["returns"] == out["returns"]["scripted_sidewinding"]["T1"]["returns"]
+    assert out["returns"]["S"]["T1"]["returns"] == out["returns"]["wave_T3"]["T1"]["returns"]
     assert json.loads(second.stdout)["returns"] == out["returns"]
     bad = run_script("evaluate.py", "generalization", "--methods", "M9")
     assert bad.returncode == 2 and "unknown ['M9']" in bad.stderr

@@ -286,3 +286,31 @@ def test_a_residual_gait_trains_ships_its_base_and_loads_as_a_gait(tmp_path):
     from cobra_local_nav.library import GaitActor
     gait = GaitActor(run / "policy")
     assert gait.residual is not None and gait.residual.gait_name == m["env"]["kwargs"]["base_gait"]
+
+
+def test_a_wave_search_exports_as_a_policy_that_evaluate_runs(tmp_path):
+    """train.py wave on a tiny budget, then --export: the search's wave as a policy folder (no
+    network) that /local_nav's library loads; the export refuses a chain whose order is wrong,
+    and its options are checked."""
+    def wave(*args):
+        return subprocess.run([sys.executable, str(ROOT / "scripts" / "train.py"), "wave", *map(str, args)],
+                              cwd=ROOT, capture_output=True, text=True, timeout=600)
+    first = wave("--terrain", "T1", "--base", "sidewinding", "--generations", 1, "--popsize", 2, "--episodes", 1,
+                 "--out", tmp_path / "a")
+    assert first.returncode == 0, first.stderr[-2000:]
+    second = wave("--terrain", "T1", "--base", "sidewinding", "--generations", 1, "--popsize", 2, "--episodes", 1,
+                  "--x0", tmp_path / "a" / "result.json", "--seed", 1, "--out", tmp_path / "b")
+    assert second.returncode == 0, second.stderr[-2000:]
+    done = wave("--export", "wave_T1", "--searches", tmp_path / "a", tmp_path / "b", "--out", tmp_path / "wave_T1")
+    assert done.returncode == 0, done.stderr[-2000:]
+    m = json.loads((tmp_path / "wave_T1" / "manifest.json").read_text())
+    assert m["kind"] == "gait" and m["env"]["kwargs"]["action"] == "steered_wave" and len(m["searches"]) == 2
+    assert m["episodes"] == 3 + 4 and m["steps"] > 0 and m["wall_s"] > 0
+    from cobra_local_nav.library import GaitActor
+    assert GaitActor(tmp_path / "wave_T1").actor is None
+    bad = wave("--export", "w", "--searches", tmp_path / "b", tmp_path / "a")
+    assert bad.returncode == 2 and "not carried on" in bad.stderr
+    bad = wave("--export", "w")
+    assert bad.returncode == 2 and "--searches" in bad.stderr
+    bad = wave("--export", "w", "--searches", tmp_path / "a", "--terrain", "T1")
+    assert bad.returncode == 2 and "--terrain" in bad.stderr

@@ -6,7 +6,10 @@ A gait actor maps the paper's 21-D robot state (cobra_sim.mdp; the Tac baseline'
 taxels) to CPG inputs
 (R, omega, theta, delta), deterministically (the mean of its squashed Gaussian, eq. 11 with
 u = mu). Its manifest says which action it was trained with (CobraCPG-v0's ``full`` 43 CPG
-inputs, or the 6 ``wave`` parameters), so it is scaled back the same way.
+inputs, or the 6 ``wave`` parameters), so it is scaled back the same way. A ``residual``
+gait's actor corrects a steered scripted gait (cobra_local_nav.residual); a ``steered_wave``
+has no network: the steered gait with the fixed correction a CMA-ES search found
+(learning.wave_search), which is what its one tensor holds.
 """
 
 from __future__ import annotations
@@ -58,24 +61,29 @@ class GaitActor:
             raise PolicyFileError(f"policy {folder.name!r}: obs_dim {obs_dim} < the {mdp.STATE_DIM}-D state")
         kwargs = manifest.get("env", {}).get("kwargs", {})
         kind = kwargs.get("action", "full")
-        if kind not in ("full", "wave", "residual"):
+        if kind not in ("full", "wave", "residual", "steered_wave"):
             raise PolicyFileError(f"policy {folder.name!r}: unknown action kind {kind!r} in its manifest")
-        act_dim = {"full": 4 * n - 1, "wave": len(FIELDS), "residual": RESIDUAL_DIM}[kind]
-        self.residual = None
-        if kind == "residual":                  # a correction of a steered scripted gait
+        act_dim = {"full": 4 * n - 1, "wave": len(FIELDS), "residual": RESIDUAL_DIM, "steered_wave": RESIDUAL_DIM}[kind]
+        self.residual, self.wave = None, None
+        if kind in ("residual", "steered_wave"):    # a steered scripted gait, corrected
             try:
-                self.residual = ResidualWave(kwargs.get("base_gait", "sidewinding"), kwargs.get("residual_scale", 0.25),
-                                             kwargs.get("yaw_offset", 0.1), n, offset=kwargs.get("base_offset"))
+                if kind == "residual":
+                    self.residual = ResidualWave(kwargs.get("base_gait", "sidewinding"), kwargs.get("residual_scale", 0.25),
+                                                 kwargs.get("yaw_offset", 0.1), n, offset=kwargs.get("base_offset"))
+                else:
+                    self.residual, self.wave = steered_wave(kwargs, tensors, n)
             except ValueError as exc:
                 raise PolicyFileError(f"policy {folder.name!r}: {exc}") from None
         if manifest["act_dim"] != act_dim:
             raise PolicyFileError(f"policy {folder.name!r}: act_dim {manifest['act_dim']} does not fit "
                                   f"the {kind!r} action ({act_dim})")
-        self.actor = SquashedGaussianActor(obs_dim, act_dim, tuple(manifest["hidden"]))
+        self.actor = None
         self.obs_dim = obs_dim
-        check_shapes(self.actor, tensors, folder.name)
-        self.actor.load_state_dict(tensors)
-        self.actor.eval()
+        if self.wave is None:
+            self.actor = SquashedGaussianActor(obs_dim, act_dim, tuple(manifest["hidden"]))
+            check_shapes(self.actor, tensors, folder.name)
+            self.actor.load_state_dict(tensors)
+            self.actor.eval()
         self.name, self.manifest, self.kind, self.n = manifest["name"], manifest, kind, n
         if kind == "full":
             self.low, self.high = action_bounds(n)
@@ -86,7 +94,9 @@ class GaitActor:
             self.high = np.array([hi for _, hi in FIELDS.values()])
 
     def env_action(self, states: np.ndarray) -> np.ndarray:
-        """(k, act_dim) actions in env units for (k, 21) states."""
+        """(k, act_dim) actions in env units for (k, 21) states (a steered wave's: its fixed x)."""
+        if self.wave is not None:
+            return np.tile(self.wave, (len(states), 1))
         with torch.no_grad():
             a, _ = self.actor(torch.as_tensor(np.asarray(states, np.float32)), deterministic=True)
         return scale_action(a.numpy().astype(float), self.low, self.high)
@@ -101,6 +111,8 @@ class GaitActor:
             if pose is None:
                 raise ValueError(f"{self.name}: a residual gait needs the pose and goal for its base")
             base = self.residual.base(*pose)
+            if self.wave is not None:                # no network: the search's wave itself
+                return self.residual.inputs(base, self.wave)
             obs = np.concatenate([obs, self.residual.features()])
         if obs.shape != (self.obs_dim,):
             raise ValueError(f"{self.name}: expected an observation of {self.obs_dim} values, got {obs.shape}")
@@ -116,6 +128,21 @@ class GaitActor:
         """A new episode (a residual gait's steering starts afresh)."""
         if self.residual is not None:
             self.residual.reset()
+
+
+def steered_wave(kwargs: dict, tensors: dict, n: int = N_JOINTS) -> tuple[ResidualWave, np.ndarray]:
+    """A policy of action kind ``steered_wave`` (learning.wave_search.export_wave): the steered
+    ``base_gait`` with the fixed wave correction ``x`` that a CMA-ES search found, stored as the
+    policy's one tensor (its 7 numbers are what the search learnt, so they are what the
+    checksum covers). No network: (ResidualWave at scale 1, x), run as ``inputs(base, x)``,
+    exactly as the search ran it. ValueError says what does not fit."""
+    if set(tensors) != {"x"}:
+        raise ValueError(f"a steered wave holds one tensor 'x', got {sorted(tensors)}")
+    x = tensors["x"].detach().cpu().numpy().astype(float)
+    if x.shape != (RESIDUAL_DIM,) or not np.all(np.abs(x) <= 1.0):
+        raise ValueError(f"a steered wave's x must be {RESIDUAL_DIM} numbers in [-1, 1], got shape {x.shape}")
+    wave = ResidualWave(kwargs.get("base_gait", "sidewinding"), 1.0, kwargs.get("yaw_offset", 0.1), n)
+    return wave, x
 
 
 def load_library(names=LIBRARY, folder: Path | None = None, n: int = N_JOINTS) -> list[GaitActor]:
@@ -151,6 +178,9 @@ def load_teacher(name: str, env, folder: Path | None = None) -> SquashedGaussian
     if name not in gait_teachers(root):
         raise PolicyFileError(f"teacher {name!r}: not a shipped gait ({', '.join(gait_teachers(root))})")
     gait = GaitActor(root / name)
+    if gait.actor is None:
+        raise PolicyFileError(f"teacher {name!r}: a steered wave has no actor to start from; train a residual over "
+                              "it instead (env kwargs base_gait and base_offset: its search's result.json)")
     from gymnasium import spaces
     want_obs, want_act = int(spaces.flatdim(env.observation_space)), int(np.prod(env.action_space.shape))
     kind = env.get_wrapper_attr("action_kind")

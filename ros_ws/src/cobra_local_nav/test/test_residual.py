@@ -148,3 +148,44 @@ def test_the_wave_scan_pairs_each_field_with_the_preset(tmp_path):
     assert (tmp_path / "scan.csv").read_text().startswith("field,x,return,preset,diff,sem,z")
     with pytest.raises(ValueError, match="step"):
         scan(cfg, tmp_path, (0, 9), 0.0)
+
+
+def test_an_exported_wave_runs_as_its_search_ran_it(tmp_path):
+    """train.py wave --export: a chain of searches (the second carried on from the first's mean)
+    becomes a policy folder with no network, whose one tensor is the last search's x. /local_nav's
+    GaitActor, fed the env's pose, gives each step the CPG inputs that the search's policy sent
+    the env. A search that does not carry on from the one before is refused, and a wave's folder
+    is no actor to warm-start from."""
+    import csv
+    from cobra_local_nav.learning.wave_search import SearchConfig, export_wave, load_wave, search, wave_policy
+    from cobra_local_nav.library import GaitActor, load_teacher
+    from cobra_local_nav.policy_files import PolicyFileError
+    first = SearchConfig(terrain="T1", base_gait="lateral_rolling", generations=1, popsize=2, episodes=1,
+                         episode_time=0.5, sigma0=0.3)
+    a = search(first, tmp_path / "a", (0, 9), log=lambda *_: None)
+    second = SearchConfig(**{**first.__dict__, "seed": 1, "x0": tuple(a["x"])})
+    b = search(second, tmp_path / "b", (0, 9), log=lambda *_: None)
+    assert b["env_steps"] > 0 and b["wall_s"] > 0
+    manifest = export_wave([tmp_path / "a", tmp_path / "b"], tmp_path / "wave_T1", "wave_T1")
+    assert manifest["episodes"] == 1 * 3 * 1 + 1 * 4 * 1 and manifest["steps"] == a["env_steps"] + b["env_steps"]
+    assert [r["search"] for r in csv.DictReader(open(tmp_path / "wave_T1" / "progress.csv"))] == ["0", "1"]
+    assert (tmp_path / "wave_T1" / "curves.png").stat().st_size > 0
+    gait = GaitActor(tmp_path / "wave_T1")
+    _, x = load_wave(tmp_path / "b" / "result.json")
+    assert gait.actor is None and np.array_equal(gait.env_action(np.zeros((2, 21))), np.stack([x, x]))
+    env = make_env({"id": "CobraCPG-v0", "kwargs": {**KW, "action": "full"}})
+    policy = wave_policy("lateral_rolling", x)
+    obs, _ = env.reset(seed=3)
+    policy.reset()
+    gait.reset()
+    for _ in range(3):
+        sx, sy, _, yaw = env.unwrapped.sim.robot_frame()
+        got = np.concatenate(gait.inputs(obs[:21], (sx, sy, yaw, *env.unwrapped.goal_pos[:2])))
+        sent = policy(env, obs)
+        assert np.allclose(got, sent, atol=1e-6)
+        obs, *_ = env.step(sent)
+    with pytest.raises(ValueError, match="not carried on"):
+        export_wave([tmp_path / "b", tmp_path / "a"], tmp_path / "bad", "bad")
+    with pytest.raises(PolicyFileError, match="no actor"):
+        load_teacher("wave_T1", env, tmp_path)
+    env.close()

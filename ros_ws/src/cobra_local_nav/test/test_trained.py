@@ -121,10 +121,19 @@ def test_a_waypoint_beyond_the_training_goals_is_shown_at_their_distance_on_its_
         assert np.allclose(a.omega, b.omega) and np.allclose(a.delta, b.delta)
 
 
-@pytest.mark.parametrize("name", ["residual_T1", "residual_T6"])
+def node_observation(env) -> "trained.NavObservation":
+    """What /local_nav is given (pose, goal, joints, IMU; no touch) of the env's robot now."""
+    base = env.unwrapped
+    x, y, z, yaw = base.sim.robot_frame()
+    imu = base.sim.data.sensordata[base.sim._imu_slices["imu_orientation"]]
+    return trained.NavObservation(x, y, z, yaw, base.goal_pos[0], base.goal_pos[1], mdp.quat_yaw(base.goal_quat),
+                                  base.sim.joint_positions(), imu, np.zeros((50, 207)))
+
+
+@pytest.mark.parametrize("name", ["residual_T1", "residual_T2", "residual_T4", "residual_T6"])
 def test_a_shipped_residual_gait_runs_as_it_was_trained(name):
-    """A shipped residual gait (residual_T1 over steered sidewinding; residual_T6, residual_T1
-    fine-tuned on T6): /local_nav's policy, fed the env's pose, answers each step the CPG
+    """A shipped residual gait (residual_T1 over steered sidewinding; residual_T2, T4 and T6,
+    residual_T1 fine-tuned there): /local_nav's policy, fed the env's pose, answers each step the CPG
     inputs that CobraCPG-v0 (with the manifest's env kwargs: its base, offsets and scale)
     applied for the same actor, the steering's choice of direction included. The node takes
     the robot's height as the goal's (test_the_node_side_state_is_the_env_state), so the env's
@@ -140,11 +149,7 @@ def test_a_shipped_residual_gait_runs_as_it_was_trained(name):
     act = actor_policy(GaitActor(folder).actor)
     obs, _ = env.reset(seed=30000)
     for _ in range(4):
-        base = env.unwrapped
-        x, y, z, yaw = base.sim.robot_frame()
-        imu = base.sim.data.sensordata[base.sim._imu_slices["imu_orientation"]]
-        nav = trained.NavObservation(x, y, z, yaw, base.goal_pos[0], base.goal_pos[1], mdp.quat_yaw(base.goal_quat),
-                                     base.sim.joint_positions(), imu, np.zeros((50, 207)))
+        nav = node_observation(env)
         d = policy.decide(nav)
         seen = np.array(obs, dtype=np.float32)
         seen[16] = nav.state()[16]                   # the goal's height, as the node has it
@@ -152,3 +157,30 @@ def test_a_shipped_residual_gait_runs_as_it_was_trained(name):
         cpg = env.cpg
         for field in ("R", "omega", "theta", "delta"):
             assert np.asarray(getattr(d, field))[0] == pytest.approx(getattr(cpg, field), abs=1e-5), field
+
+
+@pytest.mark.parametrize("name", ["wave_T3", "wave_T5"])
+def test_a_shipped_wave_runs_as_its_search_ran_it(name):
+    """A shipped steered wave (a CMA-ES wave of lateral rolling, no network): /local_nav's
+    policy, fed the env's pose, answers each step the CPG inputs that the search's policy
+    (wave_search.wave_policy over the search's result) sent CobraCPG-v0."""
+    import csv
+    import json
+    from cobra_local_nav.cpg import split_action
+    from cobra_local_nav.learning.wave_search import wave_policy
+    folder = trained.policies_dir() / name
+    manifest = json.loads((folder / "manifest.json").read_text())
+    last = manifest["searches"][-1]
+    assert manifest["env"]["kwargs"]["action"] == "steered_wave" and manifest["hidden"] == []
+    assert len(list(csv.DictReader(open(folder / "progress.csv")))) == sum(r["generations_done"] for r in manifest["searches"])
+    policy = make_policy(name)
+    env = make_cpg_env(tactile=False, action="full", terrain=manifest["terrains"][0], terrain_seed=100000, episode_time=3.0)
+    search = wave_policy(last["base_gait"], policy.actor.wave)
+    obs, _ = env.reset(seed=30000)
+    search.reset()
+    for _ in range(4):
+        d = policy.decide(node_observation(env))
+        sent = search(env, obs)
+        for field, w in zip(("R", "omega", "theta", "delta"), split_action(sent)):
+            assert np.asarray(getattr(d, field))[0] == pytest.approx(w, abs=1e-5), field
+        obs, *_ = env.step(sent)

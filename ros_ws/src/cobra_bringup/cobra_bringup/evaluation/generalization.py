@@ -23,6 +23,18 @@ def load_worker(method: str, terrain: str):
     return worker, kwargs
 
 
+def shipped_wave(method: str):
+    """(base gait, x) of a shipped steered wave (a CMA-ES wave with no network:
+    library.steered_wave), run as its search ran it; None for any other policy."""
+    from cobra_local_nav.library import GaitActor, policies_dir
+    from cobra_local_nav.policy_files import load_policy
+    _, manifest = load_policy(policies_dir() / method)
+    if manifest.get("env", {}).get("kwargs", {}).get("action") != "steered_wave":
+        return None
+    gait = GaitActor(policies_dir() / method)
+    return gait.residual.gait_name, gait.wave
+
+
 def deterministic(worker):
     """The worker's actor as a run_episodes policy: its most likely action, in env units."""
     from cobra_local_nav.learning.rollout import flatten_obs
@@ -39,10 +51,14 @@ def cell(job: tuple) -> tuple:
     torch.set_num_threads(1)
     from cobra_local_nav.learning.episodes import run_episodes, SteeredGait
     from cobra_local_nav.learning.rollout import make_env
-    if method.startswith("scripted_") or (wave and wave[0]):
+    shipped = None if method.startswith("scripted_") or (wave and wave[0]) else shipped_wave(method)
+    if method.startswith("scripted_") or (wave and wave[0]) or shipped:
         from cobra_local_nav.learning.wave_search import load_wave, wave_policy
         env = make_env({"id": "CobraCPG-v0", "kwargs": {"tactile": False, "terrain": terrain, **EPISODE}})
-        policy = wave_policy(*load_wave(wave[0])) if wave and wave[0] else SteeredGait(method.removeprefix("scripted_"))
+        if shipped or (wave and wave[0]):
+            policy = wave_policy(*(shipped or load_wave(wave[0])))
+        else:
+            policy = SteeredGait(method.removeprefix("scripted_"))
         eps = run_episodes(env, policy, seeds)
         return method, terrain, [e["return"] for e in eps]
     worker, kwargs = load_worker(method, terrain)

@@ -92,15 +92,21 @@ class WaveEpisodes:
         self.base_gait = cfg.base_gait
         self.wave = ResidualWave(cfg.base_gait, scale=1.0, yaw_offset=YAW_OFFSET)
 
+        self.env_steps = 0                          # policy steps run, over all candidates
+
     def returns(self, x: np.ndarray, seeds) -> list[float]:
         from cobra_local_nav.learning.episodes import run_episodes
-        return [e["return"] for e in run_episodes(self.env, wave_policy(self.base_gait, x), seeds)]
+        episodes = run_episodes(self.env, wave_policy(self.base_gait, x), seeds)
+        self.env_steps += sum(e["length"] for e in episodes)
+        return [e["return"] for e in episodes]
 
 
 def search(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], log=print) -> dict:
     """Run CMA-ES; writes ``out``/search.csv (per generation) and result.json; returns the result."""
+    import time
     import cma
     cfg.check()
+    started = time.monotonic()
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     runner = WaveEpisodes(cfg, terrain_seeds)
@@ -129,21 +135,22 @@ def search(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], log=pri
             writer.writerow(row)
             f.flush()
             rows.append(row)
-            write_result(out, cfg, terrain_seeds, runner, es.mean, best, g + 1)
+            write_result(out, cfg, terrain_seeds, runner, es.mean, best, g + 1, time.monotonic() - started)
             log(f"generation {g + 1}/{cfg.generations}: best {row['best']:.1f}, mean {row['mean']:.1f}, "
                 f"preset {preset:.1f}" + ("" if cfg.x0 is None else f", start {at_start:.1f}")
                 + f" on the same {cfg.episodes} episodes, sigma {es.sigma:.3f}")
-    return write_result(out, cfg, terrain_seeds, runner, es.mean, best, cfg.generations)
+    return write_result(out, cfg, terrain_seeds, runner, es.mean, best, cfg.generations, time.monotonic() - started)
 
 
-def write_result(out: Path, cfg: SearchConfig, terrain_seeds, runner: WaveEpisodes, mean, best, done: int) -> dict:
+def write_result(out: Path, cfg: SearchConfig, terrain_seeds, runner: WaveEpisodes, mean, best, done: int,
+                 wall_s: float) -> dict:
     """result.json: the distribution's mean (less lucky than the best draw) as the wave, after
     ``done`` generations. Written after every generation (atomically), so that a search cut off
     by a session's end leaves a wave that ``x0`` carries on from."""
     x = np.asarray(mean)
     R, omega, theta, delta = runner.wave.inputs(runner.wave.base(0, 0, 0, 0, 1), x)
     result = {"config": asdict(cfg), "terrain_seeds": list(terrain_seeds), "generations_done": done,
-              "x": [float(v) for v in x],
+              "env_steps": runner.env_steps, "wall_s": round(wall_s, 1), "x": [float(v) for v in x],
               "best_draw": {"return": best[0], "x": [float(v) for v in best[1]]},
               "cpg_inputs_going_left": {"R": R.tolist(), "omega": omega.tolist(), "theta": theta.tolist(),
                                         "delta": delta.tolist()}}
@@ -183,3 +190,82 @@ def scan(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], step: flo
         writer.writeheader()
         writer.writerows(rows)
     return rows
+
+
+
+def plot_search(rows: list[dict], out_png: Path, title: str) -> None:
+    """curves.png of a search (or a chain of them): per generation, the candidates' best and
+    mean return beside the preset's and the start's (x0), each on that generation's episodes."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    gens = list(range(1, len(rows) + 1))
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    for key, label in (("best", "best candidate"), ("mean", "mean candidate"), ("preset", "the scripted preset"),
+                       ("start", "the search's start (x0)")):
+        ax.plot(gens, [float(r[key]) for r in rows], "o-" if key in ("mean", "preset") else "-", label=label, ms=3)
+    for g, (a, b) in enumerate(zip(rows, rows[1:]), start=1):
+        if a["search"] != b["search"]:
+            ax.axvline(g + 0.5, color="grey", lw=0.5)        # a search carried on from the last one's mean
+    ax.set_xlabel("CMA-ES generation (grey: a search carried on from the last mean)")
+    ax.set_ylabel("mean episode return (r1 + r2)")
+    ax.set_title(title)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out_png, dpi=100)
+    plt.close(fig)
+
+
+def export_wave(searches: list, dest: Path, name: str) -> dict:
+    """A search's wave as a shipped policy folder ``dest``: the steered base gait with the fixed
+    correction x (library.steered_wave: action kind ``steered_wave``, no network). ``searches``
+    are the search folders in order, each carried on from the one before (its x0 is that one's
+    x, checked): the last one's mean is the wave, and their logs together are its progress.csv
+    and curves.png, their configs its config.yaml. Returns the manifest (what justifies shipping
+    it is measured apart, on held-out fields: evaluate.py generalization)."""
+    import torch
+    import yaml
+    from cobra_local_nav.policy_files import save_policy
+    from cobra_sim import mdp
+    results, rows, runs = [], [], []
+    for k, folder in enumerate(Path(f) for f in searches):
+        base, x = load_wave(folder / "result.json")
+        result = json.loads((folder / "result.json").read_text())
+        cfg = {"x0": None, **result["config"]}            # searches before x0 existed started at the preset
+        done = result.get("generations_done", cfg["generations"])      # written once, at the end, before it existed
+        result["config"] = cfg
+        if results:
+            before = results[-1]
+            if cfg["base_gait"] != before["config"]["base_gait"] or cfg["terrain"] != before["config"]["terrain"] \
+                    or cfg["x0"] is None or not np.allclose(cfg["x0"], before["x"], atol=1e-9):
+                raise ValueError(f"{folder}: not carried on from {searches[k - 1]} (its x0 is not that search's x, "
+                                 "or its gait or terrain differ)")
+        log = list(csv.DictReader(open(folder / "search.csv")))
+        if len(log) != done:
+            raise ValueError(f"{folder}: search.csv has {len(log)} generations, result.json {done}")
+        rows += [{"search": k, **{"start": r["preset"], **r}} for r in log]   # start: x0's return (the preset's before x0)
+        per_generation = cfg["popsize"] + 1 + (cfg["x0"] is not None)     # the candidates, the preset, the start
+        runs.append({**cfg, "folder": folder.name, "generations_done": done,
+                     "episodes_run": done * per_generation * cfg["episodes"],
+                     "env_steps": result.get("env_steps"), "wall_s": result.get("wall_s")})   # both counted since 2026-12-17
+        results.append(result)
+    last = results[-1]
+    cfg = last["config"]
+    walls, steps = [r["wall_s"] for r in runs], [r["env_steps"] for r in runs]
+    manifest = {"name": name, "kind": "gait", "terrains": [cfg["terrain"]], "seed": cfg["seed"],
+                "steps": None if None in steps else sum(steps), "episodes": sum(r["episodes_run"] for r in runs),
+                "final_eval_return": float(rows[-1]["mean"]),          # the last generation's mean candidate
+                "obs_dim": mdp.STATE_DIM, "act_dim": RESIDUAL_DIM, "hidden": [], "actor": {"kind": "steered_wave"},
+                "env": {"id": "CobraCPG-v0", "kwargs": {"tactile": False, "action": "steered_wave",
+                                                         "base_gait": cfg["base_gait"], "yaw_offset": YAW_OFFSET,
+                                                         "episode_time": cfg["episode_time"],
+                                                         "terrain_seeds": last["terrain_seeds"], "terrain": cfg["terrain"]}},
+                "wall_s": None if None in walls else round(sum(walls), 1), "searches": runs}
+    save_policy(dest, {"x": torch.as_tensor(np.asarray(last["x"]), dtype=torch.float64)}, manifest)
+    with open(dest / "progress.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    (dest / "config.yaml").write_text(yaml.safe_dump({"wave_searches": [r["config"] for r in results]}, sort_keys=False))
+    plot_search(rows, dest / "curves.png", f"{name}: CMA-ES over the {cfg['base_gait']} wave on {cfg['terrain']}")
+    return json.loads((dest / "manifest.json").read_text())

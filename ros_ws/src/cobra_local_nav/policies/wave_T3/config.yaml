@@ -1,0 +1,66 @@
+wave_searches:
+- x0: null
+  terrain: T3
+  base_gait: lateral_rolling
+  generations: 20
+  popsize: 10
+  episodes: 8
+  sigma0: 0.1
+  episode_time: 30.0
+  seed: 0
+  stds:
+  - 1.0
+  - 1.0
+  - 0.2
+  - 0.5
+  - 1.0
+  - 1.0
+  - 1.0
+- x0:
+  - 0.12398053827334858
+  - 0.16141593103771965
+  - -0.05126322879005331
+  - 0.020394200736064218
+  - -0.30510908994208935
+  - -0.1741669557345879
+  - 0.11867267388415809
+  terrain: T3
+  base_gait: lateral_rolling
+  generations: 16
+  popsize: 10
+  episodes: 8
+  sigma0: 0.06
+  episode_time: 30.0
+  seed: 1
+  stds:
+  - 1.0
+  - 1.0
+  - 0.2
+  - 0.5
+  - 1.0
+  - 1.0
+  - 1.0
+- x0:
+  - 0.21285229115625576
+  - 0.18788117023037873
+  - -0.04129832837365355
+  - 0.039291669461597976
+  - -0.3808405975786885
+  - -0.13066465766805804
+  - -0.12229440946707364
+  terrain: T3
+  base_gait: lateral_rolling
+  generations: 8
+  popsize: 10
+  episodes: 12
+  sigma0: 0.05
+  episode_time: 30.0
+  seed: 2
+  stds:
+  - 1.0
+  - 1.0
+  - 0.2
+  - 0.5
+  - 1.0
+  - 1.0
+  - 1.0
