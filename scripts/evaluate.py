@@ -7,6 +7,7 @@
     python3 scripts/evaluate.py generalization --methods adaptive M1 M5 --terrains P1 P2   # phase 2's terrains
     python3 scripts/evaluate.py mixing      # one-hot Adaptors against the softmax mixture (the ablation)
     python3 scripts/evaluate.py caves --cave-seeds 0 1 --methods adaptive scripted_sidewinding --json
+    python3 scripts/evaluate.py patches --episodes 40   # each library gait alone vs the per-patch oracle, P1..
     python3 scripts/evaluate.py speed       # simulator speed beside the paper's Table 3
     python3 scripts/evaluate.py tactile     # taxel-by-time images of the scripted gaits (Fig. 2)
     python3 scripts/evaluate.py all         # everything, into results/REPORT.md (--quick: small)
@@ -29,6 +30,10 @@ step and writes REPORT.md (cobra_bringup.evaluation.run_all, README "Evaluation"
 instead of shipping it) as NAME, the other methods as shipped; cave runs then go to out/caves
 unless --out says where. ``--wave NAME=RESULT`` (generalization) adds the method NAME: the steered
 wave that a CMA-ES search found (``train.py wave``'s result.json; learning/wave_search.py).
+``patches`` runs, on the patchwork terrains P1.. in the Adaptors' env, each gait of --library
+alone and the per-patch oracle that knows which curriculum terrain each patch is
+(cobra_bringup.evaluation.patches): phase 2's premise is that no single gait comes within 10 %
+of the oracle.
 """
 
 from __future__ import annotations
@@ -151,9 +156,47 @@ def caves(p, args) -> int:
     return 0
 
 
+def patches(p, args) -> int:
+    """Each gait of --library alone against the per-patch oracle on the patchwork terrains
+    (cobra_bringup.evaluation.patches): issue 18's premise, measured before any training."""
+    bootstrap()
+    from cobra_local_nav.library import NEXT_LIBRARY, policies_dir
+    from cobra_sim.worlds import adaptation_terrain_names, seed_range
+    library = args.library or list(NEXT_LIBRARY)
+    missing = [g for g in library if not (policies_dir() / g / "manifest.json").is_file()]
+    terrains = args.terrains or adaptation_terrain_names()
+    bad = [t for t in terrains if t not in adaptation_terrain_names()]
+    if missing or bad or not 1 <= args.episodes <= 1000 or not 1 <= args.workers <= 64 or args.seeds < 0:
+        p.error(f"patches: --library gaits must be shipped (not: {missing}), --terrains among "
+                f"{adaptation_terrain_names()} (not: {bad}), --episodes in 1..1000, --workers in 1..64, --seeds >= 0")
+    import multiprocessing as mp
+    import numpy as np
+    from cobra_bringup.evaluation.generalization import paired_table, table
+    from cobra_bringup.evaluation.patches import ORACLES, patch_cell, premise_table
+    from cobra_local_nav.learning.episodes import episode_pairs, summary
+    terrain_seeds = tuple(args.terrain_seeds) if args.terrain_seeds else seed_range("terrain_eval")
+    seeds = episode_pairs(args.seeds, args.episodes, terrain_seeds)
+    methods = list(library) + list(ORACLES)
+    jobs = [(m, t, seeds, tuple(library)) for m in methods for t in terrains]
+    print(f"{len(jobs)} cells x {args.episodes} episodes on {args.workers} processes", file=sys.stderr)
+    results, t0 = {}, time.monotonic()
+    with mp.get_context("spawn").Pool(args.workers) as pool:
+        for k, (m, t, out) in enumerate(pool.imap_unordered(patch_cell, jobs), 1):
+            results.setdefault(m, {})[t] = summary(out)
+            print(f"[{k}/{len(jobs)}] {m} on {t}: {np.mean(out):.1f} ({time.monotonic() - t0:.0f} s)",
+                  file=sys.stderr, flush=True)
+    if args.json:
+        print(json.dumps({"returns": results, "library": library, "seeds": [seeds[0][1], seeds[-1][1]],
+                          "terrain_seeds": list(terrain_seeds), "episodes": seeds}, indent=1))
+    else:
+        print(table(results, methods, terrains), paired_table(results, methods, terrains, "oracle"),
+              premise_table(results, library, terrains), sep="\n\n")
+    return 0
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["generalization", "mixing", "caves", "speed", "tactile", "all"])
+    p.add_argument("what", choices=["generalization", "mixing", "caves", "patches", "speed", "tactile", "all"])
     p.add_argument("--quick", action="store_true", help="all, speed, tactile: a small version (a smoke test)")
     p.add_argument("--report", type=Path, default=None,
                    help="all: folder of REPORT.md and its figures (default results/; --quick: out/report_quick)")
@@ -185,6 +228,9 @@ def main(argv=None) -> int:
     p.add_argument("--wave", action="append", metavar="NAME=RESULT",
                    help="generalization: run the CMA-ES wave of RESULT (train.py wave's result.json) as the "
                    "method NAME (repeatable)")
+    p.add_argument("--library", nargs="+", metavar="GAIT",
+                   help="patches: the gait library, one gait per curriculum terrain (default: the new one, "
+                   "cobra_local_nav.library.NEXT_LIBRARY)")
     p.add_argument("--json", action="store_true")
     args = p.parse_args(argv)
     args.waves = {}
@@ -198,6 +244,10 @@ def main(argv=None) -> int:
         p.error(f"--policy is for generalization, mixing and caves (the report is of the shipped policies), not {args.what}")
     if args.what == "caves":
         return caves(p, args)
+    if args.what == "patches":
+        return patches(p, args)
+    if args.library:
+        p.error("--library is for patches")
     if args.what in ("speed", "tactile"):
         return speed_or_tactile(args)
     if args.what == "all":

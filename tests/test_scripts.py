@@ -5,7 +5,7 @@ import json
 import mujoco
 import numpy as np
 
-from conftest import run_script
+from conftest import ROOT, run_script
 
 
 def test_export_model_loads_in_stock_mujoco(tmp_path):
@@ -140,3 +140,24 @@ def test_evaluate_mixing_reports_one_hot_adaptors():
     assert cell["entropy_over_log_m"] == 0.0 and cell["max_weight"] == 1.0 and cell["n"] == 1
     bad = run_script("evaluate.py", "mixing", "--methods", "M1")
     assert bad.returncode == 2 and "the Adaptors" in bad.stderr
+
+
+def test_evaluate_patches_measures_each_gait_against_the_oracle(tmp_path, monkeypatch):
+    """evaluate.py patches on a draft patchwork (COBRA_WORLDS), 2 episodes: every gait of the
+    library and both oracles get a cell on the same episode, and the premise table is printed;
+    a terrain that is no phase-2 terrain is refused."""
+    import yaml
+    cfg = yaml.safe_load((ROOT / "ros_ws/src/cobra_sim/config/worlds.yaml").read_text())
+    cfg["adaptation_terrains"] = {"X1": {"description": "T1 and T6 patches", "patch": 4.0, "level": ["T1", "T6"]}}
+    (tmp_path / "draft.yaml").write_text(yaml.safe_dump(cfg))
+    monkeypatch.setenv("COBRA_WORLDS", str(tmp_path / "draft.yaml"))
+    lib = ("residual_T1", "residual_T6")
+    out = run_script("evaluate.py", "patches", "--library", *lib, "--episodes", "2", "--workers", "2", "--json")
+    assert out.returncode == 0, out.stderr
+    got = json.loads(out.stdout)
+    assert set(got["returns"]) == {*lib, "oracle", "oracle_joint"} and got["library"] == list(lib)
+    assert all(c["X1"]["n"] == 2 for c in got["returns"].values())
+    table = run_script("evaluate.py", "patches", "--library", *lib, "--episodes", "2", "--workers", "2")
+    assert table.returncode == 0 and "single / oracle" in table.stdout
+    bad = run_script("evaluate.py", "patches", "--terrains", "T1")
+    assert bad.returncode == 2 and "--terrains" in bad.stderr

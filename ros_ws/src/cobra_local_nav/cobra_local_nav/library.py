@@ -28,7 +28,11 @@ from cobra_local_nav.networks import SquashedGaussianActor, scale_action
 from cobra_local_nav.residual import RESIDUAL_DIM, ResidualWave
 from cobra_sim import mdp
 
-LIBRARY = tuple(f"M{i}" for i in range(1, 7))
+LIBRARY = tuple(f"M{i}" for i in range(1, 7))       # what the shipped Adaptors choose among
+# The new library (issue 17): one gait per curriculum terrain T1..T6, each measured against
+# that terrain's best scripted gait on held-out fields (docs/residual_gaits.md "The new
+# library"); the Adaptors are retrained over it (issue 18).
+NEXT_LIBRARY = ("residual_T1", "residual_T2", "wave_T3", "residual_T4", "wave_T5", "residual_T6")
 
 
 POLICIES_ENV = "COBRA_POLICIES"
@@ -101,16 +105,17 @@ class GaitActor:
             a, _ = self.actor(torch.as_tensor(np.asarray(states, np.float32)), deterministic=True)
         return scale_action(a.numpy().astype(float), self.low, self.high)
 
-    def inputs(self, obs: np.ndarray, pose: tuple | None = None):
+    def inputs(self, obs: np.ndarray, pose: tuple | None = None, drove: bool = True):
         """(R, omega, theta, delta) for one observation (the 21-D state, or what it was trained
         on). A residual gait also needs ``pose`` = (x, y, yaw, goal_x, goal_y), once per policy
         step, for its base (its steering keeps evidence from step to step: ``reset()`` it at
-        a new episode)."""
+        a new episode); ``drove``: whether the body followed this gait over the last step (in
+        a library, GaitLibrary: the motion another gait made is no evidence for its steering)."""
         obs = np.asarray(obs, np.float32)
         if self.residual is not None:
             if pose is None:
                 raise ValueError(f"{self.name}: a residual gait needs the pose and goal for its base")
-            base = self.residual.base(*pose)
+            base = self.residual.base(*pose, evidence=drove)
             if self.wave is not None:                # no network: the search's wave itself
                 return self.residual.inputs(base, self.wave)
             obs = np.concatenate([obs, self.residual.features()])
@@ -128,6 +133,37 @@ class GaitActor:
         """A new episode (a residual gait's steering starts afresh)."""
         if self.residual is not None:
             self.residual.reset()
+
+
+class GaitLibrary:
+    """The library's gaits run side by side, as the Adaptors use them (CobraAdaptive-v0 in
+    training, trained.AdaptivePolicy in /local_nav: one core for both). Each policy step every
+    gait gives its CPG inputs; a steered gait (residual, steered wave) takes the last step's
+    motion as evidence of its direction only if it drove the body, i.e. at least half the
+    joints followed it (``selection``, the gait each joint followed over the last step)."""
+
+    def __init__(self, gaits):
+        self.gaits = list(gaits)
+        self.m = len(self.gaits)
+        self.reset()
+
+    def reset(self) -> None:
+        """A new episode: every gait's steering starts afresh, and none has driven yet."""
+        for g in self.gaits:
+            g.reset()
+        self.selection = None
+
+    def inputs(self, state: np.ndarray, pose: tuple):
+        """The m gaits' CPG inputs for one 21-D state: R, omega, delta (m, n), theta (m, n-1)."""
+        n = N_JOINTS if self.selection is None else len(self.selection)
+        drove = (np.ones(self.m, bool) if self.selection is None
+                 else np.bincount(self.selection, minlength=self.m) * 2 >= n)
+        parts = [g.inputs(state, pose, bool(d)) for g, d in zip(self.gaits, drove)]
+        return tuple(np.stack([p[k] for p in parts]) for k in range(4))
+
+    def followed(self, selection) -> None:
+        """The gait each joint follows until the next step (one-hot; a mixture's largest weight)."""
+        self.selection = np.asarray(selection, np.int64).reshape(-1)
 
 
 def steered_wave(kwargs: dict, tensors: dict, n: int = N_JOINTS) -> tuple[ResidualWave, np.ndarray]:

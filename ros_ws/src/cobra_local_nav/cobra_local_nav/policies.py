@@ -86,9 +86,12 @@ class ScriptedSteering:
     def left_sign(self) -> float:
         return 1.0 if self.evidence >= 0 else -1.0
 
-    def act(self, x: float, y: float, yaw: float, goal_x: float, goal_y: float) -> Decision:
+    def act(self, x: float, y: float, yaw: float, goal_x: float, goal_y: float, evidence: bool = True) -> Decision:
+        """The decision for this pose; ``evidence=False``: the body did not follow this gait over
+        the last step (another gait of a library drove it), so its motion says nothing about
+        which omega goes left and is not added."""
         axial = self.gait.travel == "axial"
-        if self._last is not None:
+        if self._last is not None and evidence:
             lx, ly, lyaw, sign = self._last
             c, s = math.cos(lyaw), math.sin(lyaw)
             moved = c * (x - lx) + s * (y - ly) if axial else -s * (x - lx) + c * (y - ly)

@@ -75,10 +75,11 @@ class ResidualWave:
         self.steer = ScriptedSteering(self.gait_name, self.n, self.first_is_yaw)
         self.sign, self.moving = 1.0 if self.gait.omega >= 0 else -1.0, 1.0
 
-    def base(self, x: float, y: float, yaw: float, goal_x: float, goal_y: float) -> np.ndarray:
+    def base(self, x: float, y: float, yaw: float, goal_x: float, goal_y: float, evidence: bool = True) -> np.ndarray:
         """The steered gait's 6 wave parameters for this pose and goal (one policy step: call
-        it once per step, as it updates the steering's evidence)."""
-        d = self.steer.act(x, y, yaw, goal_x, goal_y)
+        it once per step, as it updates the steering's evidence; ``evidence=False`` where this
+        gait did not drive the body over the last step: ScriptedSteering.act)."""
+        d = self.steer.act(x, y, yaw, goal_x, goal_y, evidence)
         self.moving = float(d.R.any())
         omega = float(d.omega[0])
         if self.moving:

@@ -26,7 +26,7 @@ import torch
 from cobra_common.contract import N_JOINTS
 from cobra_local_nav.cpg import PHASES
 from cobra_local_nav.policy_files import PolicyFileError, check_shapes, load_policy
-from cobra_local_nav.library import LIBRARY, GaitActor, adaptor_library, policies_dir
+from cobra_local_nav.library import LIBRARY, GaitActor, GaitLibrary, adaptor_library, policies_dir
 from cobra_local_nav.observation import N_TAXELS, NavObservation  # noqa: F401  (re-exported)
 from cobra_sim import mdp
 
@@ -76,6 +76,7 @@ class AdaptivePolicy:
         folder = policies_dir() / name
         tensors, manifest = load_policy(folder, {"kind": "adaptors"})
         self.library = adaptor_library(manifest, n)
+        self.gaits = GaitLibrary(self.library)            # the env's core: steering evidence from who drove
         kwargs = manifest.get("env", {}).get("kwargs", {})
         rate, seconds = float(kwargs.get("history_rate", 10.0)), float(kwargs.get("history_time", 1.0))
         self.frames, self.every = int(round(seconds * rate)), int(round(50.0 / rate))
@@ -102,11 +103,11 @@ class AdaptivePolicy:
         obs = obs.within(self.horizon)
         state = obs.state()
         pose = (obs.x, obs.y, obs.yaw, obs.goal_x, obs.goal_y)
-        parts = [g.inputs(state, pose) for g in self.library]
-        stacked = [np.stack([p[k] for p in parts]) for k in range(4)]
+        stacked = self.gaits.inputs(state, pose)
         flat = np.concatenate([state, obs.taxels(self.frames, self.every).ravel()]).astype(np.float32)
         with torch.no_grad():
             choice = self.net(torch.from_numpy(flat)[None])[0].argmax(-1).numpy()
+        self.gaits.followed(choice)
         return _decision(stacked, choice, choice)
 
 

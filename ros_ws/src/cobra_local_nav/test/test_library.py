@@ -152,3 +152,29 @@ def test_a_residual_gait_actor_runs_as_its_training_env_does(tmp_path):
     want = cpg.inputs(env.get_wrapper_attr("_base_wave"), act(actor, obs, deterministic=True))
     for g, w in zip(got, want):
         assert np.allclose(g, w)
+
+
+def test_a_library_gait_learns_its_direction_only_from_the_steps_it_drove(tmp_path):
+    """GaitLibrary (the Adaptors' core, in CobraAdaptive-v0 and /local_nav alike): the steering
+    of a residual gait adds the last step's sideways motion to its evidence only where at
+    least half the joints followed that gait; the motion another gait made is not its own."""
+    from cobra_local_nav.library import GaitLibrary
+    from cobra_local_nav.residual import RESIDUAL_DIM
+    for name in ("A", "B"):
+        save_policy(tmp_path / name, SquashedGaussianActor(23, RESIDUAL_DIM, (8, 8)).state_dict(),
+                    {**BASE, "obs_dim": 23, "name": name, "act_dim": RESIDUAL_DIM,
+                     "env": {"kwargs": {"action": "residual", "base_gait": "sidewinding"}}})
+    lib = GaitLibrary(load_library(["A", "B"], tmp_path))
+    a, b = (g.residual.steer for g in lib.gaits)
+    state, goal = np.zeros(21), (0.0, 3.0)
+    R, omega, theta, delta = lib.inputs(state, (0.0, 0.0, 0.0, *goal))
+    assert R.shape == (2, 11) and theta.shape == (2, 10)
+    lib.followed([0] * 6 + [1] * 5)                 # A drove: six of the eleven joints
+    before = (a.evidence, b.evidence)
+    lib.inputs(state, (0.0, 0.2, 0.0, *goal))      # the body moved 0.2 m to its left
+    assert a.evidence != before[0] and b.evidence == before[1]
+    lib.followed([1] * 11)
+    lib.inputs(state, (0.0, 0.4, 0.0, *goal))
+    assert b.evidence != before[1]
+    lib.reset()
+    assert lib.selection is None and lib.gaits[0].residual.steer.evidence == pytest.approx(1e-3, abs=1e-3)

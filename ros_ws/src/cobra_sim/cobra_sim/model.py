@@ -102,23 +102,46 @@ def build_spec(params: RobotParams, world: World, touch_reference: bool = False,
     return spec
 
 
-def _add_world(spec: mujoco.MjSpec, world: World) -> None:
-    h = world.heights
+def _add_heightfield(spec: mujoco.MjSpec, name: str, h: np.ndarray, cell: float, corner: tuple[float, float],
+                     friction: float, material: str, rgba=None) -> None:
+    """One heightfield geom ``name`` with heights ``h`` (rows along y) from world ``corner``."""
     lo, hi = float(h.min()), float(h.max())
     span = max(hi - lo, 1e-3)
     ny, nx = h.shape
-    sx, sy = world.size
-    spec.add_hfield(name="terrain", nrow=ny, ncol=nx, size=[sx / 2, sy / 2, span, 0.5],
+    sx, sy = (nx - 1) * cell, (ny - 1) * cell
+    spec.add_hfield(name=name, nrow=ny, ncol=nx, size=[sx / 2, sy / 2, span, 0.5],
                     userdata=((h - lo) / span).astype(np.float32).ravel().tolist())
+    geom = spec.worldbody.add_geom(name=name, type=mujoco.mjtGeom.mjGEOM_HFIELD, hfieldname=name,
+                                   pos=[corner[0] + sx / 2, corner[1] + sy / 2, lo],
+                                   friction=[friction, 0.005, 0.0001], priority=1, material=material)
+    if rgba is not None:
+        geom.rgba = rgba
+
+
+def _add_world(spec: mujoco.MjSpec, world: World) -> None:
+    """The ground: one heightfield geom ``terrain``; a patchwork's, one per patch (friction is
+    per geom), ``terrain`` the first and ``terrain_<row>_<col>`` the others, sharing their
+    border samples."""
+    h = world.heights
+    sx, sy = world.size
     tex = spec.add_texture(name="grid", type=mujoco.mjtTexture.mjTEXTURE_2D,
                            builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER, width=256, height=256,
                            rgb1=[0.42, 0.40, 0.36], rgb2=[0.36, 0.34, 0.31])
     mat = spec.add_material(name="ground", texrepeat=[sx / 2, sy / 2])
     mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = tex.name
-    spec.worldbody.add_geom(name="terrain", type=mujoco.mjtGeom.mjGEOM_HFIELD,
-                            hfieldname="terrain", pos=[world.center[0], world.center[1], lo],
-                            friction=[world.friction, 0.005, 0.0001], priority=1,
-                            material="ground")
+    p = world.patches
+    if p is None:
+        _add_heightfield(spec, "terrain", h, world.cell, world.origin, world.friction, "ground")
+    else:
+        per = int(round(p.size / world.cell))
+        shades = np.linspace(0.75, 1.25, len(p.kinds))          # a tint per kind, to see the patches
+        for r, c in np.ndindex(p.grid.shape):
+            k = int(p.grid[r, c])
+            name = "terrain" if (r, c) == (0, 0) else f"terrain_{r}_{c}"
+            _add_heightfield(spec, name, h[r * per:(r + 1) * per + 1, c * per:(c + 1) * per + 1], world.cell,
+                             (p.origin[0] + c * p.size, p.origin[1] + r * p.size), p.friction[k], "ground",
+                             rgba=[shades[k], shades[k], 1.0, 1.0])
+    hi = float(h.max())
     spec.worldbody.add_light(name="sun", pos=[world.center[0], world.center[1], hi + 30],
                              dir=[0.2, 0.2, -1], type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
                              castshadow=0)

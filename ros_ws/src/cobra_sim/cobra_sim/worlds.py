@@ -22,6 +22,7 @@ import numpy as np
 import yaml
 
 from cobra_sim.noise import fbm
+from cobra_sim.patchwork import Patches, make_patchwork
 from cobra_sim.params import ParamError
 from cobra_sim.resources import config_path
 
@@ -40,6 +41,7 @@ class World:
     blocks: np.ndarray | None = None   # (by, bx) int8 of FREE/WALL, caves only
     block: float = 4.0
     meta: dict = field(default_factory=dict)
+    patches: Patches | None = None      # a patchwork's patches (cobra_sim.patchwork): kind and friction each
 
     @property
     def size(self) -> tuple[float, float]:
@@ -114,6 +116,12 @@ def _worlds_schema() -> dict:
                       "tilt_deg": number(-45.0, 45.0), "layers": {"type": "array", "items": layer}},
                      {"goal": {"enum": ["any", "downhill"]}})
     fraction = number(0.0, 1.0)
+    kinds = {"type": "array", "items": {"type": "string"}}
+    patchwork = record({"description": {"type": "string"}, "patch": number(0.0, 100.0, exclusive_lo=True),
+                        "level": {**kinds, "minItems": 1}},
+                       {"descent": kinds, "descent_fraction": fraction, "blend": number(0.0, 10.0),
+                        "goal": {"enum": ["any", "downhill"]}})
+    phase2 = {"if": {"required": ["patch"]}, "then": patchwork, "else": terrain}
     return record({
         "cell": number(0.0, 10.0, exclusive_lo=True), "terrain_size": number(0.0, 1000.0, exclusive_lo=True),
         "terrains": mapping_of(terrain),
@@ -123,7 +131,7 @@ def _worlds_schema() -> dict:
                         "friction": number(0.0, 5.0, exclusive_lo=True), "floor": {"type": "array", "items": layer}}),
         "traversability": record({"resolution": number(0.0, exclusive_lo=True), "lethal_slope_deg": number(0.0, 90.0),
                                   "lethal_roughness": number(0.0, exclusive_lo=True)})},
-        {"adaptation_terrains": mapping_of(terrain),
+        {"adaptation_terrains": mapping_of(phase2),
          "seeds": record({k: {"type": "array", "items": integer(0, 2**31 - 1), "minItems": 2, "maxItems": 2}
                           for k in SEED_RANGES})})
 
@@ -210,6 +218,11 @@ def make_terrain(name: str, seed: int = 0) -> World:
     n = int(round(size / cell)) + 1
     # The preset's index is mixed into the seed, so T1 and T2 with one seed still differ.
     rng = np.random.default_rng([seed, list(presets).index(name)])
+    if "patch" in preset:                 # a patchwork of curriculum terrains (phase 2)
+        heights, patches, meta = make_patchwork(name, preset, cfg["terrains"], cell, size, rng, _layers)
+        return World(name=name, description=preset["description"], heights=heights, cell=cell,
+                     origin=(-size / 2, -size / 2), friction=max(patches.friction), seed=seed, meta=meta,
+                     patches=patches)
     heights = _layers((n, n), cell, preset["layers"], rng)
     direction = 0.0
     if preset["tilt_deg"]:

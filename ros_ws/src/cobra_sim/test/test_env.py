@@ -94,26 +94,6 @@ def test_a_bad_terrain_seed_range_is_refused(seeds):
         gym.make("CobraTerrain-v0", terrain="T1", terrain_seeds=seeds)
 
 
-@pytest.fixture
-def draft_worlds(tmp_path, monkeypatch):
-    """A draft worlds.yaml named by COBRA_WORLDS (the terrain design's way to try presets)."""
-    import yaml
-    from cobra_sim import worlds
-
-    def use(extra: dict):
-        cfg = worlds.world_config()
-        cfg["terrains"].update(extra)
-        path = tmp_path / "draft.yaml"
-        path.write_text(yaml.safe_dump(cfg))
-        monkeypatch.setenv(worlds.WORLDS_ENV, str(path))
-        worlds._config_text.cache_clear()
-        worlds._checked_config.cache_clear()
-    yield use
-    monkeypatch.delenv(worlds.WORLDS_ENV, raising=False)
-    worlds._config_text.cache_clear()
-    worlds._checked_config.cache_clear()
-
-
 def test_a_descent_puts_the_goal_down_the_slope(draft_worlds):
     draft_worlds({"X1": {"description": "a descent", "friction": 0.9, "tilt_deg": 15.0, "goal": "downhill",
                          "layers": []}})

@@ -27,7 +27,7 @@ from gymnasium import spaces
 from cobra_local_nav.cpg import CPGBank
 from cobra_local_nav.learning.cpg_env import TactileHistory
 from cobra_local_nav.gaits import cpg_config
-from cobra_local_nav.library import LIBRARY, load_library
+from cobra_local_nav.library import LIBRARY, GaitLibrary, load_library
 from cobra_sim import mdp
 from cobra_sim.env import CobraTerrainEnv
 
@@ -45,6 +45,7 @@ class CobraAdaptiveEnv(gym.Wrapper):
         if not 0.5 <= history_rate <= 1.0 / base.dt:
             raise ValueError(f"history_rate: expected 0.5..{1.0 / base.dt:g} Hz, got {history_rate!r}")
         self.library = load_library() if library is None else list(library)
+        self.gaits = GaitLibrary(self.library)
         self.m = len(self.library)
         self.mixing = mixing
         self.ticks_per_step = max(1, int(round(policy_dt / base.dt)))
@@ -71,17 +72,14 @@ class CobraAdaptiveEnv(gym.Wrapper):
         self.tactile.fill(inner["tactile"])
         self._started = False
         self._d_prev = info["distance"]
-        for g in self.library:             # a residual gait's steering starts afresh
-            g.reset()
+        self.gaits.reset()                 # a steered gait's direction is learnt afresh
         return self._obs(inner), info
 
     def library_inputs(self, state: np.ndarray):
         """The m gaits' CPG inputs for one 21-D state: R, omega, delta (m, n), theta (m, n-1)
-        (a residual gait's base steers by the robot's pose and the goal as well)."""
+        (a residual gait's base steers by the robot's pose and the goal as well; library.GaitLibrary)."""
         x, y, _, yaw = self.base.sim.robot_frame()
-        pose = (x, y, yaw, *self.base.goal_pos[:2])
-        parts = [g.inputs(state, pose) for g in self.library]
-        return tuple(np.stack([p[k] for p in parts]) for k in range(4))
+        return self.gaits.inputs(state, (x, y, yaw, *self.base.goal_pos[:2]))
 
     def weights(self, action) -> np.ndarray:
         """(m, n) weights of each gait's channel j in joint j's target."""
@@ -100,6 +98,7 @@ class CobraAdaptiveEnv(gym.Wrapper):
     def step(self, action):
         w = self.weights(action)
         self.bank.set_inputs(*self.library_inputs(self.base.observe()["state"]))
+        self.gaits.followed(self.last_selection)          # who drives until the next step
         if not self._started:              # first inputs of the episode: start at their equilibrium
             self.bank.reset(w)
             self._started = True

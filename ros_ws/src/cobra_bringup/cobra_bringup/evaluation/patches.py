@@ -1,0 +1,53 @@
+"""Phase 2's premise on the patchwork terrains (issue 18): each gait of a library alone, against
+the per-patch oracle (cobra_local_nav.learning.oracle), all in CobraAdaptive-v0 over that
+library, on the same (terrain seed, reset seed) episodes. One cell (method x terrain) per job,
+run in a worker process. The premise holds on a terrain where no single gait comes within
+10 % of the oracle."""
+
+from __future__ import annotations
+
+ORACLES = ("oracle", "oracle_joint")          # the whole body on the patch under its centre; per joint
+EPISODE = {"episode_time": 30.0}
+
+
+def patch_cell(job: tuple) -> tuple:
+    """(method, terrain, returns): ``method`` is a library gait's name (every joint on it) or one
+    of ORACLES; ``library`` the gait names, in order."""
+    method, terrain, seeds, library = job
+    import torch
+    torch.set_num_threads(1)
+    from cobra_local_nav.learning.episodes import run_episodes
+    from cobra_local_nav.learning.oracle import OneGait, PatchOracle
+    from cobra_local_nav.learning.rollout import make_env
+    env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"library": list(library), "terrain": terrain,
+                                                         "terrain_seed": seeds[0][0], **EPISODE}})
+    gaits = env.get_wrapper_attr("library")
+    if method in ORACLES:
+        policy = PatchOracle(gaits, "whole" if method == "oracle" else "joint")
+    else:
+        policy = OneGait(list(library).index(method))
+    episodes = run_episodes(env, policy, seeds)
+    env.close()
+    return method, terrain, [e["return"] for e in episodes]
+
+
+def premise_table(results: dict, library, terrains, margin: float = 0.9) -> str:
+    """Per terrain: the better oracle, the best single gait, their ratio and the oracle's paired
+    lead (± its standard error); the premise holds where the best single gait scores at most
+    ``margin`` of the oracle."""
+    from cobra_local_nav.learning.episodes import paired
+    lines = ["| terrain | oracle | best single gait | single / oracle | oracle lead | z | holds |",
+             "|---|---|---|---|---|---|---|"]
+    for t in terrains:
+        have = [m for m in ORACLES if t in results.get(m, {})]
+        singles = sorted(((results[g][t]["mean"], g) for g in library if t in results.get(g, {})), reverse=True)
+        if not have or not singles:
+            lines.append(f"| {t} | missing | | | | | |")
+            continue
+        o = max(have, key=lambda m: results[m][t]["mean"])
+        om, (sm, s) = results[o][t]["mean"], singles[0]
+        d = paired(results[o][t]["returns"], results[s][t]["returns"])
+        ratio = sm / om if om > 0 else float("nan")
+        lines.append(f"| {t} | {o} ({om:.1f}) | {s} ({sm:.1f}) | {ratio:.2f} | {d['diff']:+.1f} ± {d['sem']:.1f} | "
+                     f"{d['z']:.1f} | {'yes' if ratio <= margin else 'no'} |")
+    return "\n".join(lines)

@@ -1,0 +1,66 @@
+"""The per-patch oracle of phase 2 (issue 18's premise): a scripted switcher over the gait
+library that knows the patch, and the library's gaits one at a time, as policies on
+CobraAdaptive-v0 (the Adaptors' own env and action: one gait index per joint).
+
+On a patchwork terrain (cobra_sim.patchwork) every patch is one curriculum terrain Ti, and
+the library holds one gait per curriculum terrain (each gait's manifest names the terrain it
+was trained on). The oracle reads what the Adaptors must infer by touch, the patch under the
+body, and picks that terrain's gait:
+- ``whole``: the patch under the robot's centre of mass, one gait for the whole body;
+- ``joint``: per joint, the patch under the joint (the middle of its two links), the
+  per-joint choice the Adaptors make.
+It is privileged (it reads the world), so it is a yardstick, not a policy to ship: the Adaptors
+are worth training where no single gait is within 10 % of it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def kind_index(library) -> dict[str, int]:
+    """{curriculum terrain: index of its gait in ``library``} (the first gait trained there)."""
+    index: dict[str, int] = {}
+    for i, gait in enumerate(library):
+        for terrain in gait.manifest.get("terrains", []):
+            index.setdefault(terrain, i)
+    return index
+
+
+class PatchOracle:
+    """run_episodes policy on CobraAdaptive-v0 (onehot): the gait of the patch's terrain."""
+
+    def __init__(self, library, per: str = "whole"):
+        if per not in ("whole", "joint"):
+            raise ValueError(f"oracle: per 'whole' or 'joint', got {per!r}")
+        self.index, self.per = kind_index(library), per
+
+    def gait_of(self, patches, x: float, y: float) -> int:
+        kind = patches.kind_at(x, y)
+        if kind not in self.index:
+            raise ValueError(f"oracle: no library gait was trained on {kind}, a patch of this terrain "
+                             f"(the library covers {sorted(self.index)})")
+        return self.index[kind]
+
+    def __call__(self, env, obs) -> np.ndarray:
+        base = env.unwrapped
+        patches = base.world.patches
+        if patches is None:
+            raise ValueError(f"oracle: terrain {base.terrain} is no patchwork (worlds.yaml: a 'patch' key)")
+        n = base.sim.n_joints
+        if self.per == "whole":
+            x, y, _, _ = base.sim.robot_frame()
+            return np.full(n, self.gait_of(patches, x, y), np.int64)
+        links = base.sim.data.xipos[base.sim.info.link_body_ids, :2]
+        joints = (links[:-1] + links[1:]) / 2                        # joint j between links j and j + 1
+        return np.array([self.gait_of(patches, x, y) for x, y in joints], np.int64)
+
+
+class OneGait:
+    """run_episodes policy on CobraAdaptive-v0: every joint on library gait ``i``, always."""
+
+    def __init__(self, i: int):
+        self.i = int(i)
+
+    def __call__(self, env, obs) -> np.ndarray:
+        return np.full(env.unwrapped.sim.n_joints, self.i, np.int64)

@@ -1,0 +1,52 @@
+"""The per-patch oracle (cobra_local_nav.learning.oracle): on a patchwork, the library gait of
+the curriculum terrain under the body (whole) or under each joint."""
+
+import numpy as np
+import pytest
+import yaml
+
+from cobra_local_nav.learning.oracle import OneGait, PatchOracle, kind_index
+
+
+class Gait:
+    def __init__(self, terrain):
+        self.manifest = {"terrains": [terrain]}
+
+
+@pytest.fixture
+def patchwork_env(tmp_path, monkeypatch):
+    from cobra_sim import worlds
+    from cobra_sim.env import CobraTerrainEnv
+    cfg = worlds.world_config()
+    cfg["adaptation_terrains"] = {"X1": {"description": "T1 and T6, 2 m patches", "patch": 2.0, "level": ["T1", "T6"]}}
+    (tmp_path / "draft.yaml").write_text(yaml.safe_dump(cfg))
+    monkeypatch.setenv(worlds.WORLDS_ENV, str(tmp_path / "draft.yaml"))
+    worlds._config_text.cache_clear()
+    worlds._checked_config.cache_clear()
+    env = CobraTerrainEnv(terrain="X1", terrain_seed=2, episode_time=1.0)
+    env.reset(seed=0)
+    yield env
+    monkeypatch.delenv(worlds.WORLDS_ENV)
+    worlds._config_text.cache_clear()
+    worlds._checked_config.cache_clear()
+
+
+def test_the_oracle_picks_the_gait_of_the_patch_under_the_body_or_each_joint(patchwork_env):
+    env = patchwork_env
+    library = [Gait("T6"), Gait("T1"), Gait("T1")]
+    assert kind_index(library) == {"T6": 0, "T1": 1}           # the first gait trained there
+    patches = env.world.patches
+    x, y, _, _ = env.sim.robot_frame()
+    whole = PatchOracle(library, "whole")(env, None)
+    assert (whole == {"T6": 0, "T1": 1}[patches.kind_at(x, y)]).all() and whole.shape == (11,)
+    links = env.sim.data.xipos[env.sim.info.link_body_ids, :2]
+    joints = (links[:-1] + links[1:]) / 2
+    per = PatchOracle(library, "joint")(env, None)
+    assert per.tolist() == [{"T6": 0, "T1": 1}[patches.kind_at(px, py)] for px, py in joints]
+    assert (OneGait(2)(env, None) == 2).all()
+    with pytest.raises(ValueError, match="no library gait was trained on"):
+        PatchOracle([Gait("T1")], "whole").gait_of(patches, *next((px, py) for px in np.arange(-7.5, 8, 2.0)
+                                                                  for py in np.arange(-7.5, 8, 2.0)
+                                                                  if patches.kind_at(px, py) == "T6"))
+    with pytest.raises(ValueError, match="per"):
+        PatchOracle(library, "link")

@@ -1,0 +1,79 @@
+"""Patchwork terrains (cobra_sim.patchwork): square patches of curriculum terrains, descending
+stripes, continuous heights, and one heightfield geom per patch with its kind's friction."""
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from cobra_common.yaml_config import ConfigError
+from cobra_sim import worlds
+from cobra_sim.params import ParamError
+
+MIXED = {"description": "level T1 and T6, T3 descents", "patch": 2.0, "level": ["T1", "T6"], "descent": ["T3"],
+         "descent_fraction": 0.5, "goal": "downhill"}
+
+
+@pytest.fixture
+def phase2(draft_worlds):
+    """A draft worlds.yaml whose adaptation_terrains are the given presets."""
+    return lambda presets: draft_worlds({}, presets)
+
+
+def test_a_patchwork_is_seeded_continuous_and_descends_down_its_axis(phase2):
+    phase2({"X1": MIXED})
+    a, b, c = (worlds.make_terrain("X1", s) for s in (3, 3, 4))
+    assert np.array_equal(a.heights, b.heights) and not np.array_equal(a.heights, c.heights)
+    p = a.patches
+    assert a.size == pytest.approx((16.0, 16.0)) and p.grid.shape == (8, 8) and set(p.kinds) == {"T1", "T6", "T3"}
+    assert p.friction[p.kinds.index("T6")] == pytest.approx(0.4)
+    # no cliffs: neighbouring samples differ by at most the steepest slope over a cell, plus the noise
+    steep = math.tan(math.radians(25.0)) * a.cell
+    assert max(np.abs(np.diff(a.heights, axis=0)).max(), np.abs(np.diff(a.heights, axis=1)).max()) < steep + 0.05
+    # the downhill direction (opposite meta's tilt_direction, as on a tilted terrain) goes down
+    down = a.meta["tilt_direction"] + math.pi
+    ahead = [a.height_at(6 * math.cos(down), 6 * math.sin(down)), a.height_at(0.0, 0.0),
+             a.height_at(-6 * math.cos(down), -6 * math.sin(down))]
+    assert a.meta["goal"] == "downhill" and ahead[0] < ahead[1] < ahead[2]
+    # a descending stripe is one kind all along it; the stripes run across the downhill axis
+    along_x = abs(math.cos(down)) < 0.5                      # downhill along y: stripes are rows
+    stripes = p.grid if along_x else p.grid.T
+    descending = [s for s in stripes if (s == p.kinds.index("T3")).any()]
+    assert descending and all((s == s[0]).all() for s in descending)
+    assert len(descending) == a.meta["stripes_descending"]
+
+
+def test_the_model_has_a_heightfield_per_patch_with_its_kinds_friction(phase2):
+    from cobra_sim.model import build_model
+    from cobra_sim.params import load_robot_params
+    phase2({"X1": MIXED})
+    world = worlds.make_terrain("X1", 5)
+    model, info, _ = build_model(load_robot_params(), world)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    fields = [g for g in range(model.ngeom) if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_HFIELD]
+    assert len(fields) == world.patches.grid.size and info.terrain_geom_id in fields
+    rng = np.random.default_rng(0)
+    geom = np.zeros(1, np.int32)
+    for x, y in rng.uniform(-7.5, 7.5, size=(20, 2)):
+        top = np.array([x, y, world.heights.max() + 5.0])
+        dist = mujoco.mj_ray(model, data, top, np.array([0.0, 0.0, -1.0]), None, 1, -1, geom)
+        assert top[2] - dist == pytest.approx(world.height_at(x, y), abs=0.02)      # the same ground
+        kind = world.patches.kinds.index(world.patches.kind_at(x, y))
+        assert model.geom_friction[geom[0], 0] == pytest.approx(world.patches.friction[kind])
+
+
+def test_a_patchwork_that_does_not_fit_is_refused(phase2):
+    phase2({"X1": {**MIXED, "level": ["T9"]}})
+    with pytest.raises(ParamError, match="curriculum terrains"):
+        worlds.make_terrain("X1")
+    phase2({"X1": {**MIXED, "patch": 3.0}})
+    with pytest.raises(ParamError, match="divide the field"):
+        worlds.make_terrain("X1")
+    phase2({"X1": {**MIXED, "descent": ["T1"]}})
+    with pytest.raises(ParamError, match="tilt_deg"):
+        worlds.make_terrain("X1")
+    phase2({"X1": {**MIXED, "frction": 0.5}})
+    with pytest.raises(ConfigError, match="frction"):
+        worlds.make_terrain("X1")
