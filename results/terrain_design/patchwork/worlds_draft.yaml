@@ -89,36 +89,39 @@ terrains:
 # the 1.7 m body.
 adaptation_terrains:
   P1:
-    description: "patchwork: T1's ground and T6's low friction, 2 m patches, level"
-    patch: 2.0
-    level: [T1, T6]
-  P2:
     description: "patchwork: level T1 stripes and T3 descents, the goal downhill"
     patch: 2.0
     level: [T1]
     descent: [T3]
     descent_fraction: 0.5
     goal: downhill
-  P3:
-    description: "patchwork: level T4 roughness and T5 ridged descents, the goal downhill"
+  P2:
+    description: "patchwork: level T6 (low friction) stripes and T3 descents, the goal downhill"
     patch: 2.0
-    level: [T4]
-    descent: [T5]
+    level: [T6]
+    descent: [T3]
+    descent_fraction: 0.5
+    goal: downhill
+  P3:
+    description: "patchwork: level T2 ridges and T3 descents, the goal downhill"
+    patch: 2.0
+    level: [T2]
+    descent: [T3]
     descent_fraction: 0.5
     goal: downhill
   P4:
-    description: "patchwork: T2 ridges and T6 low friction on the level, T3 descents, the goal downhill"
+    description: "patchwork: level T4 roughness and T3 descents, the goal downhill"
     patch: 2.0
-    level: [T2, T6]
+    level: [T4]
     descent: [T3]
     descent_fraction: 0.4
     goal: downhill
   P5:
-    description: "patchwork: T1 and T6 on the level, T5 ridged descents, the goal downhill"
+    description: "patchwork: T1 and T6 patches on the level, T3 descents, the goal downhill"
     patch: 2.0
     level: [T1, T6]
-    descent: [T5]
-    descent_fraction: 0.5
+    descent: [T3]
+    descent_fraction: 0.6
     goal: downhill
   P6:
     description: "patchwork: T2 and T4 on the level, T3 and T5 descents, the goal downhill"

@@ -6,7 +6,9 @@ terrain, its *kind*: it takes that terrain's layers (the noise) and its friction
 patches across one axis of the field (drawn by the seed among +-x, +-y: the downhill axis) are
 *stripes*. A stripe of a ``descent`` kind (T3, T5: a ``tilt_deg``) falls along the downhill
 axis at its kind's slope, every patch of it that kind; the other stripes are level, each
-patch drawn from the ``level`` kinds. Heights are continuous: the stripes' slopes are summed
+patch drawn from the ``level`` kinds. Which stripes descend: each with probability
+``descent_fraction``, or (``alternate``) every other one, so that every walk down the axis
+crosses both. Heights are continuous: the stripes' slopes are summed
 along the axis (the profile), and the kinds' noise is blended over ``blend`` metres at patch
 borders. With ``goal: downhill`` the goal lies down the axis, so an episode crosses stripes.
 
@@ -79,7 +81,12 @@ def make_patchwork(name: str, preset: dict, curriculum: dict, cell: float, size:
         raise ParamError(f"terrain {name}: descent kinds need a tilt_deg, {flat} have none")
     kinds = tuple(dict.fromkeys(level + descent))
     # the stripes: which rows (across the downhill axis) descend, and of which kind
-    falls = rng.random(count) < float(preset.get("descent_fraction", 0.0)) if descent else np.zeros(count, bool)
+    if not descent:
+        falls = np.zeros(count, bool)
+    elif preset.get("alternate", False):                 # every other stripe, from a seeded first one
+        falls = (np.arange(count) + rng.integers(2)) % 2 == 0
+    else:
+        falls = rng.random(count) < float(preset.get("descent_fraction", 0.0))
     grid = np.empty((count, count), int)            # [stripe, along the stripe]
     slope = np.zeros(count)
     for s in range(count):

@@ -119,7 +119,8 @@ def _worlds_schema() -> dict:
     kinds = {"type": "array", "items": {"type": "string"}}
     patchwork = record({"description": {"type": "string"}, "patch": number(0.0, 100.0, exclusive_lo=True),
                         "level": {**kinds, "minItems": 1}},
-                       {"descent": kinds, "descent_fraction": fraction, "blend": number(0.0, 10.0),
+                       {"descent": kinds, "descent_fraction": fraction, "alternate": {"type": "boolean"},
+                        "blend": number(0.0, 10.0),
                         "goal": {"enum": ["any", "downhill"]}})
     phase2 = {"if": {"required": ["patch"]}, "then": patchwork, "else": terrain}
     return record({

@@ -77,3 +77,13 @@ def test_a_patchwork_that_does_not_fit_is_refused(phase2):
     phase2({"X1": {**MIXED, "frction": 0.5}})
     with pytest.raises(ConfigError, match="frction"):
         worlds.make_terrain("X1")
+
+
+def test_alternating_stripes_descend_every_other_one(phase2):
+    phase2({"X1": {**MIXED, "alternate": True}})
+    for seed in (0, 1, 2):
+        world = worlds.make_terrain("X1", seed)
+        p, down = world.patches, world.meta["tilt_direction"] + math.pi
+        stripes = p.grid if abs(math.cos(down)) < 0.5 else p.grid.T
+        falls = [bool((s == p.kinds.index("T3")).all()) for s in stripes]
+        assert falls[::2] == [falls[0]] * 4 and falls[1::2] == [not falls[0]] * 4
