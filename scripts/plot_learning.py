@@ -9,7 +9,8 @@ return of the last 20 training episodes, and the deterministic evaluations).
 
 --table prints, per shipped policy, what scripts/train.py measured at the end of its run on
 the held-out test episodes (seeds 20000-20009 of its training env): its return and success
-rate beside the best scripted gait's on the same episodes.
+rate beside the best scripted gait's on the same episodes. A CMA-ES wave (wave_*) has a row
+with the episodes its searches ran and no test (evaluate.py measures it: results/library/).
 """
 
 from __future__ import annotations
@@ -23,6 +24,8 @@ from _bootstrap import ROOT
 
 POLICIES = ROOT / "ros_ws" / "src" / "cobra_local_nav" / "policies"
 LEFT = [f"M{i}" for i in range(1, 7)] + sorted(d.name for d in POLICIES.glob("residual_*") if d.is_dir())
+WAVES = sorted(d.name for d in POLICIES.glob("wave_*") if d.is_dir())   # CMA-ES waves: a table row, no curve
+                                                                         # (their log is per generation: curves.png)
 RIGHT = ["adaptive", "sac", "cpg", "dr", "tac", "rj", "adaptive_softmax"]
 LABEL = {"adaptive": "decSAC (ours)", "sac": "SAC (centralized)", "adaptive_softmax": "softmax mixture",
          "rj": "RJ (summed over 0.1 s steps: 5x the r1 terms)"}
@@ -40,7 +43,7 @@ def manifest_table() -> str:
     import json
     lines = ["| policy | trained on | steps | wall (min) | sessions | test return | success | best scripted (return) | ratio |",
              "|---|---|---|---|---|---|---|---|---|"]
-    for name in LEFT + RIGHT:
+    for name in LEFT + WAVES + RIGHT:
         path = POLICIES / name / "manifest.json"
         if not path.is_file():
             lines.append(f"| {name} | not shipped | | | | | | | |")
@@ -51,8 +54,10 @@ def manifest_table() -> str:
         scripted = {k: v["return"] for k, v in test.items() if k.startswith("scripted_")}
         best = max(scripted, key=scripted.get) if scripted else None
         ratio = f"{pol['return'] / scripted[best]:.2f}" if best and scripted[best] > 0 else ""
-        lines.append(f"| {name} | {'+'.join(m['terrains'])} | {m['steps']} | {m.get('wall_s', 0) / 60:.0f} | "
-                     f"{m.get('sessions', 1)} | "
+        steps = m["steps"] if m["steps"] is not None else f"{m.get('episodes')} episodes"
+        wall = f"{m['wall_s'] / 60:.0f}" if m.get("wall_s") is not None else "not recorded"
+        lines.append(f"| {name} | {'+'.join(m['terrains'])} | {steps} | {wall} | "
+                     f"{m.get('sessions', 'not recorded' if m['steps'] is None else 1)} | "
                      f"{pol.get('return', float('nan')):.1f} | {pol.get('success', float('nan')):.1f} | "
                      + (f"{best.removeprefix('scripted_')} ({scripted[best]:.1f})" if best else "n/a") + f" | {ratio} |")
     return "\n".join(lines)
