@@ -5,7 +5,8 @@ import torch
 from cobra_local_nav.gaits import get_gait
 from cobra_local_nav.policy_files import PolicyFileError, save_policy
 from cobra_local_nav.networks import SquashedGaussianActor
-from cobra_local_nav.library import GaitActor, check_library, library_sha256, load_library, load_teacher
+from cobra_local_nav.library import GaitActor, check_library, library_sha256, load_library
+from cobra_local_nav.learning.teachers import load_teacher
 
 BASE = {"kind": "gait", "terrains": ["T1"], "steps": 10, "seed": 0, "final_eval_return": 1.0,
         "obs_dim": 21, "hidden": [8, 8]}
@@ -66,7 +67,7 @@ def test_a_residual_gait_teaches_only_a_residual_of_the_same_base(tmp_path):
     """A residual action means something only over its base: residual_T1 (over sidewinding)
     starts a gait for another terrain over the same base, never over another."""
     import gymnasium as gym
-    from cobra_local_nav.library import gait_teachers
+    from cobra_local_nav.learning.teachers import gait_teachers
     kwargs = {"action": "residual", "base_gait": "sidewinding", "residual_scale": 0.25, "yaw_offset": 0.1}
     env = gym.make("CobraCPG-v0", tactile=False, terrain="T2", episode_time=2.0, **kwargs)
     obs_dim, act_dim = env.observation_space.shape[0], env.action_space.shape[0]

@@ -158,7 +158,8 @@ def test_an_exported_wave_runs_as_its_search_ran_it(tmp_path):
     is no actor to warm-start from."""
     import csv
     from cobra_local_nav.learning.wave_search import SearchConfig, export_wave, load_wave, search, wave_policy
-    from cobra_local_nav.library import GaitActor, load_teacher
+    from cobra_local_nav.library import GaitActor
+    from cobra_local_nav.learning.teachers import load_teacher
     from cobra_local_nav.policy_files import PolicyFileError
     first = SearchConfig(terrain="T1", base_gait="lateral_rolling", generations=1, popsize=2, episodes=1,
                          episode_time=0.5, sigma0=0.3)

@@ -187,7 +187,7 @@ def test_a_fine_tune_is_anchored_at_the_gait_it_starts_from(tmp_path, monkeypatc
     import torch
     from gymnasium import spaces
 
-    from cobra_local_nav import library
+    from cobra_local_nav.learning import teachers
     from cobra_local_nav.learning.rollout import make_env
     from cobra_local_nav.networks import SquashedGaussianActor
     env = make_env(SPEC)
@@ -197,7 +197,7 @@ def test_a_fine_tune_is_anchored_at_the_gait_it_starts_from(tmp_path, monkeypatc
     teacher = SquashedGaussianActor(obs_dim, act_dim, (8, 8))
     monkeypatch.setattr(trainer, "gait_teachers", lambda: ("teacher",))
     monkeypatch.setattr(trainer, "load_teacher", lambda name, env: teacher)
-    monkeypatch.setattr(library, "load_teacher", lambda name, env: teacher)     # the warm-up's own copy
+    monkeypatch.setattr(teachers, "load_teacher", lambda name, env: teacher)    # the warm-up's own import
     cfg = TrainConfig.from_dict({"total_steps": 30, "start_steps": 20, "chunk": 10, "eval_episodes": 1,
                                  "eval_every": 100_000, "checkpoint_every": 100_000, "warmup": "teacher",
                                  "sac": {"hidden": [8, 8], "batch_size": 8, "prior_weight": weight}})

@@ -74,7 +74,8 @@ def pick_teacher(env_spec: dict, warmup: str, episodes: int) -> tuple[str, dict]
     from cobra_local_nav.gaits import gait_names
     from cobra_local_nav.learning.episodes import actor_policy, run_episodes, SteeredGait
     from cobra_local_nav.learning.rollout import make_env
-    from cobra_local_nav.library import LIBRARY, load_teacher
+    from cobra_local_nav.library import LIBRARY
+    from cobra_local_nav.learning.teachers import load_teacher
     env = make_env(env_spec)
     try:
         candidates = {f"scripted_{g}": SteeredGait(g) for g in gait_names()}
@@ -111,7 +112,7 @@ def judge(env_spec: dict, actor_spec: dict, actor, teacher: str | None = None) -
         scripted_env = plain_cpg_env(env_spec)
     if teacher is not None:
         from cobra_local_nav.learning.episodes import actor_policy
-        from cobra_local_nav.library import load_teacher
+        from cobra_local_nav.learning.teachers import load_teacher
         policies[teacher] = actor_policy(load_teacher(teacher, env))
     out = {}
     for name, pol in policies.items():
@@ -150,7 +151,7 @@ def export_policy(run: Path, result: dict, cfg, env_spec: dict, name: str, kind:
     """The run's policy/ folder (its best actor, weights + manifest, with the held-out test
     returns beside the gaits it should beat) and curves.png; returns the manifest."""
     from cobra_local_nav.learning.trainer import actor_spec
-    from cobra_local_nav.library import gait_teachers
+    from cobra_local_nav.learning.teachers import gait_teachers
     from cobra_local_nav.policy_files import save_policy
     sac, counters = result["sac"], result["counters"]
     actor = sac.actor

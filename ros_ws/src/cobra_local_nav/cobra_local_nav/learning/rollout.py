@@ -141,14 +141,14 @@ class RolloutWorker:
 
     def _teacher(self, warmup: str):
         """The warm-up teacher as obs -> action in [-1, 1]: ``scripted_<gait>`` steered toward
-        the goal (stateful: a fresh one per episode), or a shipped gait (library.gait_teachers:
+        the goal (stateful: a fresh one per episode), or a shipped gait (learning.teachers.gait_teachers:
         its deterministic actor, loaded once: the curriculum's next round starts from it)."""
         if warmup.startswith("scripted_"):
             from cobra_local_nav.learning.episodes import SteeredGait
             gait = SteeredGait(warmup.removeprefix("scripted_"))
             return lambda obs: unscale_action(gait(self.env, obs), self.low, self.high)
         if warmup not in self.gait_teachers:
-            from cobra_local_nav.library import load_teacher
+            from cobra_local_nav.learning.teachers import load_teacher
             self.gait_teachers[warmup] = load_teacher(warmup, self.env)
         actor = self.gait_teachers[warmup]
         return lambda obs: act(actor, obs, deterministic=True)

@@ -31,7 +31,7 @@ import torch
 
 from cobra_local_nav.learning.checkpoint import load_checkpoint, load_compact, save_checkpoint, save_compact  # noqa: F401
 from cobra_local_nav.learning.replay import ReplayBuffer
-from cobra_local_nav.library import gait_teachers, load_teacher
+from cobra_local_nav.learning.teachers import gait_teachers, load_teacher
 from cobra_local_nav.learning.discrete_sac import DiscreteSAC, DiscreteSACConfig
 from cobra_local_nav.learning.cluster import Workers
 from cobra_local_nav.learning.rollout import make_actor, make_env
@@ -46,7 +46,7 @@ class TrainConfig:
     total_steps: int = 100_000
     start_steps: int = 2_000           # warm-up actions before the policy acts
     warmup: str = "random"             # "random" (uniform), "scripted_<gait>" (a teacher, + noise),
-                                       # a shipped gait "M<i>" or "residual_T<i>" (library.gait_teachers:
+                                       # a shipped gait "M<i>" or "residual_T<i>" (learning.teachers.gait_teachers:
                                        # the actor starts as it too; a residual one needs the same base),
                                        # "auto" (scripts/train.py: the best scripted gait on the terrain),
                                        # "auto_library" (... the best shipped library gait: the next round),
