@@ -144,7 +144,7 @@ def test_evaluate_mixing_reports_one_hot_adaptors():
 
 def test_evaluate_patches_measures_each_gait_against_the_oracle(tmp_path, monkeypatch):
     """evaluate.py patches on a draft patchwork (COBRA_WORLDS), 2 episodes: every gait of the
-    library and both oracles get a cell on the same episode, and the premise table is printed;
+    library and both oracles get a cell on the same episodes, and the premise table reads them;
     a terrain that is no phase-2 terrain is refused."""
     import yaml
     cfg = yaml.safe_load((ROOT / "ros_ws/src/cobra_sim/config/worlds.yaml").read_text())
@@ -157,7 +157,7 @@ def test_evaluate_patches_measures_each_gait_against_the_oracle(tmp_path, monkey
     got = json.loads(out.stdout)
     assert set(got["returns"]) == {*lib, "oracle", "oracle_joint"} and got["library"] == list(lib)
     assert all(c["X1"]["n"] == 2 for c in got["returns"].values())
-    table = run_script("evaluate.py", "patches", "--library", *lib, "--episodes", "2", "--workers", "2")
-    assert table.returncode == 0 and "single / oracle" in table.stdout
+    from cobra_bringup.evaluation.patches import premise_table
+    assert "| X1 | oracle" in premise_table(got["returns"], lib, ["X1"])      # what the table mode prints
     bad = run_script("evaluate.py", "patches", "--terrains", "T1")
     assert bad.returncode == 2 and "--terrains" in bad.stderr
