@@ -34,7 +34,8 @@ assert not outside, f"loaded from outside colcon's --packages-up-to {package}: {
 def up_to(package: str) -> list[str]:
     """The packages ``colcon build --packages-up-to package`` builds."""
     colcon = Path(sys.executable).parent / "colcon"
-    out = subprocess.run([str(colcon), "list", "--packages-up-to", package, "--names-only", "--base-paths", str(SRC)],
+    out = subprocess.run([str(colcon), "--log-base", os.devnull, "list", "--packages-up-to", package, "--names-only",
+                          "--base-paths", str(SRC)],
                          capture_output=True, text=True, timeout=120, check=True)
     return out.stdout.split()
 
