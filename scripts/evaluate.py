@@ -159,6 +159,9 @@ def caves(p, args) -> int:
 def patches(p, args) -> int:
     """Each gait of --library alone against the per-patch oracle on the patchwork terrains
     (cobra_bringup.evaluation.patches): issue 18's premise, measured before any training."""
+    if args.methods or args.against or args.winners:
+        p.error("patches: the methods are the --library gaits and the two oracles; --methods, --against and "
+                "--winners are for generalization")
     bootstrap()
     from cobra_local_nav.library import NEXT_LIBRARY, policies_dir
     from cobra_sim.worlds import adaptation_terrain_names, seed_range

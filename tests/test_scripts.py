@@ -161,3 +161,5 @@ def test_evaluate_patches_measures_each_gait_against_the_oracle(tmp_path, monkey
     assert "| X1 | oracle" in premise_table(got["returns"], lib, ["X1"])      # what the table mode prints
     bad = run_script("evaluate.py", "patches", "--terrains", "T1")
     assert bad.returncode == 2 and "--terrains" in bad.stderr
+    bad = run_script("evaluate.py", "patches", "--methods", "M1")
+    assert bad.returncode == 2 and "--library gaits" in bad.stderr
