@@ -142,6 +142,27 @@ def test_evaluate_mixing_reports_one_hot_adaptors():
     assert bad.returncode == 2 and "the Adaptors" in bad.stderr
 
 
+def test_touch_probe_scores_each_input_against_the_majority(tmp_path, monkeypatch):
+    """touch_probe.py on a draft patchwork, a few steps: every input and target gets a held-out
+    accuracy beside its majority rate; bad arguments are refused with the reason."""
+    import yaml
+    cfg = yaml.safe_load((ROOT / "ros_ws/src/cobra_sim/config/worlds.yaml").read_text())
+    cfg["adaptation_terrains"] = {"X1": {"description": "T1 and T6 patches", "patch": 4.0, "level": ["T1", "T6"]}}
+    (tmp_path / "draft.yaml").write_text(yaml.safe_dump(cfg))
+    monkeypatch.setenv("COBRA_WORLDS", str(tmp_path / "draft.yaml"))
+    out = run_script("touch_probe.py", "--steps", "20", "--val-steps", "10", "--epochs", "1", "--workers", "2", "--json")
+    assert out.returncode == 0, out.stderr
+    got = json.loads(out.stdout)
+    assert got["terrains"] == ["X1"] and got["steps"] == {"train": 20, "val": 10}
+    assert all(0 <= got[i][t]["accuracy"] <= 1 for i in ("joint_skin", "whole_skin", "state") for t in ("kind", "descent"))
+    from cobra_bringup.evaluation.touch_probe import probe_table
+    assert "| joint_skin | kind |" in probe_table(got)
+    bad = run_script("touch_probe.py", "--terrains", "Z9")
+    assert bad.returncode == 2 and "--terrains" in bad.stderr
+    bad = run_script("touch_probe.py", "--noise", "2")
+    assert bad.returncode == 2 and "--noise" in bad.stderr
+
+
 def test_evaluate_patches_measures_each_gait_against_the_oracle(tmp_path, monkeypatch):
     """evaluate.py patches on a draft patchwork (COBRA_WORLDS), 2 episodes: every gait of the
     library and both oracles get a cell on the same episodes, and the premise table reads them;

@@ -1,11 +1,10 @@
 """The per-patch oracle (cobra_local_nav.learning.oracle): on a patchwork, the library gait of
 the curriculum terrain under the body (whole) or under each joint."""
 
-import numpy as np
 import pytest
 import yaml
 
-from cobra_local_nav.learning.oracle import OneGait, PatchOracle, kind_index
+from cobra_local_nav.learning.oracle import OneGait, PatchOracle, kind_at_com, kind_index, kinds_at_joints
 
 
 class Gait:
@@ -45,8 +44,8 @@ def test_the_oracle_picks_the_gait_of_the_patch_under_the_body_or_each_joint(pat
     assert per.tolist() == [{"T6": 0, "T1": 1}[patches.kind_at(px, py)] for px, py in joints]
     assert (OneGait(2)(env, None) == 2).all()
     with pytest.raises(ValueError, match="no library gait was trained on"):
-        PatchOracle([Gait("T1")], "whole").gait_of(patches, *next((px, py) for px in np.arange(-7.5, 8, 2.0)
-                                                                  for py in np.arange(-7.5, 8, 2.0)
-                                                                  if patches.kind_at(px, py) == "T6"))
+        PatchOracle([Gait("T1")], "whole").gait_of("T6")
+    assert kinds_at_joints(env) == [patches.kind_at(px, py) for px, py in joints]
+    assert kind_at_com(env) == patches.kind_at(x, y)
     with pytest.raises(ValueError, match="per"):
         PatchOracle(library, "link")

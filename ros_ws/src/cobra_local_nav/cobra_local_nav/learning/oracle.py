@@ -35,25 +35,42 @@ class PatchOracle:
             raise ValueError(f"oracle: per 'whole' or 'joint', got {per!r}")
         self.index, self.per = kind_index(library), per
 
-    def gait_of(self, patches, x: float, y: float) -> int:
-        kind = patches.kind_at(x, y)
+    def __call__(self, env, obs) -> np.ndarray:
+        base = env.unwrapped
+        if base.world.patches is None:
+            raise ValueError(f"oracle: terrain {base.terrain} is no patchwork (worlds.yaml: a 'patch' key)")
+        if self.per == "whole":
+            return np.full(base.sim.n_joints, self.gait_of(kind_at_com(base)), np.int64)
+        return np.array([self.gait_of(k) for k in kinds_at_joints(base)], np.int64)
+
+    def gait_of(self, kind: str) -> int:
+        """The index of the library gait trained on curriculum terrain ``kind``."""
         if kind not in self.index:
             raise ValueError(f"oracle: no library gait was trained on {kind}, a patch of this terrain "
                              f"(the library covers {sorted(self.index)})")
         return self.index[kind]
 
-    def __call__(self, env, obs) -> np.ndarray:
-        base = env.unwrapped
-        patches = base.world.patches
-        if patches is None:
-            raise ValueError(f"oracle: terrain {base.terrain} is no patchwork (worlds.yaml: a 'patch' key)")
-        n = base.sim.n_joints
-        if self.per == "whole":
-            x, y, _, _ = base.sim.robot_frame()
-            return np.full(n, self.gait_of(patches, x, y), np.int64)
-        links = base.sim.data.xipos[base.sim.info.link_body_ids, :2]
-        joints = (links[:-1] + links[1:]) / 2                        # joint j between links j and j + 1
-        return np.array([self.gait_of(patches, x, y) for x, y in joints], np.int64)
+
+def kind_at_com(base) -> str:
+    """The curriculum terrain under the robot's centre of mass (``base``: a CobraTerrainEnv); on
+    a plain terrain, the terrain itself."""
+    patches = base.world.patches
+    if patches is None:
+        return base.terrain
+    x, y, _, _ = base.sim.robot_frame()
+    return patches.kind_at(x, y)
+
+
+def kinds_at_joints(base) -> list[str]:
+    """Per joint, the curriculum terrain under it (the middle of its two links, joint j between
+    links j and j + 1); on a plain terrain, the terrain itself for every joint."""
+    n = base.sim.n_joints
+    patches = base.world.patches
+    if patches is None:
+        return [base.terrain] * n
+    links = base.sim.data.xipos[base.sim.info.link_body_ids, :2]
+    joints = (links[:-1] + links[1:]) / 2
+    return [patches.kind_at(x, y) for x, y in joints]
 
 
 class OneGait:
