@@ -188,9 +188,12 @@ def probe_table(result: dict) -> str:
     for name in ("joint_skin", "whole_skin", "state"):
         for target in ("kind", "descent"):
             s = result[name][target]
-            cells = [f"{s['per_terrain'][t]['accuracy']:.2f} ({s['per_terrain'][t]['majority']:.2f})" for t in terrains]
+            cells = [f"{c['accuracy']:.2f}" + (f" ({c['majority']:.2f})" if c["majority"] < 1.0 else "")
+                     for c in (s["per_terrain"][t] for t in terrains)]
             lines.append(f"| {name} | {target} | {s['accuracy']:.2f} ({s['majority']:.2f}) | " + " | ".join(cells) + " |")
-    lines.append(f"\nheld-out accuracy (majority class's in brackets); body over two terrains or more on "
+    lines.append(f"\nheld-out accuracy; in brackets the majority class's (overall: the training set's most "
+                 f"frequent label; per terrain: that terrain's, left out where it has one label only, where the "
+                 f"accuracy is the recall of its label); body over two terrains or more on "
                  f"{100 * result['body_on_two_kinds']:.0f} % of the held-out steps")
     return "\n".join(lines)
 
