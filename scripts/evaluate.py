@@ -6,6 +6,7 @@
     python3 scripts/evaluate.py generalization --json > table.json
     python3 scripts/evaluate.py generalization --methods adaptive M1 M5 --terrains P1 P2   # phase 2's terrains
     python3 scripts/evaluate.py mixing      # one-hot Adaptors against the softmax mixture (the ablation)
+    python3 scripts/evaluate.py touch --terrains P1 P2 --episodes 40   # the Adaptors with touch and with its mean
     python3 scripts/evaluate.py caves --cave-seeds 0 1 --methods adaptive scripted_sidewinding --json
     python3 scripts/evaluate.py patches --episodes 40   # each library gait alone vs the per-patch oracle, P1..
     python3 scripts/evaluate.py speed       # simulator speed beside the paper's Table 3
@@ -22,11 +23,13 @@ held-out test seeds 20000.. of the manifests). Cells run in parallel processes (
 markdown table. ``mixing`` measures how far the Adaptors' gait weights are from one gait per
 joint (one-hot: entropy 0) toward the average gait (entropy log m), the paper's softmax
 ablation ({"mixing": {METHOD: {TERRAIN: {"entropy_over_log_m", "max_weight", "return", "n"}}}}).
+``touch`` runs the Adaptors on the same episodes as they are and with the taxel history replaced by
+its mean ({"touch": {METHOD: {TERRAIN: {"as_is", "mean_touch"}}}}, returns in episode order).
 Returns are on the 0.5 s policy step (RJ's 0.1 s steps: r1 weighted by 0.2). ``caves`` runs each
 method across each cave through the stack's cores in process (cobra_bringup.evaluation.caves; --json:
 {"runs": [{"cave_seed", "method", "success", "time_s", "path_m", "falls"}]}); ``all`` runs every
 step and writes REPORT.md (cobra_bringup.evaluation.run_all, README "Evaluation"). ``--policy NAME=DIR``
-(generalization, mixing, caves) runs the policy folder DIR (a run's ``policy/``, before or
+(generalization, mixing, touch, caves) runs the policy folder DIR (a run's ``policy/``, before or
 instead of shipping it) as NAME, the other methods as shipped; cave runs then go to out/caves
 unless --out says where. ``--wave NAME=RESULT`` (generalization) adds the method NAME: the steered
 wave that a CMA-ES search found (``train.py wave``'s result.json; learning/wave_search.py).
@@ -199,7 +202,8 @@ def patches(p, args) -> int:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["generalization", "mixing", "caves", "patches", "speed", "tactile", "all"])
+    p.add_argument("what", choices=["generalization", "mixing", "touch", "caves", "patches", "speed", "tactile",
+                                    "all"])
     p.add_argument("--quick", action="store_true", help="all, speed, tactile: a small version (a smoke test)")
     p.add_argument("--report", type=Path, default=None,
                    help="all: folder of REPORT.md and its figures (default results/; --quick: out/report_quick)")
@@ -227,7 +231,7 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path, default=DEFAULT_CAVES_OUT,
                    help="caves: folder for each run's trajectory (CSV) and gait selection")
     p.add_argument("--policy", action="append", metavar="NAME=DIR",
-                   help="generalization, mixing, caves: run the policy folder DIR as NAME (repeatable)")
+                   help="generalization, mixing, touch, caves: run the policy folder DIR as NAME (repeatable)")
     p.add_argument("--wave", action="append", metavar="NAME=RESULT",
                    help="generalization: run the CMA-ES wave of RESULT (train.py wave's result.json) as the "
                    "method NAME (repeatable)")
@@ -243,8 +247,9 @@ def main(argv=None) -> int:
             p.error(f"--wave {spec!r}: expected NAME=RESULT for generalization, with a NAME of its own and RESULT "
                     "a wave search's result.json")
         args.waves[name] = str(Path(path).resolve())
-    if args.policy and args.what not in ("generalization", "mixing", "caves"):
-        p.error(f"--policy is for generalization, mixing and caves (the report is of the shipped policies), not {args.what}")
+    if args.policy and args.what not in ("generalization", "mixing", "touch", "caves"):
+        p.error(f"--policy is for generalization, mixing, touch and caves (the report is of the shipped policies), "
+                f"not {args.what}")
     if args.what == "caves":
         return caves(p, args)
     if args.what == "patches":
@@ -265,8 +270,8 @@ def main(argv=None) -> int:
         return run_all(args, SCRIPTED + LEARNED, ROOT, "python3 scripts/evaluate.py " + " ".join(argv or sys.argv[1:]))
     if args.methods is None:                   # with --wave and no --methods: the waves alone
         args.methods = [] if args.waves else SCRIPTED + LEARNED if args.what == "generalization" else list(MIXING)
-    if args.what == "mixing" and not set(args.methods) <= set(MIXING):
-        p.error(f"mixing: --methods must be among {MIXING} (the Adaptors)")
+    if args.what in ("mixing", "touch") and not set(args.methods) <= set(MIXING):
+        p.error(f"{args.what}: --methods must be among {MIXING} (the Adaptors)")
     bad = [m for m in args.methods if m not in SCRIPTED + LEARNED]
     args.methods += [m for m in args.waves if m not in args.methods]
     if bad:
@@ -280,7 +285,8 @@ def main(argv=None) -> int:
     bootstrap()
     use_policies(p, args.policy)
     import multiprocessing as mp
-    from cobra_bringup.evaluation.generalization import cell, mixing_cell, mixing_table, paired_table, table, winners_table
+    from cobra_bringup.evaluation.generalization import (cell, mixing_cell, mixing_table, paired_table, table,
+                                                         touch_cell, touch_table, winners_table)
     import numpy as np
     from cobra_sim.worlds import adaptation_terrain_names, terrain_names
     known = terrain_names() + adaptation_terrain_names()
@@ -306,8 +312,13 @@ def main(argv=None) -> int:
           f"(about {len(jobs) * args.episodes * 2.0 / args.workers / 60:.0f} min at ~2 s an episode)", file=sys.stderr)
     results, t0 = {}, time.monotonic()
     with mp.get_context("spawn").Pool(args.workers) as pool:
-        for k, (m, t, out) in enumerate(pool.imap_unordered(cell if args.what == "generalization" else mixing_cell,
-                                                             jobs), 1):
+        worker = {"generalization": cell, "mixing": mixing_cell, "touch": touch_cell}[args.what]
+        for k, (m, t, out) in enumerate(pool.imap_unordered(worker, jobs), 1):
+            if args.what == "touch":
+                results.setdefault(m, {})[t] = out
+                print(f"[{k}/{len(jobs)}] {m} on {t}: {np.mean(out['as_is']):.1f} as is, {np.mean(out['mean_touch']):.1f} "
+                      f"with mean touch ({time.monotonic() - t0:.0f} s)", file=sys.stderr, flush=True)
+                continue
             if args.what == "mixing":
                 results.setdefault(m, {})[t] = out
                 print(f"[{k}/{len(jobs)}] {m} on {t}: weight entropy {out['entropy_over_log_m']:.2f} log m "
@@ -316,6 +327,10 @@ def main(argv=None) -> int:
             results.setdefault(m, {})[t] = summary(out)
             print(f"[{k}/{len(jobs)}] {m} on {t}: {np.mean(out):.1f} ({time.monotonic() - t0:.0f} s)",
                   file=sys.stderr, flush=True)
+    if args.what == "touch":
+        print(json.dumps({"touch": results, "seeds": [seeds[0][1], seeds[-1][1]], "terrain_seeds": list(terrain_seeds),
+                          "episodes": seeds}, indent=1) if args.json else touch_table(results, methods, args.terrains))
+        return 0
     if args.what == "mixing":
         if args.json:
             print(json.dumps({"mixing": results, "seeds": [seeds[0][1], seeds[-1][1]],

@@ -142,6 +142,20 @@ def test_evaluate_mixing_reports_one_hot_adaptors():
     assert bad.returncode == 2 and "the Adaptors" in bad.stderr
 
 
+def test_evaluate_touch_runs_the_adaptors_with_touch_and_with_its_mean():
+    """The touch ablation: the same episodes as they are and with the taxel history at its mean."""
+    out = run_script("evaluate.py", "touch", "--methods", "adaptive", "--terrains", "P1", "--episodes", "2",
+                     "--workers", "1", "--json")
+    assert out.returncode == 0, out.stderr
+    got = json.loads(out.stdout)
+    cell = got["touch"]["adaptive"]["P1"]
+    assert len(cell["as_is"]) == len(cell["mean_touch"]) == 2 and len(got["episodes"]) == 2
+    from cobra_bringup.evaluation.generalization import touch_table
+    assert "| adaptive | P1 |" in touch_table(got["touch"], ["adaptive"], ["P1"])
+    bad = run_script("evaluate.py", "touch", "--methods", "M1")
+    assert bad.returncode == 2 and "the Adaptors" in bad.stderr
+
+
 def test_touch_probe_scores_each_input_against_the_majority(tmp_path, monkeypatch):
     """touch_probe.py on a draft patchwork, a few steps: every input and target gets a held-out
     accuracy beside its majority rate; bad arguments are refused with the reason."""

@@ -1,5 +1,6 @@
-"""Returns of the shipped policies on the terrains (paper Table 1) and the Adaptors' gait
-mixing (the softmax ablation): one cell (method x terrain) per job, run in a worker process."""
+"""Returns of the shipped policies on the terrains (paper Table 1), the Adaptors' gait mixing
+(the softmax ablation) and their touch ablation: one cell (method x terrain) per job, run in a
+worker process."""
 
 from __future__ import annotations
 
@@ -91,6 +92,52 @@ def mixing_cell(job: tuple) -> tuple:
     entropy = -(w * np.log(np.clip(w, 1e-12, 1.0))).sum(1) / np.log(w.shape[1])
     return method, terrain, {"entropy_over_log_m": float(entropy.mean()), "max_weight": float(w.max(1).mean()),
                              "return": float(np.mean([e["return"] for e in eps])), "n": len(seeds)}
+
+
+def touch_cell(job: tuple) -> tuple:
+    """(method, terrain, {"as_is", "mean_touch"}: returns) of the Adaptors on the same episodes
+    twice: as they are, and with the taxel history replaced by its mean over the first run's
+    steps (the level of touch kept, what it says moment to moment removed: issue 18's "touch is
+    used")."""
+    method, terrain, seeds, *_ = job
+    import numpy as np
+    import torch
+    torch.set_num_threads(1)
+    from cobra_local_nav.learning.episodes import run_episodes
+    worker, _ = load_worker(method, terrain)
+    act = deterministic(worker)
+    seen = []
+
+    def as_is(env, obs):
+        seen.append(obs["tactile"].mean(0))
+        return act(env, obs)
+    normal = [e["return"] for e in run_episodes(worker.env, as_is, seeds)]
+    mean = np.mean(seen, 0).astype(np.float32)
+
+    def mean_touch(env, obs):
+        return act(env, {**obs, "tactile": np.broadcast_to(mean, obs["tactile"].shape).copy()})
+    ablated = [e["return"] for e in run_episodes(worker.env, mean_touch, seeds)]
+    return method, terrain, {"as_is": normal, "mean_touch": ablated}
+
+
+def touch_table(results: dict, methods, terrains) -> str:
+    """Per method and terrain: the return as is and with mean touch, and what touch is worth
+    (the paired difference, its z, and the share of the return it costs to lose it)."""
+    import numpy as np
+    from cobra_local_nav.learning.episodes import paired
+    lines = ["| method | terrain | as is | mean touch | as is - mean touch | z | cost of losing touch |",
+             "|---|---|---|---|---|---|---|"]
+    for m in methods:
+        for t in terrains:
+            cell = results.get(m, {}).get(t)
+            if cell is None:
+                continue
+            a, b = np.asarray(cell["as_is"], float), np.asarray(cell["mean_touch"], float)
+            d = paired(a, b)
+            cost = 1.0 - b.mean() / a.mean() if a.mean() else float("nan")
+            lines.append(f"| {m} | {t} | {a.mean():.1f} | {b.mean():.1f} | {d['diff']:+.1f} ± {d['sem']:.1f} | "
+                         f"{d['z']:.1f} | {100 * cost:.0f} % |")
+    return "\n".join(lines)
 
 
 def table(results: dict, methods, terrains) -> str:
