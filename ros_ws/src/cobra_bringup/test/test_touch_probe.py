@@ -88,4 +88,8 @@ def test_a_collection_on_a_patchwork_labels_each_joint_with_its_ground(draft):
             s = out[name][target]
             assert 0 <= s["accuracy"] <= 1 and 0 <= s["majority"] <= 1 and set(s["per_terrain"]) == {"X1"}
     assert out["joint_skin"]["kind"]["n"] == 12 * 11 and out["state"]["kind"]["n"] == 12
+    assert set(out["joint_skin"]) == {"kind", "descent", "gait"} and "gait" not in out["state"]
+    assert val["gait"].shape == (12, 11) and (val["gait"] >= 0).all() and (val["gait"] < len(NEXT_LIBRARY)).all()
+    held = train["gait"][1:6]                                             # library drive: one gait, held 10 steps
+    assert all(np.bincount(row).argmax() == np.bincount(held[0]).argmax() for row in held)
     assert 0.0 <= out["body_on_two_kinds"] <= 1.0

@@ -45,7 +45,8 @@ def _collect_job(job: tuple) -> dict:
     base, gaits = env.unwrapped, env.get_wrapper_attr("library")
     oracle = PatchOracle(gaits, "joint")
     rng = np.random.default_rng(seed)
-    rows = {"obs": [], "joint_kind": [], "com_kind": [], "terrain": [], "episode": []}
+    rows = {"obs": [], "joint_kind": [], "com_kind": [], "terrain": [], "episode": [], "gait": []}
+    last = None                                  # the gaits of the step before (what the history felt)
     obs, _ = env.reset(seed=int(rng.integers(2**31)))
     episode, held, gait = 0, 0, 0
     for _ in range(steps):
@@ -64,14 +65,16 @@ def _collect_job(job: tuple) -> dict:
         rows["com_kind"].append(kind_at_com(base))
         rows["terrain"].append(base.terrain)
         rows["episode"].append(episode)
+        rows["gait"].append(action if last is None else last)
+        last = action
         obs, _, terminated, truncated, _ = env.step(action)
         if terminated or truncated:
             obs, _ = env.reset(seed=int(rng.integers(2**31)))
-            episode, held = episode + 1, 0
+            episode, held, last = episode + 1, 0, None
     env.close()
     return {"obs": np.asarray(rows["obs"], np.float32), "joint_kind": np.asarray(rows["joint_kind"]),
             "com_kind": np.asarray(rows["com_kind"]), "terrain": np.asarray(rows["terrain"]),
-            "episode": np.asarray(rows["episode"])}
+            "episode": np.asarray(rows["episode"]), "gait": np.asarray(rows["gait"], np.int64)}
 
 
 DRIVES = ("library", "oracle")
@@ -149,10 +152,18 @@ def _scores(fit: dict, y_val: np.ndarray, terrain_val: np.ndarray, y_train: np.n
     return out
 
 
+def _gait_label(gait: np.ndarray, per_joint: bool) -> np.ndarray:
+    """The gait that drove each joint over the step the history covers (per joint, flat), or
+    the body's most common one."""
+    if per_joint:
+        return gait.ravel()
+    return np.array([np.bincount(row).argmax() for row in gait])
+
+
 def probe(train: dict, val: dict, groups: np.ndarray, history: int, n_taxels: int, epochs: int = 15,
           descent_kinds=("T3", "T5"), seed: int = 0) -> dict:
     """{input: {target: scores}} for the inputs joint_skin, whole_skin, state and the targets
-    kind, descent (module docstring)."""
+    kind, descent (and gait, for the skins: module docstring)."""
     kinds = sorted(set(train["joint_kind"].ravel()) | set(val["joint_kind"].ravel())
                    | set(train["com_kind"]) | set(val["com_kind"]))
     code = {k: i for i, k in enumerate(kinds)}
@@ -174,7 +185,10 @@ def probe(train: dict, val: dict, groups: np.ndarray, history: int, n_taxels: in
         t_train = np.repeat(train["terrain"], K) if label == "joint_kind" else train["terrain"]
         t_val = np.repeat(val["terrain"], K) if label == "joint_kind" else val["terrain"]
         out[name] = {}
-        for target, (yt, yv) in (("kind", (y_train, y_val)), ("descent", (descent[y_train].astype(int), descent[y_val].astype(int)))):
+        targets = {"kind": (y_train, y_val), "descent": (descent[y_train].astype(int), descent[y_val].astype(int))}
+        if name != "state":                      # the positive control: which gait the skin felt
+            targets["gait"] = tuple(_gait_label(d["gait"], per_joint=label == "joint_kind") for d in (train, val))
+        for target, (yt, yv) in targets.items():
             out[name][target] = _scores(fit_probe(x_train, yt, x_val, yv, epochs, seed), yv, t_val, yt, t_train)
     straddle = [(len(set(row)) > 1) for row in val["joint_kind"]]
     out["body_on_two_kinds"] = float(np.mean(straddle))        # steps with the body over 2+ terrains
@@ -186,7 +200,7 @@ def probe_table(result: dict) -> str:
     terrains = sorted(result["joint_skin"]["kind"]["per_terrain"])
     lines = ["| input | target | all | " + " | ".join(terrains) + " |", "|---" * (3 + len(terrains)) + "|"]
     for name in ("joint_skin", "whole_skin", "state"):
-        for target in ("kind", "descent"):
+        for target in [t for t in ("kind", "descent", "gait") if t in result[name]]:
             s = result[name][target]
             cells = [f"{c['accuracy']:.2f}" + (f" ({c['majority']:.2f})" if c["majority"] < 1.0 else "")
                      for c in (s["per_terrain"][t] for t in terrains)]
