@@ -13,7 +13,7 @@ env:
 train:
   algo: discrete_sac
   adaptors: dec
-  total_steps: 60000
+  total_steps: 48000             # cut from 60000 at 40000 steps (session 25), to fit the session
   start_steps: 6000             # env steps are cheap (~80/s per core), updates are not
   warmup: library               # the whole body on one gait at a time (uniform choices per joint walk nowhere)
   warmup_hold: 10               # 5 s per gait
