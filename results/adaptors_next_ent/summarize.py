@@ -1,9 +1,13 @@
-"""decSAC (this run's policy) on draft 2's P1-P6 beside each library gait alone and the per-patch
-oracle, on the same 40 held-out episodes, and what touch is worth to it (README.txt):
+"""An Adaptor policy on draft 2's P1-P6 beside each library gait alone and the per-patch oracle,
+on the same 40 held-out episodes, and what touch is worth to it (README.txt):
 
-    .venv/bin/python results/adaptors_next_ent/summarize.py
+    .venv/bin/python results/adaptors_next_ent/summarize.py [TOUCH_JSON [METHOD]]
+
+TOUCH_JSON: evaluate.py touch --json's output (default: this run's touch_40.json); METHOD: its
+method (default adaptive).
 """
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -11,13 +15,14 @@ import numpy as np
 from cobra_local_nav.learning.episodes import paired
 
 HERE = Path(__file__).parent
-touch = json.loads((HERE / "touch_40.json").read_text())
+touch = json.loads(Path(sys.argv[1] if len(sys.argv) > 1 else HERE / "touch_40.json").read_text())
+method = sys.argv[2] if len(sys.argv) > 2 else "adaptive"
 premise = json.loads((HERE.parent / "terrain_design/patchwork/premise_40.json").read_text())
 if touch["episodes"] != premise["episodes"]:
     raise SystemExit("the two files ran different episodes: no paired comparison")
-dec = touch["touch"]["adaptive"]
+dec = touch["touch"][method]
 library = premise["library"]
-print("| terrain | decSAC | best single gait | decSAC / best single | paired difference | z | oracle | decSAC / oracle | z "
+print(f"| terrain | {method} | best single gait | / best single | paired difference | z | oracle | / oracle | z "
       "| mean touch | cost of losing touch | z |")
 print("|---" * 13 + "|")
 for t in sorted(dec):
