@@ -309,7 +309,8 @@ def main(argv=None) -> int:
     seeds = episode_pairs(args.seeds, args.episodes, terrain_seeds)
     jobs = [(m, t, seeds, args.waves.get(m)) for m in methods for t in args.terrains]
     print(f"{len(jobs)} cells x {args.episodes} episodes on {args.workers} processes "
-          f"(about {len(jobs) * args.episodes * 2.0 / args.workers / 60:.0f} min at ~2 s an episode)", file=sys.stderr)
+          f"(about {len(jobs) * args.episodes * (4.0 if args.what == 'touch' else 2.0) / args.workers / 60:.0f} min "
+          f"at ~2 s an episode{', each run twice' if args.what == 'touch' else ''})", file=sys.stderr)
     results, t0 = {}, time.monotonic()
     with mp.get_context("spawn").Pool(args.workers) as pool:
         worker = {"generalization": cell, "mixing": mixing_cell, "touch": touch_cell}[args.what]
