@@ -84,7 +84,8 @@ def collect(terrains, steps: int, terrain_seeds, seed: int, library, noise: floa
             episode_time: float = 30.0, workers: int = 1, drive: str = "library", hold: int = 10) -> dict:
     """``steps`` policy steps on ``terrains`` (fields drawn from the inclusive ``terrain_seeds``),
     split over ``workers`` processes (each its own seed); arrays: obs (N, D), joint_kind (N, K)
-    and com_kind (N,) as terrain names, terrain (N,), episode (N,) (unique over workers)."""
+    and com_kind (N,) as terrain names, terrain (N,), episode (N,) (unique over workers), gait
+    (N, K) (the library gait each joint ran over the step before, its own at an episode's start)."""
     if drive not in DRIVES or hold < 1:
         raise ValueError(f"touch probe: drive must be one of {DRIVES} and hold >= 1, got {drive!r}, {hold!r}")
     share = [steps // workers + (w < steps % workers) for w in range(workers)]
