@@ -38,7 +38,7 @@ def _collect_job(job: tuple) -> dict:
     import torch
     torch.set_num_threads(1)
     from cobra_local_nav.learning.oracle import PatchOracle, kind_at_com, kinds_at_joints
-    from cobra_local_nav.learning.rollout import flatten_obs, make_env
+    from cobra_local_nav.learning.rollout import flatten_obs, make_env, swap_gaits
     env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"library": list(library), "terrain": list(terrains),
                                                          "terrain_seeds": tuple(terrain_seeds),
                                                          "episode_time": episode_time}})
@@ -58,8 +58,7 @@ def _collect_job(job: tuple) -> dict:
                 gait, held = int(rng.integers(len(gaits))), hold
             held -= 1
             action = np.full(len(kinds), gait, np.int64)
-        swap = rng.random(action.size) < noise
-        action[swap] = rng.integers(0, len(gaits), int(swap.sum()))
+        action = swap_gaits(rng, action, len(gaits), noise)
         rows["obs"].append(flatten_obs(env.observation_space, obs))
         rows["joint_kind"].append(kinds)
         rows["com_kind"].append(kind_at_com(base))

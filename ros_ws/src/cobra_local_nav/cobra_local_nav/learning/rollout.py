@@ -65,6 +65,15 @@ def _ray_node_id() -> str | None:
     return ray.get_runtime_context().get_node_id() if ray.is_initialized() else None
 
 
+def swap_gaits(rng, selection: np.ndarray, m: int, noise: float) -> np.ndarray:
+    """``selection`` (one gait index per joint) with each joint switched to a uniform gait of
+    the ``m`` with probability ``noise`` (the library warm-up's deviations from agreement)."""
+    selection = selection.copy()
+    swap = rng.random(selection.size) < noise
+    selection[swap] = rng.integers(0, m, int(swap.sum()))
+    return selection
+
+
 class RolloutWorker:
     def __init__(self, env_spec: dict, actor_spec: dict, seed: int, worker_id: int = 0,
                  warmup_noise: float = 0.1, warmup_hold: int = 10):
@@ -127,9 +136,7 @@ class RolloutWorker:
             if self.hold_left <= 0:
                 self.hold_gait, self.hold_left = int(self.rng.integers(m)), self.warmup_hold
             self.hold_left -= 1
-            sel = np.full(n, self.hold_gait, dtype=np.int64)
-            swap = self.rng.random(n) < self.warmup_noise
-            sel[swap] = self.rng.integers(0, m, int(swap.sum()))
+            sel = swap_gaits(self.rng, np.full(n, self.hold_gait, dtype=np.int64), m, self.warmup_noise)
             if self.discrete:
                 return sel.astype(np.float64)
             logits = -np.ones((n, m))                   # the softmax ablation: the same choices
