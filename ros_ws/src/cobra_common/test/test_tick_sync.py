@@ -52,3 +52,15 @@ def test_a_wait_is_a_stall_past_warn_after_and_an_error_past_error_after():
     clock.wait("x", since=300.0)
     clock.done(301.0)                                                      # under warn_after: not counted
     assert clock.counters(400.0) == {"stalls": 1, "stalled_s": 12.0}
+
+
+def test_a_joint_answer_is_stamped_named_and_carries_one_field():
+    import pytest
+    from cobra_common.contract import JOINT_NAMES
+    from cobra_common.joint_msgs import joint_answer
+    msg = joint_answer(1_250_000_000, "effort", range(11))
+    assert (msg.header.stamp.sec, msg.header.stamp.nanosec) == (1, 250_000_000)
+    assert list(msg.name) == JOINT_NAMES and list(msg.effort) == [float(k) for k in range(11)]
+    assert len(msg.position) == 0 and len(msg.velocity) == 0
+    with pytest.raises(ValueError, match="field"):
+        joint_answer(0, "velocity", range(11))

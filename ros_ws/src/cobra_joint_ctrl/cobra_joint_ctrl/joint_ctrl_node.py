@@ -1,4 +1,5 @@
-"""/joint_ctrl: the PID joint loop (cobra_joint_ctrl.pid) between /joint_targets and the sim.
+"""/joint_ctrl: the PID joint loop (cobra_joint_ctrl.pid) between /joint_targets and the sim,
+around its ROS-free core (cobra_joint_ctrl.joint_ctrl.JointCtrl: the pairing and the hold).
 
 For every /joint_states tick t it publishes /joint_commands (efforts, N·m) stamped t.
 - lockstep: it answers tick t once the targets it pairs with are in: with
@@ -35,9 +36,11 @@ from sensor_msgs.msg import JointState
 
 from cobra_common.contract import JOINT_NAMES, N_JOINTS, Topic
 from cobra_common.health_ros import ERROR, OK, WARN, Health
+from cobra_common.joint_msgs import joint_answer
 from cobra_common.msg_checks import StampGate, joint_array, joint_order
 from cobra_common.spin_ros import TICK_QOS, run
-from cobra_common.tick_sync import AnswerCache, StampBuffer, split_ns, stamp_ns
+from cobra_common.tick_sync import AnswerCache, stamp_ns
+from cobra_joint_ctrl.joint_ctrl import JointCtrl
 from cobra_joint_ctrl.pid import GAIN_RANGES, JointPID, check_gain, load_gains
 
 N = N_JOINTS
@@ -71,15 +74,11 @@ class JointCtrlNode(Node):
         self.set_gains_from_parameters()
         self.add_on_set_parameters_callback(self.on_set_parameters)
         self.lockstep = self.get_parameter("lockstep").value
-        self.delay = self.get_parameter("target_delay_ticks").value
-        self.buffer = StampBuffer(["states", "targets"])
+        self.core = JointCtrl(self.pid, self.lockstep, self.get_parameter("target_delay_ticks").value,
+                              self.get_parameter("command_timeout").value)
         self.answers = AnswerCache()             # lockstep: what each recent tick was answered with
         self.first_seen: dict[int, float] = {}   # lockstep: stamp -> when its /joint_states came first
                                                  # (when its wait began)
-        self.last_tick = -1
-        self.targets_ns = None
-        self.targets = None
-        self.holding = False
         self.states_wall = None                  # monotonic time of the last /joint_states
         # (lockstep: the sim re-publishes the tick before the current one after it, and /local_nav
         # its last two answers: a stamp one tick back is no replay)
@@ -104,6 +103,9 @@ class JointCtrlNode(Node):
         except (ValueError, TypeError) as exc:
             return SetParametersResult(successful=False, reason=str(exc))
         self.pid.set_gains(**gains)
+        for p in params:
+            if p.name == "command_timeout":
+                self.core.command_timeout = float(p.value)
         return SetParametersResult(successful=True)
 
     # ---------------------------------------------------------------- messages
@@ -116,11 +118,8 @@ class JointCtrlNode(Node):
         position = joint_array(topic, "position", msg.position, order, N)
         velocity = joint_array(topic, "velocity", msg.velocity, order, N, required=False)
         ns = self.stamps.check(topic, stamp_ns(msg.header.stamp), self.clock_ns())
-        self.buffer.put("targets", ns, (position, velocity))
-        if self.targets_ns is None or ns >= self.targets_ns:
-            self.targets_ns, self.targets = ns, (position, velocity)
-        for pending in self.buffer.stamps("states", after=self.last_tick):
-            self.try_answer(pending)          # a tick that was waiting for these targets
+        self.core.put("targets", ns, (position, velocity))
+        self.answer()                         # a tick that was waiting for these targets
 
     def on_states(self, msg: JointState) -> None:
         topic = "/joint_states"
@@ -135,8 +134,13 @@ class JointCtrlNode(Node):
             self.health.set(OK, "/joint_states back")
         elif self.health.message == "waiting for /joint_states":
             self.health.set(OK, "running")
-        self.buffer.put("states", ns, (q, qd))
-        self.try_answer(ns)
+        if self.core.comes_again(ns):         # the tick came again: its answer was lost
+            again = self.answers.get(ns)
+            if again is not None:
+                self.pub.publish(again)
+            return
+        self.core.put("states", ns, (q, qd))
+        self.answer()
 
     def watchdog(self) -> None:
         """No /joint_states for state_timeout: zero effort, ERROR; a lockstep tick waiting for
@@ -162,61 +166,29 @@ class JointCtrlNode(Node):
         out.effort = [0.0] * N
         self.pub.publish(out)
 
-    def try_answer(self, ns: int) -> None:
-        if ns <= self.last_tick:
-            again = self.answers.get(ns) if self.lockstep and ns == self.last_tick else None
-            if again is not None:                # the tick came again: its answer was lost
-                self.pub.publish(again)
-            return
-        if self.buffer.get("states", ns) is None:
-            return
-        q, qd = self.buffer.get("states", ns)
-        if self.lockstep:
-            # The first tick has no tick before it: it waits for its own targets, which also
-            # holds the whole stack at t = 0 until /local_nav has a waypoint.
-            key = ns if (self.delay == 0 or self.last_tick < 0) else self.last_tick
-            paired = self.buffer.get("targets", key)
-            if paired is None:
-                # Wait for the targets stamped key. When they were lost on the way, the sim
-                # re-publishes this tick and the one before, and /local_nav sends them again (or,
-                # started again after a crash, answers the tick before for the first time).
-                self.stall.wait(f"/joint_targets stamped t={key / 1e9:.2f} s",
-                                self.first_seen.setdefault(ns, time.monotonic()))
-                return
-            target, target_velocity = paired
-        else:
-            target, target_velocity = self.current_targets(ns, q)
-        dt = (ns - self.last_tick) / 1e9 if self.last_tick >= 0 else 0.0
-        if dt <= 0.0:
-            dt = 0.01
-        effort = self.pid.update(target, q, qd, dt, target_velocity)
-        self.last_tick = ns
-        self.buffer.drop_before(ns if self.delay == 0 else self.last_tick)
-        out = JointState()
-        out.header.stamp.sec, out.header.stamp.nanosec = split_ns(ns)
-        out.name = JOINT_NAMES
-        out.effort = [float(v) for v in effort]
-        self.pub.publish(out)
-        if self.lockstep:
-            self.answers.put(ns, out)
-            if self.first_seen:
-                self.first_seen = {k: v for k, v in self.first_seen.items() if k > ns}
-            if self.stall.since is not None:
-                self.stall.done(time.monotonic())
-                self.health.report_stall(self.stall, time.monotonic())
-
-    def current_targets(self, ns: int, q: np.ndarray):
-        timeout_ns = self.get_parameter("command_timeout").value * 1e9
-        if self.targets is not None and ns - self.targets_ns <= timeout_ns:
-            if self.holding:
+    def answer(self) -> None:
+        """Publish every tick the core answers (JointCtrl.update), and report a wait or a hold."""
+        answers, wait = self.core.update()
+        now = time.monotonic()
+        for a in answers:
+            if a.hold == "stale":
+                self.health.set(WARN, "/joint_targets stale: holding the measured posture")
+            elif a.hold == "fresh":
                 self.health.set(OK, "/joint_targets fresh again")
-                self.holding = False
-            return self.targets
-        if not self.holding:
-            self.holding = True
-            self.hold_posture = q.copy()
-            self.health.set(WARN, "/joint_targets stale: holding the measured posture")
-        return self.hold_posture, None
+            out = joint_answer(a.ns, "effort", a.effort)
+            self.pub.publish(out)
+            if self.lockstep:
+                self.answers.put(a.ns, out)
+                if self.first_seen:
+                    self.first_seen = {k: v for k, v in self.first_seen.items() if k > a.ns}
+                if self.stall.since is not None:
+                    self.stall.done(now)
+                    self.health.report_stall(self.stall, now)
+        if wait is not None:
+            # Wait for the targets stamped key. When they were lost on the way, the sim
+            # re-publishes this tick and the one before, and /local_nav sends them again (or,
+            # started again after a crash, answers the tick before for the first time).
+            self.stall.wait(wait.what, self.first_seen.setdefault(wait.tick, now))
 
 
 def main():

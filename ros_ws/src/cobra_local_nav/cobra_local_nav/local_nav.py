@@ -8,27 +8,65 @@ one otherwise) is integrated, and joint j follows channel j of the gait chosen f
 Fig. 5b), clipped to the joint range; the bank's phases are independent or shared as the
 policy was trained (its ``phase``; cpg.CPGBank). A policy that answers joint targets (rj)
 has them held until its next step instead.
+
+The schedule is the core's too (``put_*`` hand it the validated inputs by stamp, ``update()``
+answers every tick that is complete, oldest first, or says what the next one waits for):
+- a control tick t is a /joint_states stamp; its answer is the joint targets stamped t;
+- lockstep: a policy tick waits for the /odom and /waypoint stamped t (and, for a policy that
+  reads them, the IMU and taxels stamped t), every other tick with an /odom for the planner's
+  /waypoint of it, and a tick for the one before it when that one has not come (lost on the
+  way), so that the run is the same whatever order the inputs arrive in;
+- free running: a policy step with an input missing or older than ``input_timeout`` stops the
+  gait and holds the posture measured then, until a policy step has them all again.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
-from cobra_common.contract import N_JOINTS
+from cobra_common.contract import N_JOINTS, N_TAXELS
 from cobra_local_nav.cpg import CPGBank
 from cobra_local_nav.gaits import cpg_config
 from cobra_local_nav.observation import NavObservation
 from cobra_local_nav.policies import Decision, ScriptedSteering, make_policy
 
 N = N_JOINTS
+TACTILE_FRAMES = 50       # the taxel frames a policy step reads: the last 1 s at 50 Hz
+STORE_DEPTH = 64          # stamps kept per input
+
+
+@dataclass
+class Answer:
+    """The joint targets of tick ``ns``; at a policy tick also the gait selection (else None),
+    the policy swap it made (``swapped``: (from, to), else None) and, free running, the inputs
+    it lacked (``holding``: the posture is held; at other ticks empty)."""
+    ns: int
+    targets: np.ndarray
+    selection: np.ndarray | None = None
+    swapped: tuple[str, str] | None = None
+    holding: tuple[str, ...] = ()
+
+
+@dataclass
+class Wait:
+    """Lockstep: the next tick waits for ``what`` (names and stamp); ``policy_step``: it is a policy tick."""
+    what: str
+    policy_step: bool = False
 
 
 class LocalNav:
     def __init__(self, policy: str = "scripted_sidewinding", joint_range: float = 1.5708, dt: float = 0.01,
-                 policy_period: float = 0.5):
+                 policy_period: float = 0.5, lockstep: bool = True, input_timeout: float = 1.0):
         self.policy_name, self.policy = policy, make_policy(policy)     # PolicyError: why not
         self.pending = None
         self.limit, self.dt, self.policy_period = float(joint_range), float(dt), float(policy_period)
+        self.lockstep, self.input_timeout = bool(lockstep), float(input_timeout)
+        self.inputs: dict[str, dict[int, object]] = {k: {} for k in ("states", "odom", "waypoint", "imu", "tactile")}
+        self.last_tick = -1                   # the last tick answered
+        self.tick_ns: int | None = None       # the smallest step between the ticks answered so far
+        self.hold_posture: np.ndarray | None = None
         self.cfg = cpg_config()
         self.cpg: CPGBank | None = None
         self.targets: np.ndarray | None = None
@@ -95,3 +133,130 @@ class LocalNav:
         the joint range."""
         x = self.targets if self.targets is not None else CPGBank.select(self.cpg.step(dt, self.weights), self.rows)
         return np.clip(x, -self.limit, self.limit)
+
+    # ------------------------------------------------------------------ the schedule
+    def put(self, topic: str, ns: int, value) -> None:
+        """An input stamped ``ns``: ``states`` (joint positions), ``odom`` ((x, y, z, yaw)),
+        ``waypoint`` ((x, y, yaw)), ``imu`` (orientation w, x, y, z) or ``tactile`` (forces).
+        The first value of a stamp is kept (the same stamp again is a re-published tick); the
+        last STORE_DEPTH stamps of each input are."""
+        store = self.inputs[topic]
+        if ns in store or (topic == "states" and ns <= self.last_tick):
+            return
+        store[ns] = value
+        while len(store) > STORE_DEPTH:
+            del store[min(store)]
+
+    def comes_again(self, ns: int) -> bool:
+        """Lockstep: whether the /joint_states tick ``ns`` came before (the sim re-publishes a tick
+        nobody answered: answers were lost, and the node sends them again as they were)."""
+        return self.lockstep and (ns == self.last_tick or (ns > self.last_tick and ns in self.inputs["states"]))
+
+    def update(self) -> tuple[list[Answer], Wait | None]:
+        """Answer every complete tick, oldest first: (the answers, what the next tick waits for
+        or None)."""
+        answers: list[Answer] = []
+        while True:
+            pending = sorted(k for k in self.inputs["states"] if k > self.last_tick)
+            if not pending:
+                return answers, None
+            ns = pending[0]
+            wait = self._missing_tick(ns)
+            out = self._answer(ns) if wait is None else wait
+            if isinstance(out, Wait):
+                return answers, out
+            answers.append(out)
+
+    def _missing_tick(self, ns: int) -> Wait | None:
+        """Lockstep: a tick between the last one answered and ``ns`` has not come. Answering ``ns``
+        first would integrate the CPG over two ticks at once, and the run would depend on the loss."""
+        if not self.lockstep or self.last_tick < 0 or self.tick_ns is None or ns - self.last_tick <= self.tick_ns:
+            return None
+        return Wait(f"/joint_states stamped t={(self.last_tick + self.tick_ns) / 1e9:.2f} s")
+
+    def _answer(self, ns: int) -> Answer | Wait:
+        selection = swapped = None
+        holding: tuple[str, ...] = ()
+        odom_waiting = self.inputs["odom"].get(ns) is not None and self.inputs["waypoint"].get(ns) is None
+        if self.due(ns):
+            odom, waypoint = self._inputs_for(ns)
+            missing = self._missing_inputs(ns, odom, waypoint)
+            if missing and self.lockstep:
+                return Wait(f"{' and '.join(missing)} stamped t={ns / 1e9:.2f} s", policy_step=True)
+            if missing:                          # free running: stop the gait, hold the posture
+                if self.hold_posture is None:
+                    self.hold_posture = np.array(self.inputs["states"][ns], float)
+                holding = tuple(missing)
+            else:
+                self.hold_posture = None
+                if self.pending is not None:
+                    swapped = (self.policy_name, self.pending[0])
+                selection = self.policy_step(self.observation(ns, odom, waypoint)).gait_selection
+        elif self.lockstep and self.started and odom_waiting:
+            # An odom tick between policy steps: wait for the planner's answer to it too. Its route
+            # moves on with every /odom, so it must have seen each one, lost or not, for the
+            # waypoint of the next policy step to be the same.
+            return Wait(f"/waypoint stamped t={ns / 1e9:.2f} s")
+        if self.hold_posture is not None:
+            x = self.hold_posture
+        else:
+            # Integrate with the step the CPG is really advanced by: the stamps' difference.
+            x = self.tick((ns - self.last_tick) / 1e9 if self.last_tick >= 0 else None)
+        if self.last_tick >= 0:
+            self.tick_ns = ns - self.last_tick if self.tick_ns is None else min(self.tick_ns, ns - self.last_tick)
+        self.last_tick = ns
+        oldest = ns - int(round(self.policy_period * 1e9))
+        for topic in ("states", "odom", "waypoint"):
+            for old in [k for k in self.inputs[topic] if k < oldest]:
+                del self.inputs[topic][old]
+        return Answer(ns, x, None if selection is None else np.asarray(selection, np.uint8), swapped, holding)
+
+    def _stamped(self, topic: str, ns: int):
+        """Lockstep: the input stamped t, or, when one stamped later is in, the earliest of those
+        (the planner answers every /odom in order, so a later /waypoint means that the one of t
+        is lost for good: a /planner started again)."""
+        store = self.inputs[topic]
+        if ns in store:
+            return store[ns]
+        later = [k for k in store if k > ns]
+        if later:
+            return store[min(later)]
+        if not self.started and store:
+            # The first policy step, at a tick that need not be a policy tick (the node was
+            # started again mid-run): the newest before t, which the sim re-publishes.
+            return store[max(store)]
+        return None
+
+    def _inputs_for(self, ns: int):
+        if self.lockstep:
+            return self._stamped("odom", ns), self._stamped("waypoint", ns)
+        newest = [self.inputs[t][max(self.inputs[t])] if self.inputs[t] else None for t in ("odom", "waypoint")]
+        return tuple(newest)
+
+    def _missing_inputs(self, ns: int, odom, waypoint) -> list[str]:
+        """The inputs a policy step at ``ns`` lacks: lockstep, those not stamped t; free running,
+        those absent or older than input_timeout."""
+        if self.lockstep:
+            missing = [n for n, m in (("/odom", odom), ("/waypoint", waypoint)) if m is None]
+            if self.reads_state:
+                missing += ["/imu/data"] if ns not in self.inputs["imu"] else []
+                missing += ["/tactile"] if self.touch and ns not in self.inputs["tactile"] else []
+            return missing
+        oldest = ns - int(self.input_timeout * 1e9)
+        topics = [("/odom", "odom"), ("/waypoint", "waypoint")]
+        if self.reads_state:
+            topics += [("/imu/data", "imu")] + ([("/tactile", "tactile")] if self.touch else [])
+        newest = {name: max(self.inputs[key], default=None) for name, key in topics}
+        return [name for name, t in newest.items() if t is None or t < oldest]
+
+    def observation(self, ns: int, odom, waypoint) -> NavObservation:
+        """What a policy decides on: the pose, the waypoint, and (for the learned policies) the
+        joint positions and the IMU orientation stamped t (free running: the newest before) and
+        the last TACTILE_FRAMES taxel frames stamped up to t, oldest first."""
+        states, imu_store, tactile = self.inputs["states"].get(ns), self.inputs["imu"], self.inputs["tactile"]
+        joints = np.asarray(states, float) if states is not None else np.zeros(N)
+        upto = [k for k in imu_store if k <= ns]
+        imu = imu_store[ns] if ns in imu_store else imu_store[max(upto)] if upto else np.array([1.0, 0.0, 0.0, 0.0])
+        frames = sorted(k for k in tactile if k <= ns)[-TACTILE_FRAMES:]
+        taxels = np.array([tactile[k] for k in frames], np.float32).reshape(-1, N_TAXELS)
+        return NavObservation(*odom, *waypoint, joints, imu, taxels)

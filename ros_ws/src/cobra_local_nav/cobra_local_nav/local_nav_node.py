@@ -50,12 +50,12 @@ from std_msgs.msg import UInt8MultiArray
 
 from cobra_common.contract import JOINT_NAMES, N_JOINTS, N_TAXELS, Topic, yaw_of
 from cobra_common.health_ros import OK, WARN, Health
+from cobra_common.joint_msgs import joint_answer
 from cobra_common.msg_checks import BadMessage, StampGate, finite_values, joint_array, joint_order
 from cobra_common.spin_ros import TICK_QOS, WAYPOINT_QOS, run
-from cobra_common.tick_sync import AnswerCache, StampBuffer, split_ns, stamp_ns
+from cobra_common.tick_sync import AnswerCache, stamp_ns
 from cobra_sim.ros_io import cloud_points
 from cobra_local_nav.local_nav import LocalNav
-from cobra_local_nav.observation import NavObservation
 from cobra_local_nav.policies import PolicyError, policy_names
 
 N = N_JOINTS
@@ -82,17 +82,15 @@ class LocalNavNode(Node):
         self.lockstep = self.get_parameter("lockstep").value
         self.period_ns = int(round(self.get_parameter("policy_period").value * 1e9))
         self.core = LocalNav(self.get_parameter("policy").value, self.get_parameter("joint_range").value,
-                             policy_period=self.get_parameter("policy_period").value)
+                             policy_period=self.get_parameter("policy_period").value, lockstep=self.lockstep,
+                             input_timeout=self.get_parameter("input_timeout").value)
         self.add_on_set_parameters_callback(self.on_set_parameters)
-        self.buffer = StampBuffer(["states", "odom", "waypoint"])
-        self.last_tick = -1
         # (lockstep: the sim re-publishes the tick before the current one after it, see on_states)
         self.stamps = StampGate(backwards_tolerance_ns=REPLAY_NS if self.lockstep else 0)
         self.health = Health(self)
         self.stall = self.health.stall_clock("a tick's inputs")   # lockstep: a tick waiting for them
-        self.hold_posture = None                 # free running: the posture held while inputs are missing
+        self.holding = False                     # free running: the posture is held (inputs missing)
         self.answers = AnswerCache()             # lockstep: the targets each recent tick was answered with
-        self.tick_ns, self.gap_since = None, None  # lockstep: the control tick (learned), a missing tick
         guard = self.health.guard
         self.pub_targets = self.create_publisher(JointState, Topic.JOINT_TARGETS, TICK_QOS)
         self.pub_gaits = self.create_publisher(UInt8MultiArray, Topic.GAIT_SELECTION, TICK_QOS)
@@ -105,7 +103,6 @@ class LocalNavNode(Node):
         # by stamp while a learned one does (rclpy.serialization), so that a policy step at t
         # reads the IMU and the taxels stamped t, whichever topic's message came in first.
         self.raw = {"imu": collections.deque(maxlen=20), "tactile": collections.deque(maxlen=80)}
-        self.imu, self.tactile = {}, {}          # stamp -> orientation (w, x, y, z) / 207 forces
         self.create_subscription(PointCloud2, Topic.TACTILE, guard(Topic.TACTILE, lambda data: self.on_sensor("tactile", data)),
                                  TICK_QOS, raw=True)
         self.create_subscription(Imu, Topic.IMU, guard(Topic.IMU, lambda data: self.on_sensor("imu", data)),
@@ -123,6 +120,9 @@ class LocalNavNode(Node):
                 except PolicyError as exc:
                     self.get_logger().warn(f"policy swap to {p.value!r} rejected: {exc}")
                     return SetParametersResult(successful=False, reason=str(exc))
+        for p in params:
+            if p.name == "input_timeout":
+                self.core.input_timeout = float(p.value)
         return SetParametersResult(successful=True)
 
     # ---------------------------------------------------------------- messages
@@ -136,7 +136,7 @@ class LocalNavNode(Node):
         """Parse the serialized IMU and tactile messages into the stamp-keyed stores (the last
         64 stamps each); a malformed one is dropped with a warning."""
         from rclpy.serialization import deserialize_message
-        for topic, store, kind in (("imu", self.imu, Imu), ("tactile", self.tactile, PointCloud2)):
+        for topic, kind in (("imu", Imu), ("tactile", PointCloud2)):
             while self.raw[topic]:
                 try:
                     msg = deserialize_message(self.raw[topic].popleft(), kind)
@@ -160,9 +160,7 @@ class LocalNavNode(Node):
                 except BadMessage as exc:
                     self.health.drop(exc)
                     continue
-                store.setdefault(ns, value)       # (the first one of a stamp: StampBuffer)
-                while len(store) > 64:
-                    del store[min(store)]
+                self.core.put(topic, ns, value)
 
     def clock_ns(self) -> int:
         return self.get_clock().now().nanoseconds
@@ -173,7 +171,7 @@ class LocalNavNode(Node):
                                   "pose.position.z": p.position.z, "pose.orientation.z": p.orientation.z,
                                   "pose.orientation.w": p.orientation.w})
         ns = self.stamps.check("/odom", stamp_ns(msg.header.stamp), self.clock_ns())
-        self.buffer.put("odom", ns, msg)
+        self.core.put("odom", ns, (p.position.x, p.position.y, p.position.z, yaw_of(p.orientation)))
         self.try_tick()
 
     def on_waypoint(self, msg: PoseStamped) -> None:
@@ -181,7 +179,7 @@ class LocalNavNode(Node):
         finite_values("/waypoint", **{"pose.position.x": p.x, "pose.position.y": p.y,
                                       "pose.orientation.z": q.z, "pose.orientation.w": q.w})
         ns = self.stamps.check("/waypoint", stamp_ns(msg.header.stamp), self.clock_ns())
-        self.buffer.put("waypoint", ns, msg)
+        self.core.put("waypoint", ns, (p.x, p.y, yaw_of(q)))
         self.try_tick()
 
     def on_states(self, msg: JointState) -> None:
@@ -192,149 +190,55 @@ class LocalNavNode(Node):
         # Lockstep: a tick that comes again (the sim re-publishes the tick before and the current
         # one when nobody answered) means that answers were lost: the last two (what /joint_ctrl
         # pairs the current tick with) go out again as they were first sent.
-        if self.lockstep and (ns == self.last_tick or (ns > self.last_tick and self.buffer.get("states", ns) is not None)):
+        if self.core.comes_again(ns):
             for again in self.answers.upto(ns, 2):
                 self.pub_targets.publish(again)
-        if ns > self.last_tick:
-            self.buffer.put("states", ns, position)
+        self.core.put("states", ns, position)
         self.try_tick()
 
     def try_tick(self) -> None:
-        """Answer every buffered tick that is complete, oldest first."""
-        while True:
-            pending = self.buffer.stamps("states", after=self.last_tick)
-            if not pending or self.missing_tick(pending[0]) or not self.tick(pending[0]):
-                return
-
-    def missing_tick(self, ns: int) -> bool:
-        """Lockstep: a tick between the last one answered and ``ns`` has not come (lost on the
-        way: /joint_ctrl answered it, so the sim stepped past it). Wait for it (the sim
-        re-publishes the tick before the current one too): answering ``ns`` first would
-        integrate the CPG over two ticks at once, and the run would depend on the loss. The
-        tick is the smallest step between the stamps answered so far."""
-        if not self.lockstep or self.last_tick < 0 or self.tick_ns is None or ns - self.last_tick <= self.tick_ns:
-            self.gap_since = None
-            return False
-        self.gap_since = self.gap_since or time.monotonic()
-        self.stall.wait(f"/joint_states stamped t={(self.last_tick + self.tick_ns) / 1e9:.2f} s", self.gap_since)
-        return True
-
-    def tick(self, ns: int) -> bool:
-        if self.core.due(ns):
-            odom, waypoint = self.inputs_for(ns)
-            if self.core.reads_state:
-                self.parse_sensors()
-            missing = self.missing_inputs(ns, odom, waypoint)
-            if missing and self.lockstep:
-                self.stall.wait(f"{' and '.join(missing)} stamped t={ns / 1e9:.2f} s", time.monotonic())
-                self.get_logger().info(
-                    f"policy step at t={ns / 1e9:.2f} s waits for {' and '.join(missing)} stamped t "
-                    "(a goal must be set, and /cobra_sim's odom_rate and tactile_rate must put an /odom "
-                    "and a /tactile on every policy step)", throttle_duration_sec=10.0)
-                return False                     # wait for them
-            if self.stall.since is not None:
-                self.stall.done(time.monotonic())
-                self.health.report_stall(self.stall, time.monotonic())
-            if missing:                          # free running: stop the gait, hold the posture
-                if self.hold_posture is None:
-                    self.hold_posture = self.buffer.get("states", ns).copy()
-                self.health.set(WARN, f"holding the posture: no fresh {' and '.join(missing)}")
-            else:
-                if self.hold_posture is not None or self.health.level != OK:
-                    self.hold_posture = None
-                    self.health.set(OK, f"running {self.core.policy_name}")
-                self.policy_step(ns, odom, waypoint)
-        elif self.lockstep and self.core.started and self.buffer.get("odom", ns) is not None \
-                and self.buffer.get("waypoint", ns) is None:
-            # An odom tick between policy steps: wait for the planner's answer to it too. Its route
-            # moves on with every /odom, so it must have seen each one, lost or not, for the
-            # waypoint of the next policy step to be the same.
-            self.stall.wait(f"/waypoint stamped t={ns / 1e9:.2f} s", time.monotonic())
-            return False
-        elif self.stall.since is not None:
-            self.stall.done(time.monotonic())
-            self.health.report_stall(self.stall, time.monotonic())
-        if self.hold_posture is not None:
-            x = self.hold_posture
-        else:
-            # Integrate with the step the CPG is really advanced by: the stamps' difference.
-            x = self.core.tick((ns - self.last_tick) / 1e9 if self.last_tick >= 0 else None)
-        out = JointState()
-        out.header.stamp.sec, out.header.stamp.nanosec = split_ns(ns)
-        out.name = JOINT_NAMES
-        out.position = [float(v) for v in x]
-        self.pub_targets.publish(out)
-        if self.lockstep:
-            self.answers.put(ns, out)
-        if self.last_tick >= 0:
-            self.tick_ns = ns - self.last_tick if self.tick_ns is None else min(self.tick_ns, ns - self.last_tick)
-        self.last_tick = ns
-        self.buffer.drop_before(ns - self.period_ns)
-        return True
-
-    def stamped(self, key):
-        """Lockstep: the message stamped t, or, when one stamped later is in, the earliest of
-        those: the planner answers every /odom in order, so a later /waypoint means that the one
-        of t is lost for good (a /planner that crashed and was started again)."""
-        topic, ns = key
-        msg = self.buffer.get(topic, ns)
-        if msg is None:
-            later = self.buffer.stamps(topic, after=ns)
-            if later:
-                msg = self.buffer.get(topic, later[0])
-            elif not self.core.started:
-                # This node's first policy step, at a tick that need not be a policy tick (it
-                # was started again mid-run): the newest before t, which the sim re-publishes.
-                msg = self.buffer.latest(topic)[1]
-        return msg
-
-    def missing_inputs(self, ns: int, odom, waypoint) -> list[str]:
-        """The inputs a policy step at ``ns`` lacks: lockstep, those not stamped t; free running,
-        those absent or older than input_timeout."""
-        if self.lockstep:
-            missing = [n for n, m in (("/odom", odom), ("/waypoint", waypoint)) if m is None]
-            if self.core.reads_state:
-                missing += ["/imu/data"] if ns not in self.imu else []
-                missing += ["/tactile"] if self.core.touch and ns not in self.tactile else []
-            return missing
-        oldest = ns - int(self.get_parameter("input_timeout").value * 1e9)
-        newest = {"/odom": self.buffer.latest("odom")[0], "/waypoint": self.buffer.latest("waypoint")[0]}
+        """Hand the inputs to the core and publish every tick it answers (LocalNav.update: the
+        pairing, waits and holds are the core's)."""
         if self.core.reads_state:
-            newest["/imu/data"] = max(self.imu, default=None)
-            if self.core.touch:
-                newest["/tactile"] = max(self.tactile, default=None)
-        return [topic for topic, t in newest.items() if t is None or t < oldest]
+            self.parse_sensors()
+        answers, wait = self.core.update()
+        now = time.monotonic()
+        if answers and self.stall.since is not None:
+            self.stall.done(now)
+            self.health.report_stall(self.stall, now)
+        for a in answers:
+            if a.selection is not None or a.holding:
+                self.policy_status(a)
+            out = joint_answer(a.ns, "position", a.targets)
+            self.pub_targets.publish(out)
+            if self.lockstep:
+                self.answers.put(a.ns, out)
+        if wait is not None:
+            self.stall.wait(wait.what, now)
+            if wait.policy_step:
+                self.get_logger().info(
+                    f"policy step waits for {wait.what} (a goal must be set, and /cobra_sim's odom_rate and "
+                    "tactile_rate must put an /odom and a /tactile on every policy step)", throttle_duration_sec=10.0)
+
+    def policy_status(self, a) -> None:
+        """A policy tick's health and messages: holding the posture (free running, inputs
+        missing), or the gait selection published, back to OK after a hold."""
+        if a.holding:
+            self.holding = True
+            self.health.set(WARN, f"holding the posture: no fresh {' and '.join(a.holding)}")
+            return
+        if self.holding or self.health.level != OK:
+            self.holding = False
+            self.health.set(OK, f"running {self.core.policy_name}")
+        if a.swapped is not None:
+            self.get_logger().info(f"policy {a.swapped[0]} -> {a.swapped[1]} at t={a.ns / 1e9:.2f} s")
+        self.pub_gaits.publish(UInt8MultiArray(data=[int(v) for v in a.selection]))
 
     def watchdog(self) -> None:
         """Lockstep: a policy step that has waited past lockstep_warn_after is reported (WARN,
         then ERROR), naming the inputs it waits for."""
         if self.stall.since is not None:
             self.health.report_stall(self.stall, time.monotonic())
-
-    def inputs_for(self, ns: int):
-        if self.lockstep:
-            return self.stamped(("odom", ns)), self.stamped(("waypoint", ns))
-        return self.buffer.latest("odom")[1], self.buffer.latest("waypoint")[1]
-
-    def observation(self, ns: int, odom: Odometry, waypoint: PoseStamped) -> NavObservation:
-        """What a policy decides on: the pose, the waypoint, and (for the learned policies)
-        the joint positions and the IMU orientation stamped t (free running: the newest) and the
-        last 50 /tactile frames stamped up to t (1 s at 50 Hz), oldest first."""
-        p, w = odom.pose.pose, waypoint.pose
-        states = self.buffer.get("states", ns)
-        joints = states if states is not None else np.zeros(N)
-        upto = [k for k in self.imu if k <= ns]
-        imu = self.imu[ns] if ns in self.imu else self.imu[max(upto)] if upto else np.array([1.0, 0.0, 0.0, 0.0])
-        frames = sorted(k for k in self.tactile if k <= ns)[-50:]
-        tactile = np.array([self.tactile[k] for k in frames], np.float32).reshape(-1, N_TAXELS)
-        return NavObservation(p.position.x, p.position.y, p.position.z, yaw_of(p.orientation),
-                              w.position.x, w.position.y, yaw_of(w.orientation), joints, imu, tactile)
-
-    def policy_step(self, ns: int, odom: Odometry, waypoint: PoseStamped) -> None:
-        if self.core.pending is not None:
-            self.get_logger().info(f"policy {self.core.policy_name} -> {self.core.pending[0]} at t={ns / 1e9:.2f} s")
-        d = self.core.policy_step(self.observation(ns, odom, waypoint))
-        self.pub_gaits.publish(UInt8MultiArray(data=[int(v) for v in d.gait_selection]))
 
 
 def main():

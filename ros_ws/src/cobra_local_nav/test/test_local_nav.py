@@ -81,3 +81,81 @@ def test_the_bank_runs_the_phases_the_policy_was_trained_with():
     core.pending = ("two", TwoGaits("independent"))
     core.policy_step(obs())
     assert core.cpg.phase == "independent"
+
+
+# ---------------------------------------------------------------- the schedule (update)
+T = 10_000_000          # a 10 ms control tick, ns
+POSE, WAYPOINT = (0.0, 0.0, 0.1, 0.0), (0.0, 3.0, 0.0)
+
+
+def test_lockstep_a_policy_tick_waits_for_its_odom_and_waypoint_and_then_answers_in_order():
+    core = LocalNav("scripted_sidewinding")
+    core.put("states", 0, np.zeros(11))
+    answers, wait = core.update()
+    assert answers == [] and wait.policy_step and "/odom and /waypoint stamped t=0.00 s" in wait.what
+    core.put("odom", 0, POSE)
+    assert "/waypoint" in core.update()[1].what and "/odom" not in core.update()[1].what
+    core.put("waypoint", 0, WAYPOINT)
+    for k in (1, 2, 3):                                   # ticks between policy steps need nothing more
+        core.put("states", k * T, np.zeros(11))
+    answers, wait = core.update()
+    assert wait is None and [a.ns for a in answers] == [0, T, 2 * T, 3 * T]
+    assert answers[0].selection is not None and all(a.selection is None for a in answers[1:])
+    assert all(np.abs(a.targets).max() <= 1.5708 for a in answers) and core.started
+
+
+def test_lockstep_a_lost_tick_is_waited_for_and_a_tick_that_comes_again_is_seen():
+    core = LocalNav("scripted_sidewinding")
+    for ns in (0, T):
+        core.put("states", ns, np.zeros(11))
+    core.put("odom", 0, POSE)
+    core.put("waypoint", 0, WAYPOINT)
+    assert [a.ns for a in core.update()[0]] == [0, T]
+    assert core.comes_again(T) and not core.comes_again(2 * T)
+    core.put("states", 3 * T, np.zeros(11))               # tick 2 was lost on the way
+    answers, wait = core.update()
+    assert answers == [] and "/joint_states stamped t=0.02 s" in wait.what and not wait.policy_step
+    assert core.comes_again(3 * T)                        # held, not answered: the sim re-sends it
+    core.put("states", 2 * T, np.zeros(11))
+    assert [a.ns for a in core.update()[0]] == [2 * T, 3 * T]
+
+
+def test_lockstep_an_odom_between_policy_steps_waits_for_the_planners_answer():
+    core = LocalNav("scripted_sidewinding")
+    core.put("states", 0, np.zeros(11))
+    core.put("odom", 0, POSE)
+    core.put("waypoint", 0, WAYPOINT)
+    core.update()
+    core.put("states", 10 * T, np.zeros(11))
+    core.put("odom", 10 * T, POSE)
+    for k in range(1, 10):
+        core.put("states", k * T, np.zeros(11))
+    answers, wait = core.update()
+    assert len(answers) == 9 and "/waypoint stamped t=0.10 s" in wait.what
+    core.put("waypoint", 10 * T, WAYPOINT)
+    assert [a.ns for a in core.update()[0]] == [10 * T]
+
+
+def test_free_running_a_stale_input_holds_the_posture_until_a_policy_step_has_them_all():
+    core = LocalNav("scripted_sidewinding", lockstep=False, input_timeout=0.2)
+    posture = np.linspace(-0.2, 0.2, 11)
+    core.put("states", 0, np.zeros(11))
+    assert core.update()[0][0].holding == ("/odom", "/waypoint")           # nothing yet: hold
+    core.put("odom", T, POSE)
+    core.put("waypoint", T, WAYPOINT)
+    core.put("states", T, np.zeros(11))
+    assert core.update()[0][0].selection is not None                        # the first policy step
+    for k in range(2, 50):
+        core.put("states", k * T, np.zeros(11))
+    core.update()
+    core.put("states", 50 * T, posture)                                     # a policy tick, odom 0.49 s old
+    a = core.update()[0][0]
+    assert a.holding == ("/odom", "/waypoint") and a.targets == pytest.approx(posture)
+    core.put("states", 51 * T, np.zeros(11))
+    assert core.update()[0][0].targets == pytest.approx(posture)            # held between policy steps
+    core.put("odom", 99 * T, POSE)
+    core.put("waypoint", 99 * T, WAYPOINT)
+    for k in range(52, 101):
+        core.put("states", k * T, np.zeros(11))
+    last = core.update()[0][-1]
+    assert last.ns == 100 * T and last.selection is not None and not last.holding

@@ -1,5 +1,5 @@
 """Cave navigation in one process, lockstep (paper Fig. 10 and 13): the ROS stack's cores
-(cobra_sim.core.CobraSim, cobra_joint_ctrl.pid.JointPID, cobra_local_nav.local_nav.LocalNav,
+(cobra_sim.core.CobraSim, cobra_joint_ctrl.joint_ctrl.JointCtrl, cobra_local_nav.local_nav.LocalNav,
 cobra_planner.navigator.Navigator), with each node's parameters from its package's config/,
 stepped in the order the lockstep stack runs them. Tick k (t = k x 10 ms):
 
@@ -8,20 +8,21 @@ stepped in the order the lockstep stack runs them. Tick k (t = k x 10 ms):
 2. /planner answers each /odom with the waypoint stamped t (Navigator.update);
 3. /local_nav, at a policy tick, decides from the /odom and /waypoint stamped t, the joint
    positions at t, the IMU and the last 50 /tactile frames; every tick it integrates the CPGs
-   into /joint_targets stamped t (LocalNav);
-4. /joint_ctrl answers with the PID effort toward /joint_targets(t - target_delay_ticks);
+   into /joint_targets stamped t (LocalNav: the inputs handed to it by stamp, and its
+   ``update()`` pairs them and answers, the same schedule the node runs);
+4. /joint_ctrl answers with the PID effort toward /joint_targets(t - target_delay_ticks)
+   (JointCtrl, the node's core, pairs them);
 5. /cobra_sim steps the physics with that effort to t + 10 ms.
 
 Orientations go through the same quaternions as the messages (yaw -> (z, w) -> yaw), and the
 taxel forces through the PointCloud2's float32, so the numbers the cores see are the ones the
-nodes see. What /local_nav's deque holds at a policy tick is the one race of the ROS run (the
+nodes see. What /local_nav holds of /tactile at a policy tick is the one race of the ROS run (the
 /tactile of tick t is published before the /waypoint it waits for, so it is there as a rule).
 """
 
 from __future__ import annotations
 
 import math
-from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -85,6 +86,7 @@ class InProcessStack:
     """The four nodes' cores on one cave, stepped in lockstep (module docstring)."""
 
     def __init__(self, cave_seed: int, policy: str, start: tuple, goal: tuple):
+        from cobra_joint_ctrl.joint_ctrl import JointCtrl
         from cobra_joint_ctrl.pid import JointPID, load_gains
         from cobra_local_nav.local_nav import LocalNav
         from cobra_planner.costmap import Costmap
@@ -113,27 +115,24 @@ class InProcessStack:
         self.core = LocalNav(policy, ln_p["joint_range"], self.sim.control_dt, ln_p["policy_period"])
         n = self.sim.n_joints
         pid_p = node_parameters("cobra_joint_ctrl", "joint_ctrl", "pid.yaml")
-        self.pid = JointPID(n, load_gains(n))
-        self.delay = int(pid_p.get("target_delay_ticks", 1))
+        self.ctrl = JointCtrl(JointPID(n, load_gains(n)), lockstep=True,
+                              delay=int(pid_p.get("target_delay_ticks", 1)))
         self.k = 0
-        self.tactile = deque(maxlen=50)
-        self.targets = {}
         self.waypoint = None
         self.status = None
 
     def run(self, time_limit: float, record: bool = True) -> CaveRun:
-        from cobra_local_nav.observation import NavObservation
         from cobra_sim.core import SimulationDiverged
         out = CaveRun(self.cave_seed, self.policy_name, tuple(self.goal))
         sim, nav = self.sim, self.nav
         nav.set_goal(self.goal[0], self.goal[1], 0.0)      # planned from the first /odom's pose
-        last_tick, last_ctrl, last_xyz, falling = -1, -1, None, False
+        last_xyz, falling = None, False
         limit_ticks = int(round(time_limit * 1e9 / self.tick_ns))
         while self.k <= limit_ticks:
             ns = self.k * self.tick_ns
             q, qd = sim.joint_positions(), sim.joint_velocities()
             if self.k % self.tactile_every == 0:
-                self.tactile.append(sim.tactile().astype(np.float32))
+                self.core.put("tactile", ns, sim.tactile().astype(np.float32))
             odom = None
             if self.k % self.odom_every == 0:
                 pos, yaw = sim.robot_pose()
@@ -161,25 +160,33 @@ class InProcessStack:
                 last_xyz = xyz
                 if record:
                     out.trajectory.append((ns / 1e9, *odom))
-            # /local_nav
-            if self.core.due(ns):                # the policy's own step (rj: 0.1 s)
-                if odom is None or self.waypoint is None or self.waypoint[0] != ns:
-                    out.reason = "no /odom and /waypoint at a policy tick (odom_rate must divide the policy step)"
-                    break
-                wx, wy, wyaw = self.waypoint[1:]
-                obs = NavObservation(odom[0], odom[1], odom[2], odom[3], wx, wy, wyaw, q.copy(),
-                                     sim.imu()["orientation"].copy(), np.array(self.tactile, np.float32))
-                d = self.core.policy_step(obs)
-                if record:
-                    out.selection.append((ns / 1e9, [int(v) for v in d.gait_selection]))
-            self.targets[ns] = self.core.tick((ns - last_tick) / 1e9 if last_tick >= 0 else None)
-            last_tick = ns
-            # /joint_ctrl
-            key = ns if (self.delay == 0 or last_ctrl < 0) else last_ctrl
-            dt = (ns - last_ctrl) / 1e9 if last_ctrl >= 0 else 0.0
-            effort = self.pid.update(self.targets[key], q, qd, dt if dt > 0 else 0.01)
-            self.targets = {k: v for k, v in self.targets.items() if k >= ns}
-            last_ctrl = ns
+            # /local_nav: its core pairs the inputs of the tick and answers it
+            core = self.core
+            core.put("states", ns, q.copy())
+            if odom is not None:
+                core.put("odom", ns, odom)
+            if self.waypoint is not None and self.waypoint[0] == ns:
+                core.put("waypoint", ns, self.waypoint[1:])
+            if core.due(ns) and core.reads_state:
+                core.put("imu", ns, sim.imu()["orientation"].copy())
+            answers, wait = core.update()
+            if wait is not None:
+                out.reason = (f"no /odom and /waypoint at a policy tick (odom_rate must divide the policy step): "
+                              f"waiting for {wait.what}")
+                break
+            for a in answers:
+                if record and a.selection is not None:
+                    out.selection.append((a.ns / 1e9, [int(v) for v in a.selection]))
+            # /joint_ctrl: its core pairs the tick with the targets of target_delay_ticks before
+            ctrl = self.ctrl
+            ctrl.put("states", ns, (q, qd))
+            for a in answers:
+                ctrl.put("targets", a.ns, (a.targets, None))
+            done, wait = ctrl.update()
+            if wait is not None:
+                out.reason = f"/joint_ctrl waits for {wait.what}"
+                break
+            effort = done[-1].effort
             # /cobra_sim
             try:
                 sim.step(effort)
