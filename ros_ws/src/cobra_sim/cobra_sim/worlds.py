@@ -111,7 +111,8 @@ def _config_text() -> str:
 def _worlds_schema() -> dict:
     from cobra_common.yaml_config import integer, mapping_of, number, record
     layer = record({"amplitude": number(0.0, 10.0), "wavelength": number(0.0, 1000.0, exclusive_lo=True),
-                    "octaves": integer(1, 10), "ridged": {"type": "boolean"}})
+                    "octaves": integer(1, 10), "ridged": {"type": "boolean"}},
+                   {"threshold": {**number(0.0), "exclusiveMaximum": 1.0}, "step": number(0.0, 10.0, exclusive_lo=True)})
     terrain = record({"description": {"type": "string"}, "friction": number(0.0, 5.0, exclusive_lo=True),
                       "tilt_deg": number(-45.0, 45.0), "layers": {"type": "array", "items": layer}},
                      {"goal": {"enum": ["any", "downhill"]}})
@@ -197,13 +198,25 @@ def check_seed(seed, name: str = "seed") -> int:
 
 
 def _layers(shape, cell, layers, rng) -> np.ndarray:
+    """The sum of the layers (worlds.yaml: terrains' ``layers``).
+
+    A layer with a ``threshold`` t keeps only the noise above t (of its [0, 1] range) and
+    lays it on flat ground, 0 to ``amplitude``: isolated mounds (boulders). A layer with a
+    ``step`` (m) is rounded to multiples of it: flat terraces and risers ``step`` high, one
+    cell wide (stones with steep sides, stairs)."""
     heights = np.zeros(shape)
     for layer in layers:
         pattern = fbm(shape, cell, layer["wavelength"], rng, octaves=layer["octaves"],
                       ridged=layer["ridged"])
-        if layer["ridged"]:       # crests up, ditches between them, zero mean
+        if "threshold" in layer:  # mounds on flat ground
+            unit = pattern if layer["ridged"] else (pattern + 1.0) / 2.0
+            pattern = np.maximum(unit - layer["threshold"], 0.0) / (1.0 - layer["threshold"])
+        elif layer["ridged"]:     # crests up, ditches between them, zero mean
             pattern = 2.0 * pattern - 1.0
-        heights += layer["amplitude"] * pattern
+        height = layer["amplitude"] * pattern
+        if "step" in layer:
+            height = np.round(height / layer["step"]) * layer["step"]
+        heights += height
     return heights
 
 

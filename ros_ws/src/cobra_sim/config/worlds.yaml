@@ -3,7 +3,10 @@
 # A terrain is a seeded 16 m x 16 m heightfield: the sum of its layers plus an optional
 # tilt. Each layer is fBm Perlin noise (cobra_sim.noise.fbm): amplitude (m, half the
 # peak-to-peak), wavelength (m) of its first octave, octaves, and ridged (crests from
-# 1 - |noise|). friction is the ground's sliding friction (it wins over the shell's).
+# 1 - |noise|); optional: threshold t (keep the noise above t of its [0, 1] range, on flat
+# ground: isolated stones or mounds up to amplitude) and step (m: the layer rounded to
+# terraces with risers that high). friction is the ground's sliding friction (it wins over
+# the shell's).
 # T1-T6 train the gait library (one gait each); T7 and T8 are held out for evaluation and
 # mix features that no single T1-T6 has.
 # Each curriculum terrain's measured winner among the scripted gaits is noted beside it, with

@@ -114,3 +114,30 @@ def test_seed_ranges_are_disjoint_and_held_out():
     assert seed_range("cave_eval") == (0, 4)            # the report's caves
     with pytest.raises(ParamError, match="unknown"):
         seed_range("terrain_test")
+
+
+def test_stone_and_terrace_layers(draft_worlds):
+    """A layer's ``threshold`` lays isolated mounds on flat ground; its ``step`` rounds the layer to
+    terraces with risers ``step`` high."""
+    from cobra_sim import worlds
+    flat = {"amplitude": 0.25, "wavelength": 0.8, "octaves": 1, "ridged": False}
+    draft_worlds({"X1": {"description": "stones", "friction": 1.0, "tilt_deg": 0.0,
+                         "layers": [{**flat, "threshold": 0.6, "step": 0.1}]},
+                  "X2": {"description": "smooth mounds", "friction": 1.0, "tilt_deg": 0.0,
+                         "layers": [{**flat, "threshold": 0.6}]},
+                  "X3": {"description": "the noise alone", "friction": 1.0, "tilt_deg": 0.0, "layers": [flat]}})
+    stones, mounds, plain = (worlds.make_terrain(n, 2).heights for n in ("X1", "X2", "X3"))
+    assert mounds.min() == 0.0 and 0.5 < (mounds == 0.0).mean() < 0.95 and mounds.max() <= 0.25
+    assert np.allclose(stones / 0.1, np.round(stones / 0.1)) and set(np.unique(stones)) >= {0.0, 0.1}
+    assert 0.5 < (stones == 0.0).mean() < 0.98 and stones.max() <= 0.2 + 1e-9   # flat ground between the stones
+    assert plain.min() < -0.05                                  # without a threshold the noise goes both ways
+
+
+@pytest.mark.parametrize("bad", [{"threshold": 1.0}, {"step": 0.0}, {"threshold": -0.1}])
+def test_bad_stone_and_terrace_layers_are_refused(draft_worlds, bad):
+    from cobra_common.yaml_config import ConfigError
+    from cobra_sim import worlds
+    layer = {"amplitude": 0.25, "wavelength": 0.8, "octaves": 1, "ridged": False, **bad}
+    draft_worlds({"X4": {"description": "bad", "friction": 1.0, "tilt_deg": 0.0, "layers": [layer]}})
+    with pytest.raises(ConfigError, match=f"X4.layers.0.{next(iter(bad))}"):
+        worlds.make_terrain("X4", 0)
