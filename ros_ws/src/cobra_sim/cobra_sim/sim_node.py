@@ -1,4 +1,5 @@
-"""/cobra_sim: steps MuJoCo (cobra_sim.core) and publishes the robot's sensors.
+"""/cobra_sim: steps MuJoCo (cobra_sim.core) and publishes the robot's sensors, around its
+ROS-free schedule (cobra_sim.stepper.SimStepper: when to step, what each tick publishes).
 
 Publishes /clock, /joint_states and /imu/data every control tick, /tactile at the tactile rate
 (50 Hz), /odom at ``odom_rate`` (20 Hz: the planner and the policy step need no more), and /map
@@ -41,11 +42,11 @@ from cobra_common.spin_ros import TICK_QOS, LATCHED_QOS, run
 from cobra_common.tick_sync import stamp_ns
 from cobra_joint_ctrl.pid import JointPID, load_gains
 from cobra_sim import ros_io
-from cobra_sim.core import CobraSim, SimulationDiverged
+from cobra_sim.core import CobraSim
+from cobra_sim.stepper import SimStepper
 from cobra_sim.params import ParamError, load_robot_params
 from cobra_sim.worlds import make_world
 
-STALE_NS = 50_000_000     # a command older than 50 ms of sim time is stale (realtime mode)
 LATENCY_WINDOW = 100_000  # ticks whose latency the run's statistics cover (1000 s at 100 Hz)
 
 
@@ -65,8 +66,9 @@ class SimNode(Node):
         """Timing of the run so far (scripts/bench.py stack reads it from the log at exit)."""
         n = min(self.latency_count, LATENCY_WINDOW)                 # the last LATENCY_WINDOW ticks
         lat = self.latencies_ms[:n] if n else np.full(1, np.nan)
-        return {"mode": self.mode, "ticks": self.ticks, "late_ticks": self.late_ticks,
-                "deadline_miss_ratio": self.late_ticks / max(self.ticks, 1),
+        ticks = self.stepper.ticks
+        return {"mode": self.mode, "ticks": ticks, "late_ticks": self.late_ticks,
+                "deadline_miss_ratio": self.late_ticks / max(ticks, 1),
                 "latency_ms_p50": float(np.percentile(lat, 50)), "latency_ms_p99": float(np.percentile(lat, 99)),
                 "bad_commands": self.bad_commands, "republished_ticks": self.republished,
                 **(self.stall.counters(time.monotonic()) if self.mode == "lockstep" else {})}
@@ -135,10 +137,6 @@ class SimNode(Node):
         self.create_subscription(JointState, Topic.JOINT_COMMANDS, self.health.guard(Topic.JOINT_COMMANDS, self.on_command),
                                  TICK_QOS)
 
-        self.ticks = 0
-        self.effort = np.zeros(self.n)
-        self.command_ns = None          # stamp of the command being held (realtime)
-        self.stale_reported = False
         self.bad_commands = 0
         self.republished = 0             # lockstep: ticks after t = 0 published again (nobody answered)
         self.sent = []                   # lockstep: what the last two ticks published, to re-publish
@@ -151,7 +149,8 @@ class SimNode(Node):
         self.latency_count = 0
         self.late_ticks = 0              # realtime: ticks that ran more than a period late
         self.last_tick_wall = None
-        self.hold = JointPID(self.n, load_gains(self.n))
+        self.stepper = SimStepper(self.sim, self.mode, self.odom_every, self.tactile_every,
+                                  JointPID(self.n, load_gains(self.n)))
         self.pub_map.publish(ros_io.occupancy_msg(0, self.world.traversability_grid()))
         self.viewer, self.viewer_synced = None, 0.0
         if g("viewer"):
@@ -171,7 +170,7 @@ class SimNode(Node):
     # ----------------------------------------------------------------- sim -> ROS
     @property
     def now_ns(self) -> int:
-        return self.ticks * self.tick_ns
+        return self.stepper.now_ns
 
     def publish_state(self, republish: bool = False) -> None:
         """Publish tick t. ``republish`` (lockstep, nobody answered): the tick before and this
@@ -187,7 +186,8 @@ class SimNode(Node):
             if self.last_odom is not None and not any(pub is self.pub_odom for sent in self.sent for pub, _ in sent):
                 self.pub_odom.publish(self.last_odom)   # the newest /odom, for a /local_nav started again
             return
-        ns, sim = self.now_ns, self.sim
+        tick, sim = self.stepper.tick(), self.sim
+        ns = tick.ns
         # /joint_states first: it is what the controllers answer, so it starts the tick's
         # critical path; the rest of the tick's messages follow while they compute.
         sent = [(self.pub_joints, ros_io.joint_state_msg(ns, sim.joint_positions(), sim.joint_velocities(),
@@ -198,13 +198,13 @@ class SimNode(Node):
         if len(self.published_at) > 200:
             del self.published_at[min(self.published_at)]
         sent.append((self.pub_clock, ros_io.clock_msg(ns)))
-        if self.ticks % self.odom_every == 0:
+        if tick.odom:
             pos, yaw = sim.robot_pose()
             lin, rate = sim.robot_velocity()
             self.last_odom = ros_io.odom_msg(ns, pos, yaw, lin, rate)
             sent.append((self.pub_odom, self.last_odom))
         sent.append((self.pub_imu, ros_io.imu_msg(ns, sim.imu())))
-        if self.ticks % self.tactile_every == 0:
+        if tick.tactile:
             sent.append((self.pub_tactile, ros_io.tactile_msg(ns, sim.taxel_positions(), sim.tactile(), self.links)))
         for pub, msg in sent[1:]:
             pub.publish(msg)
@@ -222,20 +222,26 @@ class SimNode(Node):
         except Exception as exc:        # no GL, no GLFW: the sim runs on without a window
             self.get_logger().warn(f"viewer: could not open MuJoCo's viewer ({exc}); running without it")
 
-    def advance(self, effort: np.ndarray) -> None:
-        try:
-            self.sim.step(effort)
-        except SimulationDiverged as exc:
-            self.get_logger().error(str(exc))
-            self.hold.reset(self.sim.joint_positions())
+    def step(self) -> None:
+        """Step the sim if its schedule says so (SimStepper.update), report a divergence or a
+        hold, and publish the next tick."""
+        t = self.stepper.update()
+        if t is None:
+            return
+        if t.diverged is not None:
+            self.get_logger().error(t.diverged)
             self.health.counters["divergences"] = self.sim.divergences
             self.health.set(WARN, f"simulation diverged {self.sim.divergences} time(s); the last at "
-                                  f"t={self.now_ns / 1e9:.2f} s, put back in its last safe state")
-        self.ticks += 1
+                                  f"t={(t.ns - self.tick_ns) / 1e9:.2f} s, put back in its last safe state")
+        if t.hold == "stale":
+            self.health.set(WARN, "no /joint_commands in the last 50 ms of sim time: holding position")
+        elif t.hold == "fresh":
+            self.health.set(OK, "commands fresh again")
         if self.viewer is not None and time.monotonic() - self.viewer_synced > 1 / 30:
             if self.viewer.is_running():
                 self.viewer.sync()
             self.viewer_synced = time.monotonic()
+        self.publish_state()
 
     # ----------------------------------------------------------------- ROS -> sim
     def parse_command(self, msg: JointState) -> np.ndarray:
@@ -261,8 +267,8 @@ class SimNode(Node):
             if self.stall.since is not None:  # the tick had waited: the stall (if it was one) is over
                 self.stall.done(time.monotonic())
                 self.health.report_stall(self.stall, time.monotonic())
-            self.advance(effort)
-            self.publish_state()
+            self.stepper.put(ns, effort)
+            self.step()
         else:
             if ns > self.now_ns:
                 self.bad_commands += 1
@@ -272,8 +278,7 @@ class SimNode(Node):
             sent = self.published_at.pop(ns, None)
             if sent is not None:
                 self.record_latency(sent)
-            if self.command_ns is None or ns >= self.command_ns:
-                self.effort, self.command_ns = effort, ns
+            self.stepper.put(ns, effort)       # the newest is held (SimStepper)
 
     def watchdog(self) -> None:
         """Lockstep: re-publish tick t while nobody answers it (a subscriber that joined late
@@ -285,7 +290,7 @@ class SimNode(Node):
         if waited < 0.2:
             return
         self.publish_state(republish=True)
-        if self.ticks > 0:                    # (t = 0 waits for a goal: not a lost message)
+        if self.stepper.ticks > 0:            # (t = 0 waits for a goal: not a lost message)
             self.republished += 1
             self.health.counters["republished_ticks"] = self.republished
         self.stall.wait(f"/joint_commands stamped t={self.now_ns / 1e9:.2f} s", self.waiting_since)
@@ -302,22 +307,7 @@ class SimNode(Node):
         if self.last_tick_wall is not None and now - self.last_tick_wall > 2 * period:
             self.late_ticks += 1                 # this tick came a whole period late
         self.last_tick_wall = now
-        fresh = self.command_ns is not None and self.now_ns - self.command_ns <= STALE_NS
-        if fresh:
-            effort = self.effort
-            if self.stale_reported:
-                self.health.set(OK, "commands fresh again")
-                self.stale_reported = False
-        else:
-            if not self.stale_reported:
-                self.health.set(WARN, "no /joint_commands in the last 50 ms of sim time: holding position")
-                self.stale_reported = True
-                self.hold.reset(sim.joint_positions())
-            effort = self.hold.update(self.hold.target, sim.joint_positions(), sim.joint_velocities(),
-                                      sim.control_dt)
-        self.advance(effort)
-        self.publish_state()
-
+        self.step()
 
 def main():
     run(SimNode, "cobra_sim", (ParamError, ValueError))

@@ -12,7 +12,7 @@ stepped in the order the lockstep stack runs them. Tick k (t = k x 10 ms):
    ``update()`` pairs them and answers, the same schedule the node runs);
 4. /joint_ctrl answers with the PID effort toward /joint_targets(t - target_delay_ticks)
    (JointCtrl, the node's core, pairs them);
-5. /cobra_sim steps the physics with that effort to t + 10 ms.
+5. /cobra_sim steps the physics with that effort to t + 10 ms (SimStepper, the node's schedule).
 
 Orientations go through the same quaternions as the messages (yaw -> (z, w) -> yaw), and the
 taxel forces through the PointCloud2's float32, so the numbers the cores see are the ones the
@@ -92,6 +92,7 @@ class InProcessStack:
         from cobra_planner.costmap import Costmap
         from cobra_planner.navigator import NavConfig, Navigator
         from cobra_sim.core import CobraSim
+        from cobra_sim.stepper import SimStepper
         from cobra_sim.params import load_robot_params
         from cobra_sim.worlds import make_world
         sim_p = node_parameters("cobra_sim", "cobra_sim", "cobra_sim.yaml")
@@ -117,24 +118,24 @@ class InProcessStack:
         pid_p = node_parameters("cobra_joint_ctrl", "joint_ctrl", "pid.yaml")
         self.ctrl = JointCtrl(JointPID(n, load_gains(n)), lockstep=True,
                               delay=int(pid_p.get("target_delay_ticks", 1)))
-        self.k = 0
+        self.stepper = SimStepper(self.sim, "lockstep", self.odom_every, self.tactile_every)
         self.waypoint = None
         self.status = None
 
     def run(self, time_limit: float, record: bool = True) -> CaveRun:
-        from cobra_sim.core import SimulationDiverged
         out = CaveRun(self.cave_seed, self.policy_name, tuple(self.goal))
         sim, nav = self.sim, self.nav
         nav.set_goal(self.goal[0], self.goal[1], 0.0)      # planned from the first /odom's pose
         last_xyz, falling = None, False
         limit_ticks = int(round(time_limit * 1e9 / self.tick_ns))
-        while self.k <= limit_ticks:
-            ns = self.k * self.tick_ns
+        tick = self.stepper.tick()
+        while self.stepper.ticks <= limit_ticks:
+            ns = tick.ns
             q, qd = sim.joint_positions(), sim.joint_velocities()
-            if self.k % self.tactile_every == 0:
+            if tick.tactile:
                 self.core.put("tactile", ns, sim.tactile().astype(np.float32))
             odom = None
-            if self.k % self.odom_every == 0:
+            if tick.odom:
                 pos, yaw = sim.robot_pose()
                 odom = (float(pos[0]), float(pos[1]), float(pos[2]), msg_yaw(yaw))
                 wp, st = nav.update(odom[0], odom[1], odom[3])
@@ -187,12 +188,10 @@ class InProcessStack:
                 out.reason = f"/joint_ctrl waits for {wait.what}"
                 break
             effort = done[-1].effort
-            # /cobra_sim
-            try:
-                sim.step(effort)
-            except SimulationDiverged:           # /cobra_sim logs it and goes on from the reset state
-                out.diverged += 1
-            self.k += 1
+            # /cobra_sim: steps on the command stamped t (a divergence: it goes on from the reset state)
+            self.stepper.put(ns, effort)
+            tick = self.stepper.update()
+            out.diverged += tick.diverged is not None
         else:
             out.reason, out.time_s = "time limit", time_limit
         return out
