@@ -49,6 +49,7 @@ class CobraSim:
         self.n_joints = self.params.n_joints
         self.substeps = self.params.substeps
         self.control_dt = self.params.control_dt
+        self.tactile_every = self.ticks_per(self.params.simulation["tactile_rate"])   # /tactile's cadence
         r = self.params.robot
         self.torque_limit = r["torque_limit"]
         self.no_load_speed = r["no_load_speed"]
@@ -113,6 +114,10 @@ class CobraSim:
         d = self.data
         self._safe = (d.time, d.qpos.copy(), d.act.copy())
         self._ticks_since_safe = 0
+
+    def ticks_per(self, rate: float) -> int:
+        """Control ticks between two messages at ``rate`` (Hz), at least 1."""
+        return max(1, int(round(self.params.simulation["control_rate"] / rate)))
 
     # ------------------------------------------------------------------ stepping
     def clamp_effort(self, effort: np.ndarray) -> np.ndarray:

@@ -133,8 +133,7 @@ class CobraTerrainEnv(gym.Env):
             "state": spaces.Box(-np.inf, np.inf, shape=(mdp.STATE_DIM,), dtype=np.float32),
             "tactile": spaces.Box(0.0, np.inf, shape=(n_tax,), dtype=np.float32),
         })
-        sim_cfg = self.params.simulation
-        self.tactile_every = max(1, int(round(sim_cfg["control_rate"] / sim_cfg["tactile_rate"])))
+        self.tactile_every = self.sim.tactile_every
         self.dt = self.sim.control_dt
         self._renderer = None
         self._renderer_model = None

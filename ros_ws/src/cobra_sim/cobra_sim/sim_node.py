@@ -122,8 +122,6 @@ class SimNode(Node):
         self.start = (default[0] if math.isnan(sx) else sx, default[1] if math.isnan(sy) else sy, g("start_yaw"))
         self.sim.reset(*self.start)
         self.tick_ns = int(round(self.sim.control_dt * 1e9))
-        self.tactile_every = max(1, int(round(params.simulation["control_rate"] / params.simulation["tactile_rate"])))
-        self.odom_every = max(1, int(round(params.simulation["control_rate"] / g("odom_rate"))))
         self.n = self.sim.n_joints
         self.links = self.sim.layout.link.astype(np.uint16)
 
@@ -149,15 +147,14 @@ class SimNode(Node):
         self.latency_count = 0
         self.late_ticks = 0              # realtime: ticks that ran more than a period late
         self.last_tick_wall = None
-        self.stepper = SimStepper(self.sim, self.mode, self.odom_every, self.tactile_every,
-                                  JointPID(self.n, load_gains(self.n)))
+        self.stepper = SimStepper(self.sim, self.mode, g("odom_rate"), JointPID(self.n, load_gains(self.n)))
         self.pub_map.publish(ros_io.occupancy_msg(0, self.world.traversability_grid()))
         self.viewer, self.viewer_synced = None, 0.0
         if g("viewer"):
             self.open_viewer()
         self.get_logger().info(
             f"{self.world.name} ({self.world.description}), start {self.start}, mode {self.mode}, "
-            f"tick {self.sim.control_dt * 1e3:.1f} ms, /tactile every {self.tactile_every} ticks")
+            f"tick {self.sim.control_dt * 1e3:.1f} ms, /tactile every {self.stepper.tactile_every} ticks")
         self.stall = self.health.stall_clock("a tick's /joint_commands")
         if self.mode == "lockstep":
             self.warned_at = 0.0

@@ -3,7 +3,7 @@ sim_node.py wraps and what the in-process cave evaluation (cobra_bringup.evaluat
 drives, so both run the same code.
 
 ``tick()`` is the tick now due, with the flags of what goes out at it (/joint_states, /clock
-and /imu/data every tick; /odom every ``odom_every`` ticks, /tactile every ``tactile_every``).
+and /imu/data every tick; /odom at ``odom_rate``, /tactile at the sim's tactile rate).
 ``put(ns, effort)`` hands it a validated command (efforts in joint order, N·m), ``update()``
 steps when it should and returns the next tick, or None while it waits:
 - lockstep: the sim steps on the command stamped with the tick now due, and on nothing else
@@ -39,14 +39,13 @@ class Tick:
 
 
 class SimStepper:
-    def __init__(self, sim: CobraSim, mode: str = "lockstep", odom_every: int = 5, tactile_every: int = 2,
-                 hold: JointPID | None = None):
+    def __init__(self, sim: CobraSim, mode: str = "lockstep", odom_rate: float = 20.0, hold: JointPID | None = None):
         if mode not in MODES:
             raise ValueError(f"mode: expected one of {MODES}, got {mode!r}")
         if mode == "realtime" and hold is None:
             raise ValueError("realtime: a hold PID is needed for stale commands")
         self.sim, self.mode, self.hold = sim, mode, hold
-        self.odom_every, self.tactile_every = max(1, int(odom_every)), max(1, int(tactile_every))
+        self.odom_every, self.tactile_every = sim.ticks_per(odom_rate), sim.tactile_every
         self.tick_ns = int(round(sim.control_dt * 1e9))
         self.ticks = 0
         self.command: tuple[int, np.ndarray] | None = None     # (stamp, effort)

@@ -12,7 +12,7 @@ from cobra_sim.stepper import STALE_NS, SimStepper
 def stepper(world, mode, **kw):
     sim = CobraSim(world)
     sim.reset(0.0, 0.0, 0.0)
-    return SimStepper(sim, mode, odom_every=5, tactile_every=2, hold=JointPID(11, load_gains(11)), **kw)
+    return SimStepper(sim, mode, odom_rate=20.0, hold=JointPID(11, load_gains(11)), **kw)   # every 5th tick
 
 
 def test_lockstep_steps_on_the_command_of_the_tick_due_and_nothing_else(flat_world):

@@ -103,9 +103,6 @@ class InProcessStack:
         self.cave_seed, self.policy_name = cave_seed, policy
         self.sim.reset(float(start[0]), float(start[1]), 0.0)
         self.tick_ns = int(round(self.sim.control_dt * 1e9))
-        rate = params.simulation["control_rate"]
-        self.tactile_every = max(1, int(round(rate / params.simulation["tactile_rate"])))
-        self.odom_every = max(1, int(round(rate / sim_p["odom_rate"])))
         nav_p = node_parameters("cobra_planner", "planner", "planner.yaml")
         self.nav = Navigator(NavConfig(**nav_p))
         grid = self.world.traversability_grid()
@@ -118,7 +115,7 @@ class InProcessStack:
         pid_p = node_parameters("cobra_joint_ctrl", "joint_ctrl", "pid.yaml")
         self.ctrl = JointCtrl(JointPID(n, load_gains(n)), lockstep=True,
                               delay=int(pid_p.get("target_delay_ticks", 1)))
-        self.stepper = SimStepper(self.sim, "lockstep", self.odom_every, self.tactile_every)
+        self.stepper = SimStepper(self.sim, "lockstep", sim_p["odom_rate"])
         self.waypoint = None
         self.status = None
 
@@ -154,7 +151,7 @@ class InProcessStack:
                 xyz = np.array(odom[:3])
                 if last_xyz is not None:
                     out.path_m += float(np.hypot(*(xyz[:2] - last_xyz[:2])))
-                    vz = (xyz[2] - last_xyz[2]) / (self.odom_every * self.tick_ns / 1e9)
+                    vz = (xyz[2] - last_xyz[2]) / (self.stepper.odom_every * self.tick_ns / 1e9)
                     if vz < -FALL_SPEED and not falling:
                         out.falls += 1
                     falling = vz < -FALL_SPEED
