@@ -79,6 +79,24 @@ def test_library_warmup_holds_one_gait_for_the_whole_body(library):
     assert any(len(set(row)) > 1 for row in acts) and acts.min() >= 0 and acts.max() <= 5
 
 
+def test_tilt_switch_warmup_runs_the_switch_with_its_gaits_by_name(library, monkeypatch):
+    """warmup tilt_switch: oracle.TiltSwitch, its two gaits named in the env's library: a body
+    tilted less than the threshold is on the level gait, past it on the tilted one."""
+    from cobra_local_nav.learning import oracle
+    from cobra_local_nav.learning.rollout import RolloutWorker
+    spec = {"id": "CobraAdaptive-v0", "kwargs": {"library_dir": library, "terrain": "T1", "episode_time": 20.0}}
+    switch = {"tilted": "M5", "level": "M2", "threshold_deg": 15.0, "smoothing": 0.0}
+    worker = RolloutWorker(spec, {"kind": "adaptors", "arch": "central"}, seed=0, warmup_noise=0.0,
+                           warmup_switch=switch)
+    monkeypatch.setattr(oracle, "body_tilt", lambda points: 5.0)
+    assert (worker.collect(3, "tilt_switch")["batch"]["act"] == 1).all()          # M2, level
+    monkeypatch.setattr(oracle, "body_tilt", lambda points: 30.0)
+    assert (worker.collect(2, "tilt_switch")["batch"]["act"] == 4).all()          # M5, tilted
+    bad = RolloutWorker(spec, {"kind": "adaptors", "arch": "central"}, seed=0, warmup_switch={**switch, "level": "M9"})
+    with pytest.raises(ValueError, match="not in the env's library"):
+        bad.collect(1, "tilt_switch")
+
+
 def test_library_warmup_on_the_softmax_mixing_is_one_hot_logits(library):
     from cobra_local_nav.learning.rollout import RolloutWorker
     spec = {"id": "CobraAdaptive-v0", "kwargs": {"library_dir": library, "terrain": "T1", "episode_time": 20.0,

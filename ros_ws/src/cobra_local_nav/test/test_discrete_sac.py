@@ -123,3 +123,23 @@ def test_the_critic_option_must_match_the_critic_module():
         DiscreteSACConfig(critic="both")
     with pytest.raises(ValueError, match="others"):
         DiscreteSACConfig(critic="joint", others="all")
+
+
+def test_cloning_learns_the_teachers_choices_and_stays_in_the_actor_loss():
+    """clone_update: cross-entropy on a teacher's choices (head 0 picks the context, head 1 the
+    next one) makes the argmax the teacher's; update(demo=...) keeps the cloning in eq. 12 and
+    holds the clone where the critics have nothing to say (zero reward)."""
+    torch.manual_seed(3)
+    sac = DiscreteSAC(Heads(3), lambda: Heads(3), K, M, DiscreteSACConfig(lr=3e-3))
+    batch, obs, c = bandit_batch(512)
+    teacher = torch.stack([c, (c + 1) % 3], -1)
+    demo = {"obs": obs, "act": teacher}
+    first = sac.clone_loss(obs, teacher).item()
+    for _ in range(200):
+        loss = sac.clone_update(demo)
+    assert loss < 0.2 * first
+    assert torch.equal(sac.act(obs, deterministic=True), teacher)
+    batch["rew"] = torch.zeros_like(batch["rew"])
+    for _ in range(50):
+        sac.update(batch, demo=demo, bc_weight=1.0)
+    assert torch.equal(sac.act(obs, deterministic=True), teacher)

@@ -1,6 +1,7 @@
 """The per-patch oracle (cobra_local_nav.learning.oracle): on a patchwork, the library gait of
 the curriculum terrain under the body (whole) or under each joint."""
 
+import numpy as np
 import pytest
 import yaml
 
@@ -49,3 +50,40 @@ def test_the_oracle_picks_the_gait_of_the_patch_under_the_body_or_each_joint(pat
     assert kind_at_com(env) == patches.kind_at(x, y)
     with pytest.raises(ValueError, match="per"):
         PatchOracle(library, "link")
+
+
+def test_body_tilt_is_the_slope_of_the_plane_through_the_links():
+    from cobra_local_nav.learning.oracle import body_tilt
+    x, y = np.meshgrid(np.linspace(0, 1.6, 4), np.linspace(-0.2, 0.2, 3))
+    for deg, axis in ((0.0, 0), (20.0, 0), (35.0, 1)):
+        z = np.tan(np.radians(deg)) * (x if axis == 0 else y)
+        assert body_tilt(np.c_[x.ravel(), y.ravel(), z.ravel() + 0.3]) == pytest.approx(deg, abs=1e-9)
+
+
+class TiltedBody:
+    """An env whose links lie on a plane tilted by ``deg`` degrees (sim.link_positions)."""
+
+    def __init__(self):
+        self.deg = 0.0
+        self.unwrapped = self
+        self.sim = self
+        self.n_joints = 11
+
+    def link_positions(self):
+        x = np.linspace(0.0, 1.7, 12)
+        return np.c_[x, 0.1 * np.sin(x), np.tan(np.radians(self.deg)) * x]
+
+
+def test_the_tilt_switch_follows_the_smoothed_tilt_and_forgets_it_on_reset():
+    from cobra_local_nav.learning.oracle import TiltSwitch
+    env, switch = TiltedBody(), TiltSwitch(tilted=4, level=5, threshold_deg=15.0, smoothing=0.5)
+    assert (switch(env, None) == 5).all() and switch(env, None).shape == (11,)
+    env.deg = 20.0                                    # smoothed: 10 degrees, then 15, then 17.5
+    assert switch(env, None)[0] == 5 and switch(env, None)[0] == 5 and switch(env, None)[0] == 4
+    env.deg = 0.0
+    assert switch(env, None)[0] == 5                  # 8.75
+    env.deg = 20.0
+    switch.reset()
+    assert (switch(env, None) == 4).all()             # no memory of the level ground
+    with pytest.raises(ValueError, match="threshold_deg"):
+        TiltSwitch(0, 1, threshold_deg=95.0)

@@ -62,6 +62,18 @@ def test_the_target_entropy_can_keep_the_warm_starts_noise(tmp_path):
         TrainConfig.from_dict({"algo": "discrete_sac", "warmup_entropy": True})
 
 
+def test_the_tilt_switch_warmup_and_its_switch_are_checked():
+    cfg = TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "bc_updates": 5, "bc_weight": 0.5,
+                                 "switch": {"threshold_deg": 20.0}})
+    assert cfg.switch == {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 20.0, "smoothing": 0.5}
+    with pytest.raises(ValueError, match="switch takes the keys"):
+        TrainConfig.from_dict({"algo": "discrete_sac", "switch": {"angle": 20.0}})
+    with pytest.raises(ValueError, match="threshold_deg"):
+        TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "switch": {"threshold_deg": 0.0}})
+    with pytest.raises(ValueError, match="warmup must be one of"):
+        TrainConfig.from_dict({"algo": "sac", "warmup": "tilt_switch"})
+
+
 def test_a_kill_during_a_checkpoint_save_leaves_the_last_one_whole(tmp_path, monkeypatch):
     """Checkpoints are written to a .tmp folder and renamed: a save that dies half-way (here:
     the replay write raises, as a kill would end it) leaves ``latest`` on the previous one,

@@ -275,11 +275,12 @@ class Workers:
     local cluster or the one at ``address``, each on a node with ``resource`` when given."""
 
     def __init__(self, env_spec, actor_spec: dict, seed, n: int, address: str | None = None,
-                 warmup_noise: float = 0.1, warmup_hold: int = 10, resource: str | None = None):
+                 warmup_noise: float = 0.1, warmup_hold: int = 10, resource: str | None = None,
+                 warmup_switch: dict | None = None):
         self.ray = None
         self.nodes: dict[int, str | None] = {}
         if n == 0:
-            self.local = RolloutWorker(env_spec, actor_spec, seed, 0, warmup_noise, warmup_hold)
+            self.local = RolloutWorker(env_spec, actor_spec, seed, 0, warmup_noise, warmup_hold, warmup_switch)
             return
         connect(address, n, resource)
         import ray
@@ -287,7 +288,7 @@ class Workers:
         self.where = _where(address)
         self.weights = None                      # (object ref, version) of the last push
         cls = ray_worker_class(resource)
-        self.actors = [cls.remote(env_spec, actor_spec, seed, i, warmup_noise, warmup_hold) for i in range(n)]
+        self.actors = [cls.remote(env_spec, actor_spec, seed, i, warmup_noise, warmup_hold, warmup_switch) for i in range(n)]
         self.pending = {}
         self.restarts = 0
         # worker index -> the incarnation last heard from; asked now, so that a worker killed

@@ -21,6 +21,11 @@ choices a_-j as replayed (``others: replay``, MADDPG's form) or drawn from the c
 (``others: policy``, COMA's), eq. 12 per head:
     J_pi = sum_j sum_g pi_j(g|o_j) [alpha log pi_j(g|o_j) - min_i Q_i(s, a_-j, a_j = g)].
 
+The cloned warm start (TrainConfig ``bc_updates``, ``bc_weight``): the actor learns a teacher's
+choices on its warm-up data by cross-entropy, J_BC = -sum_j log pi_j(a_j^teacher | o_j), first
+alone (``clone_update``), then as ``bc_weight`` x J_BC added to eq. 12 on a batch of that data
+while the replay keeps it (``update(demo=...)``), as the continuous SAC does (sac.py).
+
 ``target_entropy_fraction`` sets H_target = fraction * log m per head. Near 1 (the maximum,
 log m) the temperature grows without bound when few actions are good, as others have
 reported; the fraction is a config value chosen by a measured sweep (README "Learning").
@@ -119,11 +124,25 @@ class DiscreteSAC:
             probs, _ = self.policy(obs_actor)
             return probs.argmax(-1) if deterministic else torch.distributions.Categorical(probs=probs).sample()
 
-    def update(self, batch: dict, actor: bool = True) -> dict:
+    def clone_loss(self, obs_actor, act) -> torch.Tensor:
+        """J_BC: the mean over the batch of -sum_j log pi_j(a_j | o_j), the teacher's choices ``act`` (B, K)."""
+        _, logp = self.policy(obs_actor)
+        return -logp.gather(-1, act.long()[..., None]).squeeze(-1).sum(-1).mean()
+
+    def clone_update(self, batch: dict) -> float:
+        """One behaviour-cloning step on the batch's choices (the warm start from a teacher's data)."""
+        loss = self.clone_loss(batch["obs"], batch["act"])
+        self.actor_opt.zero_grad()
+        loss.backward()
+        self.actor_opt.step()
+        return loss.item()
+
+    def update(self, batch: dict, actor: bool = True, demo: dict | None = None, bc_weight: float = 0.0) -> dict:
         """batch: obs_actor, obs_critic, act (B, K) long, rew (B,), next_obs_actor,
         next_obs_critic, done (B,). Without the _actor/_critic keys, obs and next_obs serve
         both (the actor module then picks its own part, as the Adaptors do). ``actor=False``
-        updates the critics only (the warm start: they learn the warm-up data's values first)."""
+        updates the critics only (the warm start: they learn the warm-up data's values first).
+        With a ``demo`` batch (the teacher's warm-up data), the actor loss adds ``bc_weight`` x J_BC."""
         if "obs_actor" not in batch:
             batch = {**batch, "obs_actor": batch["obs"], "obs_critic": batch["obs"],
                      "next_obs_actor": batch["next_obs"], "next_obs_critic": batch["next_obs"]}
@@ -153,7 +172,8 @@ class DiscreteSAC:
         self.critic_opt.step()
         stats = {"critic_loss": critic_loss.item()}
         if actor:
-            stats.update(self._actor_update(batch["obs_actor"], s, a, alpha))
+            bc = None if demo is None or bc_weight <= 0 else (demo["obs"], demo["act"], bc_weight)
+            stats.update(self._actor_update(batch["obs_actor"], s, a, alpha, bc))
         with torch.no_grad():
             for net, tgt in ((self.q1, self.q1_t), (self.q2, self.q2_t)):
                 for p, pt in zip(net.parameters(), tgt.parameters()):
@@ -161,7 +181,7 @@ class DiscreteSAC:
         self.updates += 1
         return {**stats, "alpha": self.alpha}
 
-    def _actor_update(self, obs_actor, obs_critic, act, alpha) -> dict:
+    def _actor_update(self, obs_actor, obs_critic, act, alpha, bc=None) -> dict:
         probs, logp = self.policy(obs_actor)                               # eq. 12
         with torch.no_grad():                                              # (B, K, m) either way
             if self.joint:
@@ -171,8 +191,9 @@ class DiscreteSAC:
             else:
                 q = torch.min(self.q1(obs_critic), self.q2(obs_critic))
         actor_loss = (probs * (alpha * logp - q)).sum(-1).sum(-1).mean()
+        loss = actor_loss if bc is None else actor_loss + bc[2] * self.clone_loss(bc[0], bc[1])
         self.actor_opt.zero_grad()
-        actor_loss.backward()
+        loss.backward()
         self.actor_opt.step()
         entropy = -(probs.detach() * logp.detach()).sum(-1)               # (B, K)
         alpha_loss = (self.log_alpha * (entropy - self.target_entropy)).mean()   # eq. 11

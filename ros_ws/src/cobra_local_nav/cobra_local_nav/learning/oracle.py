@@ -11,6 +11,12 @@ body, and picks that terrain's gait:
   per-joint choice the Adaptors make.
 It is privileged (it reads the world), so it is a yardstick, not a policy to ship: the Adaptors
 are worth training where no single gait is within 10 % of it.
+
+``TiltSwitch`` reads no map: the whole body on one gait while the body lies tilted, another
+while it lies level. The tilt is what the IMU and the joint encoders give (the plane through
+the link positions), so it is proprioception, not privilege: on draft 2 of the patchwork it is
+level with the oracle (results/terrain_design/patchwork/adhoc/README.md), and it is the
+teacher of phase 2's cloned warm start (TrainConfig.warmup ``tilt_switch``).
 """
 
 from __future__ import annotations
@@ -81,3 +87,35 @@ class OneGait:
 
     def __call__(self, env, obs) -> np.ndarray:
         return np.full(env.unwrapped.sim.n_joints, self.i, np.int64)
+
+
+def body_tilt(points: np.ndarray) -> float:
+    """Degrees: the tilt from the horizontal of the plane z = a x + b y + c fitted (least
+    squares) through ``points`` (N, 3), e.g. the link positions. A straight body leaves the slope
+    across it undetermined (the fit's answer there is noise): the switch of the measurements
+    used it as it is, and so does the teacher."""
+    a = np.c_[points[:, 0], points[:, 1], np.ones(len(points))]
+    gx, gy, _ = np.linalg.lstsq(a, points[:, 2], rcond=None)[0]
+    return float(np.degrees(np.arctan(np.hypot(gx, gy))))
+
+
+class TiltSwitch:
+    """run_episodes policy on CobraAdaptive-v0 (onehot): every joint on gait ``tilted`` while the
+    body's tilt (body_tilt of the link positions, smoothed over policy steps: t <- s t + (1 - s)
+    tilt) exceeds ``threshold_deg``, else on gait ``level``. Stateful: ``reset()`` per episode."""
+
+    def __init__(self, tilted: int, level: int, threshold_deg: float = 15.0, smoothing: float = 0.5):
+        if not 0.0 < threshold_deg < 90.0 or not 0.0 <= smoothing < 1.0:
+            raise ValueError(f"tilt switch: threshold_deg in (0, 90) and smoothing in [0, 1), got "
+                             f"{threshold_deg!r}, {smoothing!r}")
+        self.tilted, self.level, self.threshold, self.smoothing = int(tilted), int(level), threshold_deg, smoothing
+        self.tilt = None
+
+    def reset(self) -> None:
+        self.tilt = None
+
+    def __call__(self, env, obs) -> np.ndarray:
+        sim = env.unwrapped.sim
+        tilt = body_tilt(sim.link_positions())
+        self.tilt = tilt if self.tilt is None else self.smoothing * self.tilt + (1.0 - self.smoothing) * tilt
+        return np.full(sim.n_joints, self.tilted if self.tilt > self.threshold else self.level, np.int64)

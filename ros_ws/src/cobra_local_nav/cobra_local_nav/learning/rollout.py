@@ -76,7 +76,7 @@ def swap_gaits(rng, selection: np.ndarray, m: int, noise: float) -> np.ndarray:
 
 class RolloutWorker:
     def __init__(self, env_spec: dict, actor_spec: dict, seed: int, worker_id: int = 0,
-                 warmup_noise: float = 0.1, warmup_hold: int = 10):
+                 warmup_noise: float = 0.1, warmup_hold: int = 10, warmup_switch: dict | None = None):
         torch.set_num_threads(1)
         self.env = make_env(env_spec)
         self.discrete = actor_spec["kind"] == "adaptors"
@@ -96,6 +96,7 @@ class RolloutWorker:
         self.episode_seed = int(self.rng.integers(2**31))
         self.warmup_noise = float(warmup_noise)
         self.warmup_hold = int(warmup_hold)
+        self.warmup_switch = warmup_switch     # "tilt_switch": oracle.TiltSwitch's kwargs, gaits by name
         self.teacher = None
         self.gait_teachers = {}
         noise = actor_spec.get("noise", "white")
@@ -120,7 +121,9 @@ class RolloutWorker:
         on the chosen gait and -1 elsewhere); for SAC, ``scripted_<gait>``: that
         scripted gait steered toward the goal (episodes.SteeredGait, the teacher of the
         behaviour-cloning start), or a shipped library gait ``M<i>`` (the curriculum's next
-        round), plus Gaussian noise of std ``warmup_noise``, in [-1, 1]."""
+        round), plus Gaussian noise of std ``warmup_noise``, in [-1, 1]; on CobraAdaptive-v0,
+        ``tilt_switch``: oracle.TiltSwitch (the whole body on one gait when tilted, another when
+        level; the cloned warm start's teacher), each joint swapped as for ``library``."""
         if warmup == "base":            # a residual action: the base gait, plus noise
             return np.clip(self.rng.normal(0.0, self.warmup_noise, self.act_dim), -1.0, 1.0)
         if warmup == "random":
@@ -142,6 +145,11 @@ class RolloutWorker:
             logits = -np.ones((n, m))                   # the softmax ablation: the same choices
             logits[np.arange(n), sel] = 1.0             # as (nearly) one-hot logits, in [-1, 1]
             return logits.reshape(-1)
+        if warmup == "tilt_switch":
+            if self.teacher is None:
+                self.teacher = self._tilt_switch()
+            sel = self.teacher(self.env, None)
+            return swap_gaits(self.rng, sel, int(self.nvec[0]), self.warmup_noise).astype(np.float64)
         if self.teacher is None:
             self.teacher = self._teacher(warmup)
         return np.clip(self.teacher(self.obs) + self.rng.normal(0.0, self.warmup_noise, self.act_dim), -1.0, 1.0)
@@ -159,6 +167,21 @@ class RolloutWorker:
             self.gait_teachers[warmup] = load_teacher(warmup, self.env)
         actor = self.gait_teachers[warmup]
         return lambda obs: act(actor, obs, deterministic=True)
+
+    def _tilt_switch(self):
+        """oracle.TiltSwitch from ``warmup_switch`` ({tilted, level: gait names of the env's
+        library, threshold_deg, smoothing}): a fresh one per episode."""
+        from cobra_local_nav.learning.oracle import TiltSwitch
+        if not self.discrete or self.warmup_switch is None:
+            raise ValueError("warmup 'tilt_switch' needs the Adaptors' onehot env (CobraAdaptive-v0) and its "
+                             "switch (TrainConfig.switch)")
+        names = [g.name for g in self.env.get_wrapper_attr("library")]
+        sw = dict(self.warmup_switch)
+        for key in ("tilted", "level"):
+            if sw[key] not in names:
+                raise ValueError(f"switch: {key} gait {sw[key]!r} is not in the env's library {names}")
+            sw[key] = names.index(sw[key])
+        return TiltSwitch(**sw)
 
     def set_weights(self, tensors: dict, version: int) -> int:
         self.actor.load_state_dict(tensors)

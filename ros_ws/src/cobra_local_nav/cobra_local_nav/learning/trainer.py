@@ -37,6 +37,7 @@ from cobra_local_nav.learning.cluster import Workers
 from cobra_local_nav.learning.rollout import make_actor, make_env
 from cobra_local_nav.learning.sac import SAC, SACConfig
 
+SWITCH = {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 15.0, "smoothing": 0.5}
 CSV_FIELDS = ["env_steps", "updates", "wall_s", "episodes", "return_mean", "success_rate", "alpha",
               "critic_loss", "actor_loss", "entropy", "env_steps_per_s", "staleness", "eval_return"]
 
@@ -50,16 +51,20 @@ class TrainConfig:
                                        # the actor starts as it too; a residual one needs the same base),
                                        # "auto" (scripts/train.py: the best scripted gait on the terrain),
                                        # "auto_library" (... the best shipped library gait: the next round),
-                                       # or on CobraAdaptive-v0 "library" (the whole body on one gait at a time),
+                                       # or on CobraAdaptive-v0 "library" (the whole body on one gait at a time)
+                                       # or "tilt_switch" (oracle.TiltSwitch, set by ``switch``: the cloned start),
                                        # or "base": a residual action of 0 plus noise (the base gait itself)
     warmup_noise: float = 0.1          # std of the noise on the teacher's actions (in [-1, 1] units);
                                        # "library": each joint's probability of a uniform gait instead
     warmup_hold: int = 10              # "library": env steps each whole-body gait is held
+    switch: dict = field(default_factory=lambda: dict(SWITCH))   # warmup tilt_switch: oracle.TiltSwitch's
+                                       # kwargs, its two gaits by name in the env's library
     bc_updates: int = 0                # behaviour-cloning steps of the actor on the warm-up data
     critic_warmup: int = 0             # critic-only updates after them (the actor held)
     bc_weight: float = 0.0             # weight of the cloning of the warm-up data in the actor loss
-                                       # (sac.SAC.update), while the replay keeps that data
-    bc_filter: bool = True             # clone only where the critics rate the teacher higher (Q-filter;
+                                       # (sac.SAC.update, discrete_sac.DiscreteSAC.update), while the
+                                       # replay keeps that data
+    bc_filter: bool = True             # sac: clone only where the critics rate the teacher higher (Q-filter;
                                        # with noisy teacher actions it switches the cloning off: README)
     warmup_entropy: bool = False       # sac: after the warm start, SAC's target entropy is the clone's
                                        # entropy on the warm-up states (the teacher's noise), not -dim(A)
@@ -84,6 +89,10 @@ class TrainConfig:
         d = dict(d)
         sac = SACConfig(**{k: tuple(v) if k == "hidden" else v for k, v in d.pop("sac", {}).items()})
         discrete = DiscreteSACConfig(**d.pop("discrete", {}))
+        switch = d.pop("switch", {})
+        if not isinstance(switch, dict) or set(switch) - set(SWITCH):
+            raise ValueError(f"training config: switch takes the keys {sorted(SWITCH)}, got {switch!r}")
+        d["switch"] = {**SWITCH, **switch}
         unknown = set(d) - set(TrainConfig.__dataclass_fields__)
         if unknown:
             raise ValueError(f"training config: unknown keys {sorted(unknown)}")
@@ -93,7 +102,7 @@ class TrainConfig:
                              f"got {cfg.algo!r}, {cfg.adaptors!r}")
         from cobra_local_nav.gaits import gait_names
         allowed = (["random", "auto", "auto_library", "library", "base"] + [f"scripted_{g}" for g in gait_names()]
-                   + list(gait_teachers()) if cfg.algo == "sac" else ["random", "library"])
+                   + list(gait_teachers()) if cfg.algo == "sac" else ["random", "library", "tilt_switch"])
         if cfg.warmup not in allowed:
             raise ValueError(f"training config: warmup must be one of {allowed} for {cfg.algo}, got {cfg.warmup!r}")
         if cfg.sac.bc_loss not in ("log_prob", "mse"):
@@ -102,9 +111,12 @@ class TrainConfig:
             value = getattr(cfg.sac, key)
             if not (isinstance(value, (int, float)) and not isinstance(value, bool) and value >= 0):
                 raise ValueError(f"training config: sac.{key} must be a number >= 0, got {value!r}")
-        if cfg.algo == "discrete_sac" and (cfg.bc_updates or cfg.warmup_entropy):
-            raise ValueError("training config: bc_updates and warmup_entropy are for sac (discrete_sac's warm "
-                             "start is critic_warmup, its target entropy discrete.target_entropy_fraction)")
+        if cfg.algo == "discrete_sac" and cfg.warmup_entropy:
+            raise ValueError("training config: warmup_entropy is for sac (discrete_sac's target entropy is "
+                             "discrete.target_entropy_fraction)")
+        if cfg.warmup == "tilt_switch":
+            from cobra_local_nav.learning.oracle import TiltSwitch
+            TiltSwitch(0, 1, cfg.switch["threshold_deg"], cfg.switch["smoothing"])     # its ranges checked
         if cfg.exploration not in ("white", "pink", "red"):
             raise ValueError(f"training config: exploration must be white, pink or red, got {cfg.exploration!r}")
         if not 0.0 <= cfg.compact_mb <= 10.0:
@@ -178,7 +190,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
     # Workers' episode seeds derive from the run seed and the step count, so a resumed run does
     # not replay the episodes it already collected.
     pool = Workers(env_spec, actor_spec(cfg), seed + 1000 * (counters["env_steps"] + 1), workers, address,
-                   cfg.warmup_noise, cfg.warmup_hold, resource)
+                   cfg.warmup_noise, cfg.warmup_hold, resource, cfg.switch if cfg.warmup == "tilt_switch" else None)
     pool.push(actor_tensors(sac), counters["version"])
     from torch.utils.tensorboard import SummaryWriter
     tb = SummaryWriter(str(run / "tb"))
@@ -260,7 +272,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
             if out["version"] >= 0:
                 stale.append(counters["version"] - out["version"])
             if counters["env_steps"] >= cfg.start_steps and not counters.get("warm_started"):
-                # The warm start, once, on the warm-up data: clone the teacher (sac), then let
+                # The warm start, once, on the warm-up data: clone the teacher, then let
                 # the critics learn its values before the actor follows them.
                 for _ in range(0 if teacher else cfg.bc_updates):   # a copy needs no cloning
                     stats = {"bc_loss": sac.clone_update(buf.sample(batch_size))}
@@ -272,14 +284,14 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
                     sac.target_entropy = counters["target_entropy"] = -float(logp.mean())
                 counters["warm_started"] = True
                 since_sync = cfg.sync_every
-                if cfg.algo == "sac" and cfg.bc_updates and not teacher:
+                if cfg.bc_updates and not teacher:
                     evaluate(counters["env_steps"])     # the clone of the teacher is a candidate
             if buf.size >= batch_size and counters["env_steps"] >= cfg.start_steps:
                 clone = cfg.bc_weight > 0 and cfg.warmup != "random" and not buf.wrapped
                 for _ in range(int(round(n * cfg.updates_per_step))):
                     demo = buf.sample(batch_size, first=cfg.start_steps) if clone else None
                     batch = buf.sample(batch_size)
-                    stats = (sac.update(batch) if cfg.algo != "sac" else
+                    stats = (sac.update(batch, demo=demo, bc_weight=cfg.bc_weight) if cfg.algo != "sac" else
                              sac.update(batch, demo=demo, bc_weight=cfg.bc_weight, bc_filter=cfg.bc_filter))
                     since_sync += 1
                 if since_sync >= cfg.sync_every:
