@@ -27,7 +27,7 @@ def env_kwargs(env_id: str) -> dict:
     return {"tactile": False, "episode_time": 30.0, "terrain": "T1"} if env_id == "CobraCPG-v0" else {}
 
 
-def evaluate(env, policy, seeds) -> float:
+def mean_return(env, policy, seeds) -> float:
     import numpy as np
     total = []
     for s in seeds:
@@ -62,7 +62,7 @@ def run_ours(env_id, steps, start, every, seed, eval_seeds):
         if t > start:
             sac.update(buf.sample(256))
         if t % every == 0:
-            curve.append((t, evaluate(eval_env, lambda o: scale_action(act(sac.actor, o, True), low, high), eval_seeds)))
+            curve.append((t, mean_return(eval_env, lambda o: scale_action(act(sac.actor, o, True), low, high), eval_seeds)))
     return curve
 
 
@@ -77,7 +77,7 @@ def run_sb3(env_id, steps, start, every, seed, eval_seeds):
     class Eval(BaseCallback):
         def _on_step(self):
             if self.num_timesteps % every == 0:
-                curve.append((self.num_timesteps, evaluate(
+                curve.append((self.num_timesteps, mean_return(
                     eval_env, lambda o: self.model.predict(o, deterministic=True)[0], eval_seeds)))
             return True
 

@@ -131,7 +131,7 @@ def caves(p, args) -> int:
         args.out = ROOT / "out" / "caves"
     import multiprocessing as mp
     from cobra_bringup.evaluation.caves import run_job, write_run
-    from cobra_local_nav.policies import PolicyError, make_policy
+    from cobra_local_nav.policy_registry import PolicyError, make_policy
     for m in methods:                          # refuse an unloadable policy before the runs
         try:
             make_policy(m)

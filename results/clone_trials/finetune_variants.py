@@ -17,7 +17,7 @@ while buf.size < 3000:
 seeds = list(range(10000, 10020))
 def ev(sac):
     w.set_weights({k: v.detach().clone() for k, v in sac.actor.state_dict().items()}, 0)
-    return float(np.mean(w.evaluate(seeds)))
+    return float(np.mean(w.selection_returns(seeds)))
 base = SAC(21, 6, SACConfig(hidden=(256, 256), lr=3e-4, bc_loss="mse", gamma=0.95, init_alpha=0.01), seed=0)
 for _ in range(2000):
     base.clone_update(buf.sample(256))

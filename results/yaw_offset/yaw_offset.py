@@ -6,7 +6,7 @@
 
 `heading`: open-loop sidewinding (omega = +5) for 20 s from 3 reset seeds, with the offset
 delta on the yaw joints only, and on all joints: the robot frame's mean heading rate and the
-CoM's net speed after the first 2 s. `returns`: ScriptedSteering's sidewinding on CobraCPG-v0
+CoM's net speed after the first 2 s. `returns`: SteeredPreset's sidewinding on CobraCPG-v0
 (60 s episodes, reset seeds 30000-30019) with delta = c * sign(omega) on the yaw joints. The
 env's delta bound (+-0.1 rad, BRIEF's) is widened to +-1 rad for the experiment only.
 `short`: the same steering in the training episodes of the gaits (30 s, reset seeds

@@ -1,4 +1,5 @@
-"""Scripted gait presets (paper Fig. 2) expressed as CPG inputs, loaded from config/gaits.yaml."""
+"""The gait presets (paper Fig. 2: the scripted gaits) as CPG inputs, loaded from config/gaits.yaml
+(steered toward a waypoint they are the ``scripted_<gait>`` policies: policy_registry.SteeredPreset)."""
 
 from __future__ import annotations
 

@@ -2,7 +2,7 @@
 evaluation (cobra_bringup.evaluation.caves) drives, so both run the same code.
 
 Every policy step (``policy_period``, 0.5 s of sim time, or the policy's own ``period``: rj's
-0.1 s) the policy (cobra_local_nav.policies) decides the CPG inputs of one or more gaits from
+0.1 s) the policy (cobra_local_nav.policy_registry) decides the CPG inputs of one or more gaits from
 a NavObservation; every control tick the CPG bank (one CPG per gait: six for the Adaptors,
 one otherwise) is integrated, and joint j follows channel j of the gait chosen for it (paper
 Fig. 5b), clipped to the joint range; the bank's phases are independent or shared as the
@@ -30,7 +30,7 @@ from cobra_common.contract import N_JOINTS, N_TAXELS
 from cobra_local_nav.cpg import CPGBank
 from cobra_local_nav.gaits import cpg_config
 from cobra_local_nav.observation import NavObservation
-from cobra_local_nav.policies import Decision, ScriptedSteering, make_policy
+from cobra_local_nav.policy_registry import Decision, SteeredPreset, make_policy
 
 N = N_JOINTS
 TACTILE_FRAMES = 50       # the taxel frames a policy step reads: the last 1 s at 50 Hz
@@ -97,7 +97,7 @@ class LocalNav:
     @property
     def reads_state(self) -> bool:
         """Whether the next policy step reads the robot state (joints, IMU): the learned ones."""
-        return not isinstance(self.next_policy, ScriptedSteering)
+        return not isinstance(self.next_policy, SteeredPreset)
 
     def swap(self, name: str) -> None:
         """Swap to the policy ``name`` at the next policy step; PolicyError (and the running

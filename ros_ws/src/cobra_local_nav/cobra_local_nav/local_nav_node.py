@@ -2,7 +2,7 @@
 
 Every /joint_states tick t it answers with /joint_targets stamped t (the CPG output x of
 eq. 1, clipped to the joint range). Every ``policy_period`` of sim time it first asks the
-policy (cobra_local_nav.policies, through cobra_local_nav.local_nav.LocalNav) for new CPG
+policy (cobra_local_nav.policy_registry, through cobra_local_nav.local_nav.LocalNav) for new CPG
 inputs, from /odom and /waypoint (the learned policies also read /joint_states, /imu/data and
 the last 1 s of /tactile), and publishes /local_nav/gait_selection. In lockstep it waits at a
 policy tick until the /odom, /waypoint and (for a learned policy) /imu/data and /tactile
@@ -56,7 +56,7 @@ from cobra_common.spin_ros import TICK_QOS, WAYPOINT_QOS, run
 from cobra_common.tick_sync import AnswerCache, stamp_ns
 from cobra_sim.ros_io import cloud_points
 from cobra_local_nav.local_nav import LocalNav
-from cobra_local_nav.policies import PolicyError, policy_names
+from cobra_local_nav.policy_registry import PolicyError, policy_names
 
 N = N_JOINTS
 REPLAY_NS = 100_000_000 # lockstep: a stamp up to this far back is a re-published tick, not a replay

@@ -1,4 +1,4 @@
-"""Open-loop scripted gaits on the simulation core: CPG -> PID -> CobraSim, at the control tick.
+"""Gait presets run open loop (unsteered) on the simulation core: CPG -> PID -> CobraSim, at the control tick.
 
 Used by the demo, the benchmark and the tests that check each gait moves the robot. (The
 /local_nav node adds steering toward a waypoint on top of the same pieces.)

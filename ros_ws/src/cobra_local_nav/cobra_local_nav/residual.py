@@ -5,7 +5,7 @@ The action of a residual policy is a in [-1, 1]^7. The CPG inputs it stands for 
     p = base(s) + h * (x0 + lambda * a[:6])     the 6 wave parameters (gaits.FIELDS)
     c = (x0 + a[6]) * yaw_offset * sign         an offset on the yaw joints alone
 
-where base(s) is the scripted gait steered toward the goal (policies.ScriptedSteering: the
+where base(s) is the scripted gait steered toward the goal (policy_registry.SteeredPreset: the
 preset's wave with the sign of omega chosen for the side the goal is on), h is each wave
 field's half range, lambda = ``scale`` (one number, or one per wave field) and x0 = ``offset`` (0, or a per-terrain wave found by
 learning.wave_search). The corrections of omega and delta, and the yaw
@@ -71,14 +71,14 @@ class ResidualWave:
 
     def reset(self) -> None:
         """A new episode: the steering's evidence of which omega goes left starts afresh."""
-        from cobra_local_nav.policies import ScriptedSteering
-        self.steer = ScriptedSteering(self.gait_name, self.n, self.first_is_yaw)
+        from cobra_local_nav.policy_registry import SteeredPreset
+        self.steer = SteeredPreset(self.gait_name, self.n, self.first_is_yaw)
         self.sign, self.moving = 1.0 if self.gait.omega >= 0 else -1.0, 1.0
 
     def base(self, x: float, y: float, yaw: float, goal_x: float, goal_y: float, evidence: bool = True) -> np.ndarray:
         """The steered gait's 6 wave parameters for this pose and goal (one policy step: call
         it once per step, as it updates the steering's evidence; ``evidence=False`` where this
-        gait did not drive the body over the last step: ScriptedSteering.act)."""
+        gait did not drive the body over the last step: SteeredPreset.act)."""
         d = self.steer.act(x, y, yaw, goal_x, goal_y, evidence)
         self.moving = float(d.R.any())
         omega = float(d.omega[0])

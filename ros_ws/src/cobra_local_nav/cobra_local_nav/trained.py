@@ -7,7 +7,7 @@ shipped policies folder (cobra_local_nav.library.policies_dir):
   one of the library's gaits M1..M6, whose CPGs all run (cpg.CPGBank);
 - ``rj``: the joint targets themselves, every 0.1 s (no CPG).
 
-Each is asked once per policy step with a ``NavObservation`` and answers a policies.Decision.
+Each is asked once per policy step with a ``NavObservation`` and answers a policy_registry.Decision.
 The state is built exactly as in training (cobra_sim.mdp.robot_state): joint positions, the
 head IMU's orientation, the robot frame (/odom) and the waypoint as the goal. The goal's
 height is taken as the robot's (/waypoint carries the planner's 2-D point); in training it
@@ -38,7 +38,7 @@ def goal_horizon(manifest: dict) -> float:
 
 
 def _decision(parts, rows, selection):
-    from cobra_local_nav.policies import Decision
+    from cobra_local_nav.policy_registry import Decision
     R, omega, theta, delta = (np.atleast_2d(p) for p in parts)
     return Decision(R, omega, theta, delta, np.asarray(selection, np.uint8), rows=np.asarray(rows, np.int64))
 
@@ -135,7 +135,7 @@ class JointTargetsPolicy:
         self.horizon = goal_horizon(manifest)
 
     def decide(self, obs: NavObservation):
-        from cobra_local_nav.policies import Decision
+        from cobra_local_nav.policy_registry import Decision
         state = obs.within(self.horizon).state()
         with torch.no_grad():
             a, _ = self.actor(torch.as_tensor(state, dtype=torch.float32)[None], deterministic=True)

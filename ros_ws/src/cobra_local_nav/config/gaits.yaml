@@ -41,4 +41,4 @@ gaits:
     psi: 0.0
     omega: 5.0
     delta: 0.0
-    travel: axial       # it moves along the body axis, not sideways (policies.ScriptedSteering)
+    travel: axial       # it moves along the body axis, not sideways (policy_registry.SteeredPreset)

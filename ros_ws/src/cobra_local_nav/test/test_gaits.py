@@ -28,13 +28,13 @@ def test_unknown_gait():
 def test_an_axial_gait_is_steered_along_the_body_axis():
     """Tumbling moves along the body axis (gaits.yaml ``travel: axial``): the steering learns
     which omega sign moves the body forward, and sends it toward the goal's end of the axis."""
-    from cobra_local_nav.policies import ScriptedSteering
+    from cobra_local_nav.policy_registry import SteeredPreset
     assert get_gait("tumbling").travel == "axial" and get_gait("sidewinding").travel == "lateral"
-    steer = ScriptedSteering("tumbling")
+    steer = SteeredPreset("tumbling")
     first = steer.act(0.0, 0.0, 0.0, 5.0, 0.0)             # goal ahead, on the axis
     sign = float(first.omega[0])
     steer.act(-0.2, 0.0, 0.0, 5.0, 0.0)                     # ... but that sign moved the body backward
     assert steer.act(-0.2, 0.0, 0.0, 5.0, 0.0).omega[0] == -sign    # so the other sign goes forward
     assert steer.act(-0.2, 0.0, 0.0, -5.0, 0.0).omega[0] == sign    # and this one goes toward a goal behind
-    side = ScriptedSteering("sidewinding")                  # a lateral gait: the goal's side decides
+    side = SteeredPreset("sidewinding")                  # a lateral gait: the goal's side decides
     assert side.act(0.0, 0.0, 0.0, 0.0, 5.0).omega[0] == -side.act(0.0, 0.0, 0.0, 0.0, -5.0).omega[0]

@@ -5,7 +5,7 @@ import pytest
 
 from cobra_local_nav.local_nav import LocalNav
 from cobra_local_nav.observation import NavObservation
-from cobra_local_nav.policies import PolicyError
+from cobra_local_nav.policy_registry import PolicyError
 
 
 def obs(x=0.0, goal_y=3.0):
@@ -37,7 +37,7 @@ def test_a_swap_waits_for_the_next_policy_step_and_a_bad_one_keeps_the_policy():
 
 def test_a_joint_target_policy_is_held_between_its_own_policy_steps():
     """rj-like: targets instead of CPG inputs, at the policy's own period."""
-    from cobra_local_nav.policies import Decision
+    from cobra_local_nav.policy_registry import Decision
     core = LocalNav("scripted_sidewinding", joint_range=1.0)
     core.policy_step(obs())
 
@@ -58,7 +58,7 @@ def test_a_joint_target_policy_is_held_between_its_own_policy_steps():
 def test_the_bank_runs_the_phases_the_policy_was_trained_with():
     """An Adaptor policy trained on the shared-phase bank gets one (and a swap to a policy of
     the other kind rebuilds it); joint j follows channel j of its gait."""
-    from cobra_local_nav.policies import Decision
+    from cobra_local_nav.policy_registry import Decision
     m = 2
 
     class TwoGaits:

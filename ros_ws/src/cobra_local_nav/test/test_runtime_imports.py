@@ -15,7 +15,7 @@ import json, sys
 from pathlib import Path
 import cobra_local_nav.local_nav_node  # noqa: F401  (the node's module, as /local_nav starts)
 from cobra_local_nav.library import policies_dir
-from cobra_local_nav.policies import make_policy, policy_names
+from cobra_local_nav.policy_registry import make_policy, policy_names
 adaptors = sys.argv[1] == "adaptors"
 def kind(name):
     manifest = policies_dir() / name / "manifest.json"

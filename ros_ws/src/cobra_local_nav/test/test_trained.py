@@ -10,7 +10,7 @@ from cobra_local_nav.learning.cpg_env import make_cpg_env
 from cobra_local_nav.networks import DecentralizedAdaptors, joint_taxels
 from cobra_local_nav.policy_files import save_policy
 from cobra_local_nav.networks import SquashedGaussianActor
-from cobra_local_nav.policies import PolicyError, make_policy
+from cobra_local_nav.policy_registry import PolicyError, make_policy
 from cobra_sim import mdp
 
 GAIT = {"kind": "gait", "steps": 1, "seed": 0, "final_eval_return": 0.0, "obs_dim": 21, "act_dim": 6,

@@ -10,7 +10,7 @@ SPEC = {"id": "CobraCPG-v0", "kwargs": {"tactile": False, "action": "wave", "ter
 
 def evaluations(tmp_path, monkeypatch, **cfg) -> list[int]:
     """The learner's update count at each selection evaluation of a tiny run."""
-    calls, real = [], trainer.Workers.evaluate
+    calls, real = [], trainer.Workers.selection_returns
     sacs = []
     real_make = trainer.make_learner
 
@@ -22,7 +22,7 @@ def evaluations(tmp_path, monkeypatch, **cfg) -> list[int]:
         calls.append(sacs[0].updates)
         return real(self, seeds)
     monkeypatch.setattr(trainer, "make_learner", make)
-    monkeypatch.setattr(trainer.Workers, "evaluate", record)
+    monkeypatch.setattr(trainer.Workers, "selection_returns", record)
     base = {"total_steps": 30, "start_steps": 20, "chunk": 10, "eval_episodes": 1, "eval_every": 100_000,
             "checkpoint_every": 100_000, "sac": {"hidden": [8, 8], "batch_size": 8}}
     train(tmp_path / "run", SPEC, TrainConfig.from_dict({**base, **cfg}), progress=False)

@@ -44,7 +44,7 @@ def tactile_patterns(seconds: float) -> dict:
 def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
     import multiprocessing as mp
     from cobra_local_nav.policy_files import git_commit
-    from cobra_local_nav.policies import PolicyError, make_policy
+    from cobra_local_nav.policy_registry import PolicyError, make_policy
     from cobra_sim.worlds import make_world, terrain_names
     from cobra_bringup.evaluation import figures, report
     from cobra_bringup.evaluation.caves import ros_check, run_job, write_run

@@ -354,10 +354,10 @@ class Workers:
         return [{"worker": i, "node_id": node, "node_ip": info.get(node, {}).get("NodeManagerAddress"),
                  "resources": info.get(node, {}).get("Resources", {})} for i, node in sorted(self.nodes.items())]
 
-    def evaluate(self, seeds) -> list[float]:
+    def selection_returns(self, seeds) -> list[float]:
         if self.ray is None:
-            return self.local.evaluate(seeds)
-        return self.ray.get(self.actors[0].evaluate.remote(seeds))
+            return self.local.selection_returns(seeds)
+        return self.ray.get(self.actors[0].selection_returns.remote(seeds))
 
     def close(self) -> None:
         if self.ray is not None:

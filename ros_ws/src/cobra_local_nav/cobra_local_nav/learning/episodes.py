@@ -2,7 +2,7 @@
 trainers' evaluation, the shipped manifests and scripts/evaluate.py share.
 
 A policy is ``act(env) -> CPG action in env units``. ``SteeredGait(gait)`` gives the scripted
-steering of cobra_local_nav.policies on the env's own robot pose and goal (privileged, as the
+steering of cobra_local_nav.policy_registry on the env's own robot pose and goal (privileged, as the
 stack's /odom is ground truth), so a learned gait is compared with the presets on the very
 same episodes.
 """
@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cobra_local_nav.policies import ScriptedSteering
+from cobra_local_nav.policy_registry import SteeredPreset
 
 
 def run_episodes(env, policy, seeds) -> list[dict]:
@@ -79,14 +79,14 @@ def actor_policy(actor):
 
 
 class SteeredGait:
-    """ScriptedSteering of ``gait`` as a CobraCPG-v0 policy."""
+    """SteeredPreset of ``gait`` as a CobraCPG-v0 policy."""
 
     def __init__(self, gait: str):
         self.gait = gait
         self.reset()
 
     def reset(self):
-        self.steer = ScriptedSteering(self.gait)
+        self.steer = SteeredPreset(self.gait)
 
     def __call__(self, env, obs):
         """The action in the env's own kind: the 43 CPG inputs, or the 6 wave parameters."""

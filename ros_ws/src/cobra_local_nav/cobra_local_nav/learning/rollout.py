@@ -239,8 +239,9 @@ class RolloutWorker:
         Ray node it runs on (None outside Ray)."""
         return self.incarnation, self.node
 
-    def evaluate(self, seeds: list[int]) -> list[float]:
-        """Deterministic-actor returns on episodes with these reset seeds (a separate env)."""
+    def selection_returns(self, seeds: list[int]) -> list[float]:
+        """Deterministic-actor returns on episodes with these reset seeds: the trainer's selection of
+        the actor it keeps (TrainConfig eval_*), not the paper's evaluation (scripts/evaluate.py)."""
         returns = []
         space = self.env.observation_space
         for s in seeds:

@@ -217,11 +217,11 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
     eval_seeds = [10_000 + i for i in range(cfg.eval_episodes)]
     eval_return = float("nan")
 
-    def evaluate(steps: int) -> float:
+    def select(steps: int) -> float:
         """The actor's mean return on the selection episodes; the best actor so far is kept
         (seeds 10000+; the shipped policies are then judged on other seeds): what --ship installs."""
         pool.push(actor_tensors(sac), counters["version"])
-        ret = float(np.mean(pool.evaluate(eval_seeds)))
+        ret = float(np.mean(pool.selection_returns(eval_seeds)))
         counters["last_eval_return"] = ret
         if ret > counters.get("best_eval_return", -np.inf):
             counters["best_eval_return"], counters["best_step"] = ret, steps
@@ -259,7 +259,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
         if starts_as_teacher and counters["env_steps"] == 0:
             # The gait it starts from (library gait, residual's base) is a candidate too, and
             # the curve's first point: what the run has to beat.
-            eval_return = counters["start_eval_return"] = evaluate(0)
+            eval_return = counters["start_eval_return"] = select(0)
             log(0)
             eval_return = float("nan")
         while counters["env_steps"] < cfg.total_steps:
@@ -285,7 +285,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
                 counters["warm_started"] = True
                 since_sync = cfg.sync_every
                 if cfg.bc_updates and not teacher:
-                    evaluate(counters["env_steps"])     # the clone of the teacher is a candidate
+                    select(counters["env_steps"])     # the clone of the teacher is a candidate
             if buf.size >= batch_size and counters["env_steps"] >= cfg.start_steps:
                 clone = cfg.bc_weight > 0 and cfg.warmup != "random" and not buf.wrapped
                 for _ in range(int(round(n * cfg.updates_per_step))):
@@ -304,7 +304,7 @@ def train(run: Path, env_spec: dict, cfg: TrainConfig, seed: int = 0, workers: i
             # Periodic evaluations start with the learner's actor (not the warm-up's actor).
             if (steps - last_eval >= cfg.eval_every and steps >= cfg.start_steps) or steps >= cfg.total_steps:
                 last_eval = steps
-                eval_return = evaluate(steps)
+                eval_return = select(steps)
             if steps - last_log >= cfg.log_every or steps >= cfg.total_steps:
                 log(steps)
                 last_log, eval_return = steps, float("nan")

@@ -1,9 +1,13 @@
-"""Local-navigation policies behind /local_nav's ``policy`` parameter (ROS-free).
+"""The registry of /local_nav's ``policy`` parameter (ROS-free): each name, and the policy it
+makes (``make_policy``). Words used apart: a *gait preset* is one of config/gaits.yaml's waves
+(cobra_local_nav.gaits); ``SteeredPreset`` steers one toward the waypoint, and that is the
+``scripted_<gait>`` policy; open_loop.py runs a preset unsteered; the *trained* policies are
+cobra_local_nav.trained, their files policy_files.py, the shipped ones the policies/ folder.
 
 A policy is asked once per policy step (0.5 s) for the CPG inputs and the gait each joint
 follows, given the robot's pose and the waypoint. Names (BRIEF §3):
 - ``scripted_<gait>`` for the four gaits of config/gaits.yaml: the preset, steered toward the
-  waypoint (``ScriptedSteering``);
+  waypoint (``SteeredPreset``);
 - ``adaptive`` (gait library + tactile Adaptors; BRIEF's default, not yet config/local_nav.yaml's),
   ``sac``, ``cpg``, ``dr``, ``tac``, the library's gaits ``M1``..``M6``, ``residual_T1`` (a
   residual correction of steered sidewinding, trained on T1: docs/residual_gaits.md; the
@@ -54,8 +58,9 @@ class Decision:
                                         # place of the CPG (rj); the CPG inputs are then unused
 
 
-class ScriptedSteering:
-    """A scripted gait that steers toward the waypoint by choosing which side to travel.
+class SteeredPreset:
+    """A gait preset steered toward the waypoint by choosing which side to travel (the
+    ``scripted_<gait>`` policy).
 
     The four gaits move the robot mostly sideways, to the left or the right of the body axis
     depending on the sign of omega. Each step the policy sends the robot toward the side the
@@ -118,4 +123,4 @@ def make_policy(name: str, n: int = N_JOINTS, first_is_yaw: bool = True):
             return make_trained(name, n)
         except ValueError as exc:             # PolicyFileError and bad shapes alike
             raise PolicyError(str(exc)) from None
-    return ScriptedSteering(name.removeprefix("scripted_"), n, first_is_yaw)
+    return SteeredPreset(name.removeprefix("scripted_"), n, first_is_yaw)
