@@ -36,7 +36,8 @@ wave that a CMA-ES search found (``train.py wave``'s result.json; learning/wave_
 ``patches`` runs, on the patchwork terrains P1.. in the Adaptors' env, each gait of --library
 alone and the per-patch oracle that knows which curriculum terrain each patch is
 (cobra_bringup.evaluation.patches): phase 2's premise is that no single gait comes within 10 %
-of the oracle.
+of the oracle. Where the library has its two gaits, the tilt switch (learning/oracle.TILT_SWITCH:
+no map, the body's tilt alone) runs beside them.
 """
 
 from __future__ import annotations
@@ -163,7 +164,7 @@ def patches(p, args) -> int:
     """Each gait of --library alone against the per-patch oracle on the patchwork terrains
     (cobra_bringup.evaluation.patches): issue 18's premise, measured before any training."""
     if args.methods or args.against or args.winners:
-        p.error("patches: the methods are the --library gaits and the two oracles; --methods, --against and "
+        p.error("patches: the methods are the --library gaits, the two oracles and the tilt switch; --methods, --against and "
                 "--winners are for generalization")
     bootstrap()
     from cobra_local_nav.library import NEXT_LIBRARY, policies_dir
@@ -179,10 +180,12 @@ def patches(p, args) -> int:
     import numpy as np
     from cobra_bringup.evaluation.generalization import paired_table, table
     from cobra_bringup.evaluation.patches import ORACLES, patch_cell, premise_table
+    from cobra_local_nav.learning.oracle import TILT_SWITCH
     from cobra_local_nav.learning.episodes import episode_pairs, summary
     terrain_seeds = tuple(args.terrain_seeds) if args.terrain_seeds else seed_range("terrain_eval")
     seeds = episode_pairs(args.seeds, args.episodes, terrain_seeds)
-    methods = list(library) + list(ORACLES)
+    switch = [] if {TILT_SWITCH["tilted"], TILT_SWITCH["level"]} - set(library) else ["tilt_switch"]
+    methods = list(library) + list(ORACLES) + switch
     jobs = [(m, t, seeds, tuple(library)) for m in methods for t in terrains]
     print(f"{len(jobs)} cells x {args.episodes} episodes on {args.workers} processes", file=sys.stderr)
     results, t0 = {}, time.monotonic()

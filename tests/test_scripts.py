@@ -179,18 +179,20 @@ def test_touch_probe_scores_each_input_against_the_majority(tmp_path, monkeypatc
 
 def test_evaluate_patches_measures_each_gait_against_the_oracle(tmp_path, monkeypatch):
     """evaluate.py patches on a draft patchwork (COBRA_WORLDS), 2 episodes: every gait of the
-    library and both oracles get a cell on the same episodes, and the premise table reads them;
+    library, both oracles and the tilt switch get a cell on the same episodes, and the premise
+    table reads them;
     a terrain that is no phase-2 terrain is refused."""
     import yaml
     cfg = yaml.safe_load((ROOT / "ros_ws/src/cobra_sim/config/worlds.yaml").read_text())
-    cfg["adaptation_terrains"] = {"X1": {"description": "T1 and T6 patches", "patch": 4.0, "level": ["T1", "T6"]}}
+    cfg["adaptation_terrains"] = {"X1": {"description": "T6 and T5 patches", "patch": 4.0, "level": ["T6"],
+                                         "descent": ["T5"], "descent_fraction": 0.5, "goal": "downhill"}}
     (tmp_path / "draft.yaml").write_text(yaml.safe_dump(cfg))
     monkeypatch.setenv("COBRA_WORLDS", str(tmp_path / "draft.yaml"))
-    lib = ("residual_T1", "residual_T6")
+    lib = ("wave_T5", "residual_T6")                  # the tilt switch's two gaits: it gets a cell too
     out = run_script("evaluate.py", "patches", "--library", *lib, "--episodes", "2", "--workers", "2", "--json")
     assert out.returncode == 0, out.stderr
     got = json.loads(out.stdout)
-    assert set(got["returns"]) == {*lib, "oracle", "oracle_joint"} and got["library"] == list(lib)
+    assert set(got["returns"]) == {*lib, "oracle", "oracle_joint", "tilt_switch"} and got["library"] == list(lib)
     assert all(c["X1"]["n"] == 2 for c in got["returns"].values())
     from cobra_bringup.evaluation.patches import premise_table
     assert "| X1 | oracle" in premise_table(got["returns"], lib, ["X1"])      # what the table mode prints

@@ -93,7 +93,7 @@ def test_tilt_switch_warmup_runs_the_switch_with_its_gaits_by_name(library, monk
     monkeypatch.setattr(oracle, "body_tilt", lambda points: 30.0)
     assert (worker.collect(2, "tilt_switch")["batch"]["act"] == 4).all()          # M5, tilted
     bad = RolloutWorker(spec, {"kind": "adaptors", "arch": "central"}, seed=0, warmup_switch={**switch, "level": "M9"})
-    with pytest.raises(ValueError, match="not in the env's library"):
+    with pytest.raises(ValueError, match="is not in the env's library"):
         bad.collect(1, "tilt_switch")
 
 

@@ -2,27 +2,30 @@
 the per-patch oracle (cobra_local_nav.learning.oracle), all in CobraAdaptive-v0 over that
 library, on the same (terrain seed, reset seed) episodes. One cell (method x terrain) per job,
 run in a worker process. The premise holds on a terrain where no single gait comes within
-10 % of the oracle."""
+10 % of the oracle. Beside them, the tilt switch: what proprioception alone gets (no map)."""
 
 from __future__ import annotations
 
 ORACLES = ("oracle", "oracle_joint")          # the whole body on the patch under its centre; per joint
+SWITCHES = ("tilt_switch",)                   # no map: oracle.TILT_SWITCH (where its two gaits are in the library)
 EPISODE = {"episode_time": 30.0}
 
 
 def patch_cell(job: tuple) -> tuple:
-    """(method, terrain, returns): ``method`` is a library gait's name (every joint on it) or one
-    of ORACLES; ``library`` the gait names, in order."""
+    """(method, terrain, returns): ``method`` is a library gait's name (every joint on it), one
+    of ORACLES or of SWITCHES; ``library`` the gait names, in order."""
     method, terrain, seeds, library = job
     import torch
     torch.set_num_threads(1)
     from cobra_local_nav.learning.episodes import run_episodes
-    from cobra_local_nav.learning.oracle import OneGait, PatchOracle
+    from cobra_local_nav.learning.oracle import TILT_SWITCH, OneGait, PatchOracle, tilt_switch
     from cobra_local_nav.learning.rollout import make_env
     env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"library": list(library), "terrain": terrain,
                                                          "terrain_seed": seeds[0][0], **EPISODE}})
     gaits = env.get_wrapper_attr("library")
-    if method in ORACLES:
+    if method == "tilt_switch":
+        policy = tilt_switch(library, **TILT_SWITCH)
+    elif method in ORACLES:
         policy = PatchOracle(gaits, "whole" if method == "oracle" else "joint")
     else:
         policy = OneGait(list(library).index(method))

@@ -99,6 +99,19 @@ def body_tilt(points: np.ndarray) -> float:
     return float(np.degrees(np.arctan(np.hypot(gx, gy))))
 
 
+TILT_SWITCH = {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 15.0, "smoothing": 0.5}
+# draft 2's switch (results/terrain_design/patchwork/adhoc/README.md): rolling on slopes, sidewinding elsewhere
+
+
+def tilt_switch(names, tilted: str, level: str, threshold_deg: float = 15.0, smoothing: float = 0.5) -> "TiltSwitch":
+    """A TiltSwitch with its two gaits given by name among the library's ``names`` (in order)."""
+    names = list(names)
+    for key, gait in (("tilted", tilted), ("level", level)):
+        if gait not in names:
+            raise ValueError(f"tilt switch: the {key} gait {gait!r} is not in the env's library {names}")
+    return TiltSwitch(names.index(tilted), names.index(level), threshold_deg, smoothing)
+
+
 class TiltSwitch:
     """run_episodes policy on CobraAdaptive-v0 (onehot): every joint on gait ``tilted`` while the
     body's tilt (body_tilt of the link positions, smoothed over policy steps: t <- s t + (1 - s)

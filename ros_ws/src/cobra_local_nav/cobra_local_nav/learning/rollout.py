@@ -169,19 +169,13 @@ class RolloutWorker:
         return lambda obs: act(actor, obs, deterministic=True)
 
     def _tilt_switch(self):
-        """oracle.TiltSwitch from ``warmup_switch`` ({tilted, level: gait names of the env's
-        library, threshold_deg, smoothing}): a fresh one per episode."""
-        from cobra_local_nav.learning.oracle import TiltSwitch
+        """oracle.TiltSwitch from ``warmup_switch`` (oracle.tilt_switch's kwargs: its two gaits by
+        name in the env's library): a fresh one per episode."""
+        from cobra_local_nav.learning.oracle import tilt_switch
         if not self.discrete or self.warmup_switch is None:
             raise ValueError("warmup 'tilt_switch' needs the Adaptors' onehot env (CobraAdaptive-v0) and its "
                              "switch (TrainConfig.switch)")
-        names = [g.name for g in self.env.get_wrapper_attr("library")]
-        sw = dict(self.warmup_switch)
-        for key in ("tilted", "level"):
-            if sw[key] not in names:
-                raise ValueError(f"switch: {key} gait {sw[key]!r} is not in the env's library {names}")
-            sw[key] = names.index(sw[key])
-        return TiltSwitch(**sw)
+        return tilt_switch([g.name for g in self.env.get_wrapper_attr("library")], **self.warmup_switch)
 
     def set_weights(self, tensors: dict, version: int) -> int:
         self.actor.load_state_dict(tensors)

@@ -34,10 +34,11 @@ from cobra_local_nav.learning.replay import ReplayBuffer
 from cobra_local_nav.learning.teachers import gait_teachers, load_teacher
 from cobra_local_nav.learning.discrete_sac import DiscreteSAC, DiscreteSACConfig
 from cobra_local_nav.learning.cluster import Workers
+from cobra_local_nav.learning.oracle import TILT_SWITCH
 from cobra_local_nav.learning.rollout import make_actor, make_env
 from cobra_local_nav.learning.sac import SAC, SACConfig
 
-SWITCH = {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 15.0, "smoothing": 0.5}
+SWITCH = TILT_SWITCH
 CSV_FIELDS = ["env_steps", "updates", "wall_s", "episodes", "return_mean", "success_rate", "alpha",
               "critic_loss", "actor_loss", "entropy", "env_steps_per_s", "staleness", "eval_return"]
 
@@ -115,8 +116,8 @@ class TrainConfig:
             raise ValueError("training config: warmup_entropy is for sac (discrete_sac's target entropy is "
                              "discrete.target_entropy_fraction)")
         if cfg.warmup == "tilt_switch":
-            from cobra_local_nav.learning.oracle import TiltSwitch
-            TiltSwitch(0, 1, cfg.switch["threshold_deg"], cfg.switch["smoothing"])     # its ranges checked
+            from cobra_local_nav.learning.oracle import tilt_switch
+            tilt_switch([cfg.switch["tilted"], cfg.switch["level"]], **cfg.switch)       # its ranges checked
         if cfg.exploration not in ("white", "pink", "red"):
             raise ValueError(f"training config: exploration must be white, pink or red, got {cfg.exploration!r}")
         if not 0.0 <= cfg.compact_mb <= 10.0:
