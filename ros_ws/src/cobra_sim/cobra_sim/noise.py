@@ -22,14 +22,18 @@ def perlin(x: np.ndarray, y: np.ndarray, rng: np.random.Generator) -> np.ndarray
     ix, iy = (x0 - ox).astype(np.int64), (y0 - oy).astype(np.int64)
     fx, fy = x - x0, y - y0
     angles = rng.uniform(0.0, 2.0 * np.pi, size=(int(iy.max()) + 2, int(ix.max()) + 2))
-    gx, gy = np.cos(angles), np.sin(angles)
+    gx, gy = np.cos(angles).ravel(), np.sin(angles).ravel()
+    width = angles.shape[1]
+    at = iy * width + ix                  # flat lattice index of each point's lower-left corner
 
     def corner(dx: int, dy: int) -> np.ndarray:
-        return gx[iy + dy, ix + dx] * (fx - dx) + gy[iy + dy, ix + dx] * (fy - dy)
+        k = at + (dy * width + dx)
+        return gx.take(k) * (fx - dx) + gy.take(k) * (fy - dy)
 
     u, v = _fade(fx), _fade(fy)
-    bottom = corner(0, 0) + u * (corner(1, 0) - corner(0, 0))
-    top = corner(0, 1) + u * (corner(1, 1) - corner(0, 1))
+    c00, c10, c01, c11 = corner(0, 0), corner(1, 0), corner(0, 1), corner(1, 1)
+    bottom = c00 + u * (c10 - c00)
+    top = c01 + u * (c11 - c01)
     # The 2-D Perlin range is [-sqrt(2)/2, sqrt(2)/2]; scale it to [-1, 1].
     return (bottom + v * (top - bottom)) * np.sqrt(2.0)
 
