@@ -71,8 +71,9 @@ def parse(argv=None):
                    help="wave: start at a previous search's wave (its result.json) instead of the preset, "
                         "to carry that search on (give it another --seed: new episodes)")
     p.add_argument("--terrain", help="gaits: the curriculum terrain T1..T6")
-    p.add_argument("--arch", choices=["dec", "central"], default="dec",
-                   help="adaptors: decentralized actors (decSAC) or one centralized actor (SAC)")
+    p.add_argument("--arch", choices=["dec", "central"],
+                   help="adaptors: decentralized actors (decSAC, the default) or one centralized actor (SAC); "
+                        "with --config, the config's adaptors key says it, and --arch must agree")
     p.add_argument("--mixing", choices=["onehot", "softmax"], default="onehot",
                    help="adaptors: a one-hot gait choice per joint, or the softmax-mixture ablation")
     p.add_argument("--method", choices=BASELINES, help="baseline: which one")
@@ -140,7 +141,8 @@ def job(args) -> tuple[str, str, str]:
     if args.what == "adaptors":
         if args.mixing == "softmax":
             return "adaptive_softmax", "adaptors", "train_adaptors_softmax.yaml"
-        return ("adaptive" if args.arch == "dec" else "sac"), "adaptors", f"train_adaptors_{args.arch}.yaml"
+        arch = args.arch or "dec"
+        return ("adaptive" if arch == "dec" else "sac"), "adaptors", f"train_adaptors_{arch}.yaml"
     return args.method, "baseline", f"train_baseline_{args.method}.yaml"
 
 
@@ -219,6 +221,11 @@ def main(argv=None) -> int:
         raw, cfg = jobs.load_job_config(cfg_path)
     except (OSError, yaml.YAMLError, ValueError, TypeError, KeyError) as exc:
         parser.error(f"--config {cfg_path}: {exc}")
+    if args.what == "adaptors" and cfg.algo == "discrete_sac":
+        if args.arch is not None and cfg.adaptors != args.arch:
+            parser.error(f"--arch {args.arch}, but --config {cfg_path} trains adaptors: {cfg.adaptors}")
+        if args.mixing == "onehot":
+            name = "adaptive" if cfg.adaptors == "dec" else "sac"      # the policy it is: the config's actor
     if args.steps is not None:
         cfg.total_steps = args.steps
     env_spec = jobs.env_spec_of(raw, args.terrain, args.terrain_seed)
