@@ -71,8 +71,9 @@ def parse(argv=None):
                    help="wave: start at a previous search's wave (its result.json) instead of the preset, "
                         "to carry that search on (give it another --seed: new episodes)")
     p.add_argument("--terrain", help="gaits: the curriculum terrain T1..T6")
-    p.add_argument("--arch", choices=["dec", "central"],
-                   help="adaptors: decentralized actors (decSAC, the default) or one centralized actor (SAC); "
+    p.add_argument("--arch", choices=["dec", "central", "state"],
+                   help="adaptors: decentralized actors (decSAC, the default), one centralized actor (SAC), or "
+                        "heads over the robot state alone (an ablation); "
                         "with --config, the config's adaptors key says it, and --arch must agree")
     p.add_argument("--mixing", choices=["onehot", "softmax"], default="onehot",
                    help="adaptors: a one-hot gait choice per joint, or the softmax-mixture ablation")
@@ -210,6 +211,9 @@ def main(argv=None) -> int:
     from cobra_local_nav.learning.trainer import train
     from cobra_local_nav.policy_files import git_commit
     name, kind, cfg_name = job(args)
+    if args.what == "adaptors" and args.arch == "state" and args.config is None:
+        parser.error("--arch state: the state-only ablation ships no config; give it one with --config "
+                     "(results/adaptors_tilt_clone/clone_state.yaml is one)")
     if args.workers:
         try:            # before anything is measured or written: a cluster that can't run the job fails fast
             connect(args.address, args.workers, args.worker_resource)

@@ -1,6 +1,6 @@
 """The policy networks that /local_nav runs (torch, nothing from the trainer): the squashed
 Gaussian actor of the gait actors and residual gaits, the Adaptors' networks (decentralized
-per-joint CNNs and the centralized heads), and the scaling between [-1, 1] actions and an
+per-joint CNNs, the centralized heads, and the heads over the state alone: ``adaptor_net``), and the scaling between [-1, 1] actions and an
 env's box. The learning code (cobra_local_nav.learning: sac.py, discrete_sac.py,
 adaptors.py) trains these same classes; a policy file holds their state_dicts.
 
@@ -169,3 +169,35 @@ class CentralizedHeads(nn.Module):
     def forward(self, flat: torch.Tensor) -> torch.Tensor:
         """(B, K, m): whole-skin history + robot state -> K heads of m values."""
         return self.mlp(skin_and_state(self.conv, flat, self.history, self.n_taxels)).view(-1, self.K, self.m)
+
+
+class StateHeads(nn.Module):
+    """An ablation of the Adaptors, not the paper's: K factorized heads of m logits over the 21-D
+    robot state alone (joints, IMU, goal), no skin. It reads what the tilt switch reads (the
+    body's pose follows from the IMU and the joints), so it says what a clone of it gains
+    without the skin's 2070 inputs to overfit."""
+
+    def __init__(self, n_heads: int, n_options: int, hidden: int = 256):
+        super().__init__()
+        self.K, self.m = n_heads, n_options
+        self.mlp = mlp([STATE_DIM, hidden, hidden, n_heads * n_options])
+
+    def forward(self, flat: torch.Tensor) -> torch.Tensor:
+        """(B, K, m) from the state part of flat observations."""
+        return self.mlp(flat[:, :STATE_DIM]).view(-1, self.K, self.m)
+
+
+ADAPTOR_ARCHS = ("dec", "central", "state")
+
+
+def adaptor_net(arch: str, history: int, n_taxels: int, n_heads: int, n_options: int,
+                link_of_taxel: np.ndarray) -> nn.Module:
+    """The Adaptors' actor ``arch``: ``dec`` (decSAC: each joint its two links' taxels),
+    ``central`` (the centralized SAC: the whole skin and the state) or ``state`` (StateHeads)."""
+    if arch == "dec":
+        return DecentralizedAdaptors(joint_taxels(link_of_taxel, n_heads), history, n_taxels, n_options)
+    if arch == "central":
+        return CentralizedHeads(history, n_taxels, n_heads, n_options)
+    if arch == "state":
+        return StateHeads(n_heads, n_options)
+    raise ValueError(f"adaptors: arch must be one of {list(ADAPTOR_ARCHS)}, got {arch!r}")

@@ -70,7 +70,7 @@ class AdaptivePolicy:
     """The gait library M1..M6 and the Adaptors' choice per joint (most likely gait)."""
 
     def __init__(self, name: str, n: int = N_JOINTS):
-        from cobra_local_nav.networks import CentralizedHeads, DecentralizedAdaptors, joint_taxels
+        from cobra_local_nav.networks import ADAPTOR_ARCHS, adaptor_net
         from cobra_sim.params import load_robot_params
         from cobra_sim.tactile import TaxelLayout
         folder = policies_dir() / name
@@ -81,14 +81,10 @@ class AdaptivePolicy:
         rate, seconds = float(kwargs.get("history_rate", 10.0)), float(kwargs.get("history_time", 1.0))
         self.frames, self.every = int(round(seconds * rate)), int(round(50.0 / rate))
         arch = manifest.get("actor", {}).get("arch")
-        m = len(self.library)
-        if arch == "dec":
-            link = TaxelLayout.from_params(load_robot_params()).link
-            self.net = DecentralizedAdaptors(joint_taxels(link, n), self.frames, N_TAXELS, m)
-        elif arch == "central":
-            self.net = CentralizedHeads(self.frames, N_TAXELS, n, m)
-        else:
+        if arch not in ADAPTOR_ARCHS:
             raise PolicyFileError(f"policy {name!r}: manifest actor {manifest.get('actor')!r} is not an Adaptor")
+        link = TaxelLayout.from_params(load_robot_params()).link
+        self.net = adaptor_net(arch, self.frames, N_TAXELS, n, len(self.library), link)
         check_shapes(self.net, tensors, name)
         self.net.load_state_dict(tensors)
         self.net.eval()

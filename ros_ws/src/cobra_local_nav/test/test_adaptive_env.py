@@ -79,6 +79,25 @@ def test_library_warmup_holds_one_gait_for_the_whole_body(library):
     assert any(len(set(row)) > 1 for row in acts) and acts.min() >= 0 and acts.max() <= 5
 
 
+def test_state_heads_read_the_state_and_no_taxel(library):
+    """arch state (networks.StateHeads, an ablation): K heads over the 21-D state; the skin
+    changes nothing, the state does. An unknown arch is refused by name."""
+    from cobra_local_nav.networks import StateHeads
+    env = gym.make("CobraAdaptive-v0", library_dir=library, terrain="T1", episode_time=1.0)
+    obs, _ = env.reset(seed=0)
+    net = make_actor({"kind": "adaptors", "arch": "state"}, env)
+    assert isinstance(net, StateHeads)
+    flat = torch.as_tensor(flatten_obs(env.observation_space, obs)).repeat(3, 1)
+    flat[1, 21:] += 50.0                               # another skin
+    flat[2, 11] += 1.0                                 # another IMU reading
+    with torch.no_grad():
+        out = net(flat)
+    assert out.shape == (3, 11, 6)
+    assert (out[0] - out[1]).abs().max() < 1e-6 < (out[0] - out[2]).abs().max()
+    with pytest.raises(ValueError, match="arch must be one of"):
+        make_actor({"kind": "adaptors", "arch": "ring"}, env)
+
+
 def test_tilt_switch_warmup_runs_the_switch_with_its_gaits_by_name(library, monkeypatch):
     """warmup tilt_switch: oracle.TiltSwitch, its two gaits named in the env's library: a body
     tilted less than the threshold is on the level gait, past it on the tilted one."""

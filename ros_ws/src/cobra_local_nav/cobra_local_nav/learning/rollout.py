@@ -32,20 +32,16 @@ def make_actor(spec: dict, env):
     """The actor module that ``spec`` names, sized for ``env``'s spaces:
     {"kind": "gaussian", "hidden": [...]}  a SAC actor (continuous actions); an optional
         "noise" (white, pink, red: NOISE) colours its exploration along each episode;
-    {"kind": "adaptors", "arch": "dec" | "central"}  the Adaptors (cobra_local_nav.learning.adaptors)."""
+    {"kind": "adaptors", "arch": "dec" | "central" | "state"}  the Adaptors (networks.adaptor_net)."""
     from gymnasium import spaces
     obs_dim = int(spaces.flatdim(env.observation_space))
     if spec["kind"] == "gaussian":
         return SquashedGaussianActor(obs_dim, int(np.prod(env.action_space.shape)), tuple(spec["hidden"]))
     if spec["kind"] == "adaptors":
-        from cobra_local_nav.networks import CentralizedHeads, DecentralizedAdaptors, joint_taxels
+        from cobra_local_nav.networks import adaptor_net
         history, n_tax = env.observation_space["tactile"].shape
         K, m = len(env.action_space.nvec), int(env.action_space.nvec[0])
-        if spec["arch"] == "dec":
-            groups = joint_taxels(env.unwrapped.sim.layout.link, K)
-            return DecentralizedAdaptors(groups, history, n_tax, m)
-        if spec["arch"] == "central":
-            return CentralizedHeads(history, n_tax, K, m)
+        return adaptor_net(spec["arch"], history, n_tax, K, m, env.unwrapped.sim.layout.link)
     raise ValueError(f"actor spec: unknown {spec!r}")
 
 

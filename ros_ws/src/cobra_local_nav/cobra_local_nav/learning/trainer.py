@@ -37,6 +37,7 @@ from cobra_local_nav.learning.cluster import Workers
 from cobra_local_nav.learning.oracle import TILT_SWITCH
 from cobra_local_nav.learning.rollout import make_actor, make_env
 from cobra_local_nav.learning.sac import SAC, SACConfig
+from cobra_local_nav.networks import ADAPTOR_ARCHS
 
 SWITCH = TILT_SWITCH
 CSV_FIELDS = ["env_steps", "updates", "wall_s", "episodes", "return_mean", "success_rate", "alpha",
@@ -81,7 +82,8 @@ class TrainConfig:
     eval_episodes: int = 5
     eval_every: int = 10_000           # env steps (and at the end); the best actor is kept
     algo: str = "sac"                  # "sac" (continuous) or "discrete_sac" (the Adaptors)
-    adaptors: str = "dec"              # discrete_sac's actor: "dec" (decSAC) or "central" (SAC)
+    adaptors: str = "dec"              # discrete_sac's actor: "dec" (decSAC), "central" (SAC) or "state"
+                                       # (networks.StateHeads: the state alone, an ablation)
     sac: SACConfig = field(default_factory=SACConfig)
     discrete: DiscreteSACConfig = field(default_factory=DiscreteSACConfig)
 
@@ -98,8 +100,8 @@ class TrainConfig:
         if unknown:
             raise ValueError(f"training config: unknown keys {sorted(unknown)}")
         cfg = TrainConfig(sac=sac, discrete=discrete, **d)
-        if cfg.algo not in ("sac", "discrete_sac") or cfg.adaptors not in ("dec", "central"):
-            raise ValueError(f"training config: algo must be sac or discrete_sac and adaptors dec or central, "
+        if cfg.algo not in ("sac", "discrete_sac") or cfg.adaptors not in ADAPTOR_ARCHS:
+            raise ValueError(f"training config: algo must be sac or discrete_sac and adaptors one of {ADAPTOR_ARCHS}, "
                              f"got {cfg.algo!r}, {cfg.adaptors!r}")
         from cobra_local_nav.gaits import gait_names
         allowed = (["random", "auto", "auto_library", "library", "base"] + [f"scripted_{g}" for g in gait_names()]
