@@ -19,6 +19,7 @@ BAD = [
     ("train.py", ["gaits", "--terrain", "T9"], "--terrain"),
     ("train.py", ["adaptors", "--arch", "dec", "--config",                  # a decSAC name on a central actor
                   str(ROOT / "ros_ws/src/cobra_local_nav/config/train_adaptors_central.yaml")], "--arch"),
+    ("train.py", ["adaptors", "--arch", "state"], "--arch state"),              # an ablation: no shipped config
     ("evaluate.py", ["generalization", "--episodes", "0"], "--episodes"),
     ("evaluate.py", ["caves", "--cave-seeds", "-1"], "--cave-seeds"),
     ("evaluate.py", ["generalization", "--methods", "moonwalk"], "--methods"),
