@@ -39,7 +39,6 @@ from cobra_local_nav.learning.rollout import make_actor, make_env
 from cobra_local_nav.learning.sac import SAC, SACConfig
 from cobra_local_nav.networks import ADAPTOR_ARCHS
 
-SWITCH = TILT_SWITCH
 CSV_FIELDS = ["env_steps", "updates", "wall_s", "episodes", "return_mean", "success_rate", "alpha",
               "critic_loss", "actor_loss", "entropy", "env_steps_per_s", "staleness", "eval_return"]
 
@@ -59,7 +58,7 @@ class TrainConfig:
     warmup_noise: float = 0.1          # std of the noise on the teacher's actions (in [-1, 1] units);
                                        # "library": each joint's probability of a uniform gait instead
     warmup_hold: int = 10              # "library": env steps each whole-body gait is held
-    switch: dict = field(default_factory=lambda: dict(SWITCH))   # warmup tilt_switch: oracle.TiltSwitch's
+    switch: dict = field(default_factory=lambda: dict(TILT_SWITCH))   # warmup tilt_switch: oracle.TiltSwitch's
                                        # kwargs, its two gaits by name in the env's library
     bc_updates: int = 0                # behaviour-cloning steps of the actor on the warm-up data
     critic_warmup: int = 0             # critic-only updates after them (the actor held)
@@ -93,9 +92,9 @@ class TrainConfig:
         sac = SACConfig(**{k: tuple(v) if k == "hidden" else v for k, v in d.pop("sac", {}).items()})
         discrete = DiscreteSACConfig(**d.pop("discrete", {}))
         switch = d.pop("switch", {})
-        if not isinstance(switch, dict) or set(switch) - set(SWITCH):
-            raise ValueError(f"training config: switch takes the keys {sorted(SWITCH)}, got {switch!r}")
-        d["switch"] = {**SWITCH, **switch}
+        if not isinstance(switch, dict) or set(switch) - set(TILT_SWITCH):
+            raise ValueError(f"training config: switch takes the keys {sorted(TILT_SWITCH)}, got {switch!r}")
+        d["switch"] = {**TILT_SWITCH, **switch}
         unknown = set(d) - set(TrainConfig.__dataclass_fields__)
         if unknown:
             raise ValueError(f"training config: unknown keys {sorted(unknown)}")
