@@ -117,8 +117,8 @@ class TrainConfig:
             raise ValueError("training config: warmup_entropy is for sac (discrete_sac's target entropy is "
                              "discrete.target_entropy_fraction)")
         if cfg.warmup == "tilt_switch":
-            from cobra_local_nav.learning.oracle import tilt_switch
-            tilt_switch([cfg.switch["tilted"], cfg.switch["level"]], **cfg.switch)       # its ranges checked
+            from cobra_local_nav.learning.oracle import TiltSwitch
+            TiltSwitch(0, 1, cfg.switch["threshold_deg"], cfg.switch["smoothing"])   # its ranges (gaits: by the worker)
         if cfg.exploration not in ("white", "pink", "red"):
             raise ValueError(f"training config: exploration must be white, pink or red, got {cfg.exploration!r}")
         if not 0.0 <= cfg.compact_mb <= 10.0:
