@@ -179,13 +179,11 @@ def patches(p, args) -> int:
     import multiprocessing as mp
     import numpy as np
     from cobra_bringup.evaluation.generalization import paired_table, table
-    from cobra_bringup.evaluation.patches import ORACLES, patch_cell, premise_table
-    from cobra_local_nav.learning.oracle import TILT_SWITCH
+    from cobra_bringup.evaluation.patches import ORACLES, patch_cell, premise_table, switches_for
     from cobra_local_nav.learning.episodes import episode_pairs, summary
     terrain_seeds = tuple(args.terrain_seeds) if args.terrain_seeds else seed_range("terrain_eval")
     seeds = episode_pairs(args.seeds, args.episodes, terrain_seeds)
-    switch = [] if {TILT_SWITCH["tilted"], TILT_SWITCH["level"]} - set(library) else ["tilt_switch"]
-    methods = list(library) + list(ORACLES) + switch
+    methods = list(library) + list(ORACLES) + switches_for(library)
     jobs = [(m, t, seeds, tuple(library)) for m in methods for t in terrains]
     print(f"{len(jobs)} cells x {args.episodes} episodes on {args.workers} processes", file=sys.stderr)
     results, t0 = {}, time.monotonic()

@@ -137,7 +137,8 @@ class LocalNav:
     # ------------------------------------------------------------------ the schedule
     def put(self, topic: str, ns: int, value) -> None:
         """An input stamped ``ns``: ``states`` (joint positions), ``odom`` ((x, y, z, yaw)),
-        ``waypoint`` ((x, y, yaw)), ``imu`` (orientation w, x, y, z) or ``tactile`` (forces).
+        ``waypoint`` ((x, y, yaw)), ``imu`` (orientation w, x, y, z) or ``tactile`` ((207,) forces,
+        or (207, 4) x, y, z (odom frame) and force of each taxel: /tactile's points).
         The first value of a stamp is kept (the same stamp again is a re-published tick); the
         last STORE_DEPTH stamps of each input are."""
         store = self.inputs[topic]
@@ -258,5 +259,8 @@ class LocalNav:
         upto = [k for k in imu_store if k <= ns]
         imu = imu_store[ns] if ns in imu_store else imu_store[max(upto)] if upto else np.array([1.0, 0.0, 0.0, 0.0])
         frames = sorted(k for k in tactile if k <= ns)[-TACTILE_FRAMES:]
-        taxels = np.array([tactile[k] for k in frames], np.float32).reshape(-1, N_TAXELS)
+        cloud = [np.asarray(tactile[k], np.float32) for k in frames]     # (207,) forces or (207, 4) points
+        taxels = np.array([c if c.ndim == 1 else c[:, 3] for c in cloud], np.float32).reshape(-1, N_TAXELS)
+        if cloud and all(c.ndim == 2 for c in cloud):                   # x, y, z, force of each taxel
+            return NavObservation(*odom, *waypoint, joints, imu, taxels, np.stack(cloud)[..., :3])
         return NavObservation(*odom, *waypoint, joints, imu, taxels)

@@ -144,16 +144,17 @@ class LocalNavNode(Node):
                         q = msg.orientation
                         value = np.array([q.w, q.x, q.y, q.z])
                     else:
-                        value = np.asarray(cloud_points(msg)["force"], np.float32)
+                        points = cloud_points(msg)
+                        value = np.stack([np.asarray(points[k], np.float32) for k in ("x", "y", "z", "force")], -1)
                 except Exception as exc:         # noqa: BLE001  a node never dies of a bad message
                     self.health.drop(BadMessage("/imu/data" if topic == "imu" else "/tactile", "data",
                                                 f"unreadable ({exc})"))
                     continue
                 name = "/imu/data" if topic == "imu" else "/tactile"
-                if value.shape != ((4,) if topic == "imu" else (N_TAXELS,)) or not np.all(np.isfinite(value)):
+                if value.shape != ((4,) if topic == "imu" else (N_TAXELS, 4)) or not np.all(np.isfinite(value)):
                     self.health.drop(BadMessage(name, "orientation" if topic == "imu" else "force",
                                                 "expected a finite orientation" if topic == "imu"
-                                                else f"expected {N_TAXELS} finite forces"))
+                                                else f"expected {N_TAXELS} finite points and forces"))
                     continue
                 try:
                     ns = self.stamps.check(name, stamp_ns(msg.header.stamp), self.clock_ns())

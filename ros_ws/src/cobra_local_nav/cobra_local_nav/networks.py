@@ -114,11 +114,42 @@ def split_obs(flat: torch.Tensor, history: int, n_taxels: int):
     return flat[:, :STATE_DIM], flat[:, STATE_DIM:STATE_DIM + history * n_taxels].view(-1, history, n_taxels)
 
 
+def split_force(flat: torch.Tensor, history: int, n_taxels: int, n_links: int) -> torch.Tensor:
+    """(B, H, L, 3) the links' resultant contact forces (N, odom frame), CobraAdaptive-v0's
+    ``tactile_force``, which gymnasium's flatten puts after the taxels."""
+    start = STATE_DIM + history * n_taxels
+    return flat[:, start:start + history * n_links * 3].view(-1, history, n_links, 3)
+
+
+def force_summary(force: torch.Tensor) -> torch.Tensor:
+    """(..., 3) resultant forces -> (..., 3): the sine and cosine of its tilt from the vertical
+    (what tells the slope; 0, 0 without contact) and log(1 + |F|). Yaw-free."""
+    norm = force.norm(dim=-1, keepdim=True)
+    unit = force / norm.clamp(min=1e-6)
+    return torch.cat([unit[..., :2].norm(dim=-1, keepdim=True), unit[..., 2:], torch.log1p(norm)], -1)
+
+
+def force_frames(force: torch.Tensor) -> torch.Tensor:
+    """(..., 3) -> (..., 2): the horizontal and the vertical part of each force, as sign * log(1 + |f|)."""
+    hv = torch.stack([force[..., :2].norm(dim=-1), force[..., 2]], -1)
+    return torch.sign(hv) * torch.log1p(hv.abs())
+
+
+FORCE_PER_JOINT = 3          # + 4 per frame: force_summary of the two links over the history, and each
+                             # frame's force_frames of each link
+
+
 class DecentralizedAdaptors(nn.Module):
-    def __init__(self, groups: np.ndarray, history: int, n_taxels: int, n_gaits: int, channels: int = 8):
+    """decSAC's actor. With ``force``, joint j also reads its two links' resultant contact forces
+    (the skin's own, from CobraAdaptive-v0's ``tactile_force``): their tilt summed over the history
+    and each frame's horizontal and vertical parts, beside its CNN's features."""
+
+    def __init__(self, groups: np.ndarray, history: int, n_taxels: int, n_gaits: int, channels: int = 8,
+                 force: bool = False):
         super().__init__()
         K, P = groups.shape
-        self.K, self.history, self.n_taxels = K, history, n_taxels
+        self.K, self.history, self.n_taxels, self.force = K, history, n_taxels, bool(force)
+        extra = FORCE_PER_JOINT + 4 * history if force else 0
         idx = torch.as_tensor(np.where(groups < 0, n_taxels, groups))       # -1 -> a zero column
         self.register_buffer("idx", idx.reshape(-1))
         c = channels
@@ -126,7 +157,7 @@ class DecentralizedAdaptors(nn.Module):
             nn.Conv2d(K, K * c, (3, 9), stride=(1, 9), padding=(1, 0), groups=K), nn.ReLU(),   # ring patches
             nn.Conv2d(K * c, K * c, (3, 2), stride=(2, 1), padding=(1, 0), groups=K), nn.ReLU(),
             nn.AdaptiveAvgPool2d((2, 2)))
-        self.head = nn.Sequential(nn.Conv1d(K * c * 4, K * 32, 1, groups=K), nn.ReLU(),
+        self.head = nn.Sequential(nn.Conv1d(K * (c * 4 + extra), K * 32, 1, groups=K), nn.ReLU(),
                                   nn.Conv1d(K * 32, K * n_gaits, 1, groups=K))
         self.n_gaits = n_gaits
 
@@ -137,9 +168,13 @@ class DecentralizedAdaptors(nn.Module):
         tax = torch.cat([tax, torch.zeros_like(tax[..., :1])], dim=-1)      # the padding column
         B = tax.shape[0]
         local = tax[..., self.idx].view(B, self.history, self.K, -1).permute(0, 2, 1, 3)   # (B, K, H, P)
-        h = self.conv(local)                                                # (B, K*c, 2, 2), per group
-        h = h.view(B, self.K, -1).reshape(B, -1, 1)                         # group-major channels
-        return self.head(h).view(B, self.K, self.n_gaits)
+        h = self.conv(local).view(B, self.K, -1)                            # (B, K, c*4), per group
+        if self.force:
+            f = split_force(flat, self.history, self.n_taxels, self.K + 1)  # (B, H, K+1, 3)
+            pair = torch.stack([f[:, :, :-1], f[:, :, 1:]], 3)              # (B, H, K, 2, 3): links j, j+1
+            h = torch.cat([h, force_summary(pair.sum((1, 3))),
+                           force_frames(pair).permute(0, 2, 1, 3, 4).reshape(B, self.K, -1)], -1)
+        return self.head(h.reshape(B, -1, 1)).view(B, self.K, self.n_gaits)     # group-major channels
 
 
 def skin_conv(channels: int) -> nn.Sequential:
@@ -158,17 +193,25 @@ def skin_and_state(conv: nn.Module, flat: torch.Tensor, history: int, n_taxels: 
 
 
 class CentralizedHeads(nn.Module):
+    """The centralized critic, and the centralized SAC's actor. With ``force``, it also reads the
+    force_summary of each link's and of the whole skin's resultant contact force over the history."""
+
     def __init__(self, history: int, n_taxels: int, n_heads: int, n_options: int, channels: int = 16,
-                 hidden: int = 256):
+                 hidden: int = 256, force: bool = False):
         super().__init__()
-        self.history, self.n_taxels, self.K, self.m = history, n_taxels, n_heads, n_options
+        self.history, self.n_taxels, self.K, self.m, self.force = history, n_taxels, n_heads, n_options, bool(force)
+        extra = 3 * (n_heads + 2) if force else 0
         self.conv = skin_conv(channels)
-        self.mlp = nn.Sequential(nn.Linear(channels * 24 + STATE_DIM, hidden), nn.ReLU(),
+        self.mlp = nn.Sequential(nn.Linear(channels * 24 + STATE_DIM + extra, hidden), nn.ReLU(),
                                  nn.Linear(hidden, hidden), nn.ReLU(), nn.Linear(hidden, n_heads * n_options))
 
     def forward(self, flat: torch.Tensor) -> torch.Tensor:
         """(B, K, m): whole-skin history + robot state -> K heads of m values."""
-        return self.mlp(skin_and_state(self.conv, flat, self.history, self.n_taxels)).view(-1, self.K, self.m)
+        x = skin_and_state(self.conv, flat, self.history, self.n_taxels)
+        if self.force:
+            per_link = split_force(flat, self.history, self.n_taxels, self.K + 1).sum(1)     # (B, K+1, 3)
+            x = torch.cat([x, force_summary(per_link).flatten(1), force_summary(per_link.sum(1))], -1)
+        return self.mlp(x).view(-1, self.K, self.m)
 
 
 class StateHeads(nn.Module):
@@ -191,13 +234,14 @@ ADAPTOR_ARCHS = ("dec", "central", "state")
 
 
 def adaptor_net(arch: str, history: int, n_taxels: int, n_heads: int, n_options: int,
-                link_of_taxel: np.ndarray) -> nn.Module:
+                link_of_taxel: np.ndarray, force: bool = False) -> nn.Module:
     """The Adaptors' actor ``arch``: ``dec`` (decSAC: each joint its two links' taxels),
-    ``central`` (the centralized SAC: the whole skin and the state) or ``state`` (StateHeads)."""
+    ``central`` (the centralized SAC: the whole skin and the state) or ``state`` (StateHeads);
+    ``force``: dec and central also read the links' resultant contact forces (``tactile_force``)."""
     if arch == "dec":
-        return DecentralizedAdaptors(joint_taxels(link_of_taxel, n_heads), history, n_taxels, n_options)
+        return DecentralizedAdaptors(joint_taxels(link_of_taxel, n_heads), history, n_taxels, n_options, force=force)
     if arch == "central":
-        return CentralizedHeads(history, n_taxels, n_heads, n_options)
+        return CentralizedHeads(history, n_taxels, n_heads, n_options, force=force)
     if arch == "state":
         return StateHeads(n_heads, n_options)
     raise ValueError(f"adaptors: arch must be one of {list(ADAPTOR_ARCHS)}, got {arch!r}")

@@ -83,8 +83,13 @@ class AdaptivePolicy:
         arch = manifest.get("actor", {}).get("arch")
         if arch not in ADAPTOR_ARCHS:
             raise PolicyFileError(f"policy {name!r}: manifest actor {manifest.get('actor')!r} is not an Adaptor")
-        link = TaxelLayout.from_params(load_robot_params()).link
-        self.net = adaptor_net(arch, self.frames, N_TAXELS, n, len(self.library), link)
+        layout = TaxelLayout.from_params(load_robot_params())
+        self.link_forces = None
+        if kwargs.get("tactile_force"):                   # the links' resultant contact forces too
+            from cobra_local_nav.contact import LinkForces
+            self.link_forces = LinkForces(layout.ring, layout.link, n + 1)
+        self.net = adaptor_net(arch, self.frames, N_TAXELS, n, len(self.library), layout.link,
+                               force=self.link_forces is not None)
         check_shapes(self.net, tensors, name)
         self.net.load_state_dict(tensors)
         self.net.eval()
@@ -100,7 +105,10 @@ class AdaptivePolicy:
         state = obs.state()
         pose = (obs.x, obs.y, obs.yaw, obs.goal_x, obs.goal_y)
         stacked = self.gaits.inputs(state, pose)
-        flat = np.concatenate([state, obs.taxels(self.frames, self.every).ravel()]).astype(np.float32)
+        parts = [state, obs.taxels(self.frames, self.every).ravel()]
+        if self.link_forces is not None:                  # as CobraAdaptive-v0's tactile_force: after the taxels
+            parts.append(obs.link_forces(self.frames, self.every, self.link_forces).ravel())
+        flat = np.concatenate(parts).astype(np.float32)
         with torch.no_grad():
             choice = self.net(torch.from_numpy(flat)[None])[0].argmax(-1).numpy()
         self.gaits.followed(choice)

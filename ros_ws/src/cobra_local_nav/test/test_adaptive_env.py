@@ -139,3 +139,62 @@ def test_shared_phase_with_one_gait_everywhere_is_the_independent_bank(library):
     assert rewards["independent", "mix"] != rewards["shared", "mix"]
     with pytest.raises(ValueError, match="phase"):
         gym.make("CobraAdaptive-v0", library_dir=library, terrain="T1", phase="locked")
+
+
+def test_tactile_force_is_the_skins_link_forces_and_dec_reads_only_its_two_links(library):
+    """tactile_force: each history frame's resultant contact force per link (contact.LinkForces of
+    the frame's taxels); on flat T1 the body lies on it, so the skin's resultant is nearly
+    vertical. decSAC's actor reads its own two links' forces and no other's."""
+    from cobra_local_nav.contact import LinkForces, tilt_deg
+    env = gym.make("CobraAdaptive-v0", library_dir=library, terrain="T1", episode_time=2.0, tactile_force=True)
+    obs, _ = env.reset(seed=0)
+    obs, *_ = env.step(np.zeros(11, np.int64))
+    base = env.unwrapped
+    force = obs["tactile_force"]
+    assert force.shape == (10, 12, 3) and obs["tactile"].shape == (10, 207)
+    layout = base.sim.skin.layout
+    want = LinkForces(layout.ring, layout.link)(base.sim.taxel_positions(), base._tactile)
+    np.testing.assert_allclose(force[-1], want, rtol=1e-5, atol=1e-4)           # the newest frame: now
+    total = force.sum(axis=(0, 1))
+    assert total[2] > 0 and float(tilt_deg(total)) < 10.0
+    flat = flatten_obs(env.observation_space, obs)
+    assert flat.shape == (21 + 10 * 207 + 10 * 12 * 3,)
+    np.testing.assert_array_equal(flat[-360:].reshape(10, 12, 3), force)        # after the taxels
+    net = make_actor({"kind": "adaptors", "arch": "dec"}, env)
+    x = torch.as_tensor(flat).repeat(2, 1)
+    x[1, -360:].view(10, 12, 3)[:, 7] += torch.tensor([30.0, 0.0, 5.0])          # link 7 leans hard
+    with torch.no_grad():
+        out = net(x)
+    changed = (out[1] - out[0]).abs().sum(-1) > 1e-7
+    assert changed.tolist() == [j in (6, 7) for j in range(11)]                 # joints 6 and 7 only
+    central = make_actor({"kind": "adaptors", "arch": "central"}, env)
+    with torch.no_grad():
+        assert (central(x)[1] - central(x)[0]).abs().max() > 1e-6               # the centralized one reads it too
+
+
+def test_the_skin_switch_reads_the_last_steps_link_forces(library):
+    """TiltSwitch(source="skin"): the tilt of the whole skin's resultant over the last policy
+    step's frames; a step that felt nothing keeps the last tilt."""
+    from cobra_local_nav.learning.oracle import TiltSwitch, skin_tilt
+    env = gym.make("CobraAdaptive-v0", library_dir=library, terrain="T1", episode_time=2.0)
+    env.reset(seed=0)
+    inner = env.unwrapped
+    wrapper = env
+    while not hasattr(wrapper, "forces"):
+        wrapper = wrapper.env
+    assert wrapper.frames_per_step == 5
+    frames = np.zeros((10, 12, 3), np.float32)
+    frames[-5:, 2] = [0.0, 0.0, 10.0]
+    frames[-5:, 4] = [10.0, 0.0, 0.0]                  # 45 degrees in all
+    frames[:5, 4] = [100.0, 0.0, 0.0]                  # older than the last step: not read
+    wrapper.forces.fill(0.0)
+    for f in frames:
+        wrapper.forces.push(f.ravel())
+    assert skin_tilt(env) == pytest.approx(45.0)
+    switch = TiltSwitch(tilted=4, level=5, threshold_deg=30.0, smoothing=0.0, source="skin")
+    assert (switch(env, None) == 4).all()
+    wrapper.forces.fill(0.0)
+    assert skin_tilt(env) is None and (switch(env, None) == 4).all()           # nothing felt: the last tilt
+    assert inner.sim.n_joints == 11
+    with pytest.raises(ValueError, match="source one of"):
+        TiltSwitch(0, 1, source="map")

@@ -159,3 +159,21 @@ def test_free_running_a_stale_input_holds_the_posture_until_a_policy_step_has_th
         core.put("states", k * T, np.zeros(11))
     last = core.update()[0][-1]
     assert last.ns == 100 * T and last.selection is not None and not last.holding
+
+
+def test_tactile_points_give_the_observation_the_taxel_positions_too():
+    """/tactile's points (x, y, z, force per taxel) reach the policy as the forces and, beside
+    them, the positions of the same frames (the links' contact forces need both); forces alone
+    leave no positions."""
+    core = LocalNav("scripted_sidewinding")
+    points = np.zeros((207, 4), np.float32)
+    for k in range(3):
+        points[:, :3], points[:, 3] = k, 10.0 + k
+        core.put("tactile", k * T, points.copy())
+    got = core.observation(2 * T, POSE, WAYPOINT)
+    assert got.tactile.shape == (3, 207) and got.tactile[:, 0].tolist() == [10.0, 11.0, 12.0]
+    assert got.taxel_xyz.shape == (3, 207, 3) and got.taxel_xyz[:, 0, 0].tolist() == [0.0, 1.0, 2.0]
+    core = LocalNav("scripted_sidewinding")
+    core.put("tactile", 0, np.full(207, 5.0, np.float32))
+    got = core.observation(0, POSE, WAYPOINT)
+    assert got.tactile.shape == (1, 207) and got.taxel_xyz.shape == (0, 207, 3)

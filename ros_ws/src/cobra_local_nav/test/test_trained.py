@@ -184,3 +184,36 @@ def test_a_shipped_wave_runs_as_its_search_ran_it(name):
         for field, w in zip(("R", "omega", "theta", "delta"), split_action(sent)):
             assert np.asarray(getattr(d, field))[0] == pytest.approx(w, abs=1e-5), field
         obs, *_ = env.step(sent)
+
+
+def test_adaptors_with_link_forces_read_them_from_the_tactile_points(shipped):
+    """A policy trained with tactile_force reads, after the taxels, each picked frame's resultant
+    contact force per link, computed from the frame's taxel positions and forces as in
+    CobraAdaptive-v0 (contact.LinkForces); without positions it reads no force."""
+    from cobra_local_nav.contact import LinkForces
+    from cobra_sim.params import load_robot_params
+    from cobra_sim.tactile import TaxelLayout
+    from cobra_local_nav.library import library_sha256, load_library
+    layout = TaxelLayout.from_params(load_robot_params())
+    net = DecentralizedAdaptors(joint_taxels(layout.link, 11), 10, 207, 6, force=True)
+    save_policy(shipped / "adaptive_force", net.state_dict(),
+                {"name": "adaptive_force", "kind": "adaptors", "terrains": ["P1"], "steps": 1, "seed": 0,
+                 "final_eval_return": 0.0, "obs_dim": 2451, "act_dim": 11, "hidden": [],
+                 "actor": {"kind": "adaptors", "arch": "dec"}, "env": {"kwargs": {"tactile_force": True}},
+                 "library_sha256": library_sha256(load_library(folder=shipped))})
+    policy = trained.AdaptivePolicy("adaptive_force")
+    seen = []
+    real = policy.net
+    policy.net = lambda x: (seen.append(x[0].numpy().copy()), real(x))[1]
+    rng = np.random.default_rng(0)
+    tac = rng.uniform(0, 5, (50, 207)).astype(np.float32)
+    xyz = (layout.local_positions()[None] + rng.normal(0, 1e-3, (50, 207, 3))).astype(np.float32)
+    nav = trained.NavObservation(0, 0, 0, 0, 1, 0, 0, np.zeros(11), np.array([1.0, 0, 0, 0]), tac, xyz)
+    policy.decide(nav)
+    assert seen[-1].shape == (2451,)
+    lf = LinkForces(layout.ring, layout.link)
+    want = np.stack([lf(xyz[k], tac[k]) for k in range(4, 50, 5)])               # the frames taxels() picks
+    np.testing.assert_allclose(seen[-1][-360:].reshape(10, 12, 3), want, rtol=1e-5, atol=1e-5)
+    np.testing.assert_array_equal(seen[-1][21:2091].reshape(10, 207), nav.taxels(10, 5))
+    policy.decide(trained.NavObservation(0, 0, 0, 0, 1, 0, 0, np.zeros(11), np.array([1.0, 0, 0, 0]), tac))
+    assert not seen[-1][-360:].any()

@@ -130,7 +130,7 @@ class InProcessStack:
             ns = tick.ns
             q, qd = sim.joint_positions(), sim.joint_velocities()
             if tick.tactile:
-                self.core.put("tactile", ns, sim.tactile().astype(np.float32))
+                self.core.put("tactile", ns, np.c_[sim.taxel_positions(), sim.tactile()].astype(np.float32))   # /tactile's points
             odom = None
             if tick.odom:
                 pos, yaw = sim.robot_pose()

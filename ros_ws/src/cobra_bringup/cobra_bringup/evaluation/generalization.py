@@ -94,11 +94,14 @@ def mixing_cell(job: tuple) -> tuple:
                              "return": float(np.mean([e["return"] for e in eps])), "n": len(seeds)}
 
 
+TOUCH_KEYS = ("tactile", "tactile_force")    # what the skin says: the taxels, and the links' forces from them
+
+
 def touch_cell(job: tuple) -> tuple:
     """(method, terrain, {"as_is", "mean_touch"}: returns) of the Adaptors on the same episodes
     twice: as they are, and with the taxel history replaced by its mean over the first run's
     steps (the level of touch kept, what it says moment to moment removed: issue 18's "touch is
-    used")."""
+    used"); the links' contact forces (``tactile_force``), computed from the taxels, likewise."""
     method, terrain, seeds, *_ = job
     import numpy as np
     import torch
@@ -106,16 +109,18 @@ def touch_cell(job: tuple) -> tuple:
     from cobra_local_nav.learning.episodes import run_episodes
     worker, _ = load_worker(method, terrain)
     act = deterministic(worker)
-    seen = []
+    keys = [k for k in TOUCH_KEYS if k in worker.env.observation_space.spaces]
+    seen = {k: [] for k in keys}
 
     def as_is(env, obs):
-        seen.append(obs["tactile"].mean(0))
+        for k in keys:
+            seen[k].append(obs[k].mean(0))
         return act(env, obs)
     normal = [e["return"] for e in run_episodes(worker.env, as_is, seeds)]
-    mean = np.mean(seen, 0).astype(np.float32)
+    mean = {k: np.mean(seen[k], 0).astype(np.float32) for k in keys}
 
     def mean_touch(env, obs):
-        return act(env, {**obs, "tactile": np.broadcast_to(mean, obs["tactile"].shape).copy()})
+        return act(env, {**obs, **{k: np.broadcast_to(mean[k], obs[k].shape).copy() for k in keys}})
     ablated = [e["return"] for e in run_episodes(worker.env, mean_touch, seeds)]
     return method, terrain, {"as_is": normal, "mean_touch": ablated}
 

@@ -14,7 +14,11 @@ body, each joint with its own gait's lags (with softmax, the mixture's), so that
 different gaits still form one travelling wave (README "Learning", section "Phase 2", has what it changed).
 Observation: {"state": (21,), "tactile": (history, 207)}: the last ``history_time`` (1 s)
 of taxels sampled at ``history_rate`` (10 Hz: 10 frames), oldest first. (The skin runs at
-50 Hz; 10 Hz keeps a replay of 10^5 transitions in memory.)
+50 Hz; 10 Hz keeps a replay of 10^5 transitions in memory.) With ``tactile_force``, also
+"tactile_force": (history, n_links, 3), each frame's resultant contact force on each link in
+the odom frame (N), what the skin says of the ground's slope under it (cobra_local_nav.contact,
+from the same frames' taxel forces and positions). The env keeps that history either way
+(``link_force_history``: the skin-reading tilt switch reads it).
 Reward: r1 + r2 as in phase 1; one step is one policy step (0.5 s).
 """
 
@@ -24,6 +28,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from cobra_local_nav.contact import LinkForces
 from cobra_local_nav.cpg import CPGBank
 from cobra_local_nav.learning.cpg_env import TactileHistory
 from cobra_local_nav.gaits import cpg_config
@@ -35,7 +40,7 @@ from cobra_sim.env import CobraTerrainEnv
 class CobraAdaptiveEnv(gym.Wrapper):
     def __init__(self, env: CobraTerrainEnv, library=None, policy_dt: float = 0.5,
                  history_time: float = 1.0, history_rate: float = 10.0, mixing: str = "onehot",
-                 phase: str = "independent"):
+                 phase: str = "independent", tactile_force: bool = False):
         super().__init__(env)
         base: CobraTerrainEnv = env.unwrapped
         self.base = base
@@ -55,21 +60,42 @@ class CobraAdaptiveEnv(gym.Wrapper):
         cfg = cpg_config()
         self.bank = CPGBank(self.m, self.n, a=cfg["a"], mu=cfg["mu"], dt=base.dt, phase=phase)
         n_tax = base.sim.layout.n_taxels
-        self.observation_space = spaces.Dict({
-            "state": spaces.Box(-np.inf, np.inf, shape=(mdp.STATE_DIM,), dtype=np.float32),
-            "tactile": spaces.Box(0.0, np.inf, shape=(self.history, n_tax), dtype=np.float32)})
+        layout = base.sim.skin.layout
+        self.link_forces = LinkForces(layout.ring, layout.link, base.sim.n_joints + 1)
+        self.n_links = self.link_forces.n_links
+        self.frames_per_step = max(1, int(round(self.policy_dt / (self.frame_ticks * base.dt))))
+        self.tactile_force = bool(tactile_force)
+        parts = {"state": spaces.Box(-np.inf, np.inf, shape=(mdp.STATE_DIM,), dtype=np.float32),
+                 "tactile": spaces.Box(0.0, np.inf, shape=(self.history, n_tax), dtype=np.float32)}
+        if self.tactile_force:             # (sorted after "tactile": the flat layout keeps state, taxels first)
+            parts["tactile_force"] = spaces.Box(-np.inf, np.inf, shape=(self.history, self.n_links, 3), dtype=np.float32)
+        self.observation_space = spaces.Dict(parts)
         self.action_space = (spaces.MultiDiscrete([self.m] * self.n) if mixing == "onehot" else
                              spaces.Box(-5.0, 5.0, shape=(self.n * self.m,), dtype=np.float32))
         self.tactile = TactileHistory(self.history, n_tax)
+        self.forces = TactileHistory(self.history, self.n_links * 3)
         self._started = False
         self.last_selection = np.zeros(self.n, dtype=np.int64)
 
     def _obs(self, inner: dict) -> dict:
-        return {"state": inner["state"], "tactile": self.tactile.read()}
+        obs = {"state": inner["state"], "tactile": self.tactile.read()}
+        if self.tactile_force:
+            obs["tactile_force"] = self.link_force_history()
+        return obs
+
+    def link_force_history(self) -> np.ndarray:
+        """(history, n_links, 3) the frames' resultant contact forces per link (N, odom frame), oldest first."""
+        return self.forces.read().reshape(self.history, self.n_links, 3)
+
+    def _frame(self) -> None:
+        base = self.base
+        self.tactile.push(base._tactile)
+        self.forces.push(self.link_forces(base.sim.taxel_positions(), base._tactile).ravel())
 
     def reset(self, *, seed=None, options=None):
         inner, info = self.env.reset(seed=seed, options=options)
         self.tactile.fill(inner["tactile"])
+        self.forces.fill(self.link_forces(self.base.sim.taxel_positions(), inner["tactile"]).ravel())
         self._started = False
         self._d_prev = info["distance"]
         self.gaits.reset()                 # a steered gait's direction is learnt afresh
@@ -104,7 +130,7 @@ class CobraAdaptiveEnv(gym.Wrapper):
             self._started = True
         def push(tick: int) -> None:
             if (tick + 1) % self.frame_ticks == 0:
-                self.tactile.push(self.base._tactile)
+                self._frame()
         r, self._d_prev, terminated, truncated, info = self.base.run_ticks(
             lambda: (w * self.bank.step(weights=w)).sum(axis=0), self.ticks_per_step, self._d_prev, push)
         info["selection"] = self.last_selection.copy()
@@ -113,9 +139,9 @@ class CobraAdaptiveEnv(gym.Wrapper):
 
 def make_adaptive_env(library_dir: str | None = None, library: tuple = LIBRARY, policy_dt: float = 0.5,
                       history_time: float = 1.0, history_rate: float = 10.0, mixing: str = "onehot",
-                      phase: str = "independent", **terrain_kwargs) -> CobraAdaptiveEnv:
+                      phase: str = "independent", tactile_force: bool = False, **terrain_kwargs) -> CobraAdaptiveEnv:
     """Entry point of CobraAdaptive-v0: the library ``library`` from ``library_dir`` (default:
     the shipped policies folder) over CobraTerrainEnv(**terrain_kwargs)."""
     lib = load_library(library, library_dir)
     return CobraAdaptiveEnv(CobraTerrainEnv(**terrain_kwargs), lib, policy_dt, history_time, history_rate,
-                            mixing, phase)
+                            mixing, phase, tactile_force)

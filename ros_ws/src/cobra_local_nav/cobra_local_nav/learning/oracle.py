@@ -16,7 +16,10 @@ are worth training where no single gait is within 10 % of it.
 while it lies level. The tilt is what the IMU and the joint encoders give (the plane through
 the link positions), so it is proprioception, not privilege: on draft 2 of the patchwork it is
 level with the oracle (results/terrain_design/patchwork/adhoc/README.md), and it is the
-teacher of phase 2's cloned warm start (TrainConfig.warmup ``tilt_switch``).
+teacher of phase 2's cloned warm start (TrainConfig.warmup ``tilt_switch``). With ``source:
+skin`` it reads touch instead: the tilt of the resultant contact force of the whole skin over
+the last policy step (cobra_local_nav.contact), the ground's slope as the links feel it; on
+draft 2 that reading leads the body's tilt (results/adaptors_skin_switch/README.md).
 """
 
 from __future__ import annotations
@@ -99,29 +102,47 @@ def body_tilt(points: np.ndarray) -> float:
     return float(np.degrees(np.arctan(np.hypot(gx, gy))))
 
 
-TILT_SWITCH = {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 15.0, "smoothing": 0.5}
+TILT_SWITCH = {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 15.0, "smoothing": 0.5,
+               "source": "body"}
 # draft 2's switch (results/terrain_design/patchwork/adhoc/README.md): rolling on slopes, sidewinding elsewhere
+SKIN_SWITCH = {**TILT_SWITCH, "threshold_deg": 11.0, "source": "skin"}
+# the same gaits on the skin's slope (results/adaptors_skin_switch/README.md: threshold chosen on fields 200000..)
+SOURCES = ("body", "skin")
 
 
-def tilt_switch(names, tilted: str, level: str, threshold_deg: float = 15.0, smoothing: float = 0.5) -> "TiltSwitch":
+def tilt_switch(names, tilted: str, level: str, threshold_deg: float = 15.0, smoothing: float = 0.5,
+                source: str = "body") -> "TiltSwitch":
     """A TiltSwitch with its two gaits given by name among the library's ``names`` (in order)."""
     names = list(names)
     for key, gait in (("tilted", tilted), ("level", level)):
         if gait not in names:
             raise ValueError(f"tilt switch: the {key} gait {gait!r} is not in the env's library {names}")
-    return TiltSwitch(names.index(tilted), names.index(level), threshold_deg, smoothing)
+    return TiltSwitch(names.index(tilted), names.index(level), threshold_deg, smoothing, source)
+
+
+def skin_tilt(env) -> float | None:
+    """Degrees: the tilt of the whole skin's resultant contact force over the last policy step's
+    frames of CobraAdaptive-v0 (None when the skin felt less than 1 N)."""
+    from cobra_local_nav.contact import tilt_deg
+    frames = env.get_wrapper_attr("link_force_history")()[-env.get_wrapper_attr("frames_per_step"):]
+    total = frames.sum(axis=(0, 1))
+    return float(tilt_deg(total)) if np.linalg.norm(total) >= 1.0 else None
 
 
 class TiltSwitch:
     """run_episodes policy on CobraAdaptive-v0 (onehot): every joint on gait ``tilted`` while the
-    body's tilt (body_tilt of the link positions, smoothed over policy steps: t <- s t + (1 - s)
-    tilt) exceeds ``threshold_deg``, else on gait ``level``. Stateful: ``reset()`` per episode."""
+    tilt (smoothed over policy steps: t <- s t + (1 - s) tilt) exceeds ``threshold_deg``, else on
+    gait ``level``. ``source`` says whose tilt: ``body``, body_tilt of the link positions
+    (proprioception); ``skin``, skin_tilt (touch; a step that felt nothing keeps the last
+    tilt). Stateful: ``reset()`` per episode."""
 
-    def __init__(self, tilted: int, level: int, threshold_deg: float = 15.0, smoothing: float = 0.5):
-        if not 0.0 < threshold_deg < 90.0 or not 0.0 <= smoothing < 1.0:
-            raise ValueError(f"tilt switch: threshold_deg in (0, 90) and smoothing in [0, 1), got "
-                             f"{threshold_deg!r}, {smoothing!r}")
+    def __init__(self, tilted: int, level: int, threshold_deg: float = 15.0, smoothing: float = 0.5,
+                 source: str = "body"):
+        if not 0.0 < threshold_deg < 90.0 or not 0.0 <= smoothing < 1.0 or source not in SOURCES:
+            raise ValueError(f"tilt switch: threshold_deg in (0, 90), smoothing in [0, 1) and source one of "
+                             f"{list(SOURCES)}, got {threshold_deg!r}, {smoothing!r}, {source!r}")
         self.tilted, self.level, self.threshold, self.smoothing = int(tilted), int(level), threshold_deg, smoothing
+        self.source = source
         self.tilt = None
 
     def reset(self) -> None:
@@ -129,6 +150,9 @@ class TiltSwitch:
 
     def __call__(self, env, obs) -> np.ndarray:
         sim = env.unwrapped.sim
-        tilt = body_tilt(sim.link_positions())
-        self.tilt = tilt if self.tilt is None else self.smoothing * self.tilt + (1.0 - self.smoothing) * tilt
+        tilt = body_tilt(sim.link_positions()) if self.source == "body" else skin_tilt(env)
+        if tilt is not None:
+            self.tilt = tilt if self.tilt is None else self.smoothing * self.tilt + (1.0 - self.smoothing) * tilt
+        elif self.tilt is None:
+            self.tilt = 0.0
         return np.full(sim.n_joints, self.tilted if self.tilt > self.threshold else self.level, np.int64)

@@ -41,7 +41,8 @@ def make_actor(spec: dict, env):
         from cobra_local_nav.networks import adaptor_net
         history, n_tax = env.observation_space["tactile"].shape
         K, m = len(env.action_space.nvec), int(env.action_space.nvec[0])
-        return adaptor_net(spec["arch"], history, n_tax, K, m, env.unwrapped.sim.layout.link)
+        return adaptor_net(spec["arch"], history, n_tax, K, m, env.unwrapped.sim.layout.link,
+                           force="tactile_force" in env.observation_space.spaces)
     raise ValueError(f"actor spec: unknown {spec!r}")
 
 

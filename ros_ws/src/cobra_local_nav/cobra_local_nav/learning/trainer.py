@@ -118,7 +118,8 @@ class TrainConfig:
                              "discrete.target_entropy_fraction)")
         if cfg.warmup == "tilt_switch":
             from cobra_local_nav.learning.oracle import TiltSwitch
-            TiltSwitch(0, 1, cfg.switch["threshold_deg"], cfg.switch["smoothing"])   # its ranges (gaits: by the worker)
+            TiltSwitch(0, 1, cfg.switch["threshold_deg"], cfg.switch["smoothing"],
+                       cfg.switch["source"])                 # its ranges (gaits: by the worker)
         if cfg.exploration not in ("white", "pink", "red"):
             raise ValueError(f"training config: exploration must be white, pink or red, got {cfg.exploration!r}")
         if not 0.0 <= cfg.compact_mb <= 10.0:
@@ -146,8 +147,14 @@ def make_learner(cfg: TrainConfig, env, seed: int):
     torch.manual_seed(seed)
     history, n_tax = env.observation_space["tactile"].shape
     K, m = len(env.action_space.nvec), int(env.action_space.nvec[0])
-    critic = JointActionCritic if cfg.discrete.critic == "joint" else CentralizedHeads
-    return DiscreteSAC(make_actor(actor_spec(cfg), env), lambda: critic(history, n_tax, K, m), K, m, cfg.discrete)
+    force = "tactile_force" in env.observation_space.spaces      # the critic reads what the actor can
+    if cfg.discrete.critic == "joint":
+        if force:
+            raise ValueError("training config: discrete.critic joint does not read tactile_force; use the per-head critic")
+        make_critic = lambda: JointActionCritic(history, n_tax, K, m)   # noqa: E731
+    else:
+        make_critic = lambda: CentralizedHeads(history, n_tax, K, m, force=force)   # noqa: E731
+    return DiscreteSAC(make_actor(actor_spec(cfg), env), make_critic, K, m, cfg.discrete)
 
 
 def actor_tensors(sac) -> dict:
