@@ -1,7 +1,7 @@
 """How well a clone of the tilt switch copies it, on states it did not train on: the teacher
-drives (oracle.TILT_SWITCH) on EPISODES episodes of each terrain, on fields 200000.. with reset
-seeds 50000.. (outside worlds.yaml's training and evaluation ranges), and at every policy step
-the run's selected actor (best_actor.safetensors, deterministic) is asked what it would choose.
+(the run's switch; oracle.TILT_SWITCH by default) drives on EPISODES episodes of each terrain, on
+fields 200000.. with reset seeds 50000.. (outside worlds.yaml's training and evaluation ranges),
+and at every policy step the run's selected actor (best_actor.safetensors, deterministic) is asked what it would choose.
 Prints, per terrain, the share of joint choices that agree with the teacher and the clone's
 choice shares; with --train, the same on the run's own warm-up data (its full checkpoint).
 
@@ -49,7 +49,7 @@ for terrain in kwargs["terrain"]:
     agree, shares = [], np.zeros(len(library))
     for k in range(episodes):
         obs, _ = env.reset(seed=50000 + k, options={"terrain_seed": 200000 + k})
-        switch, done = tilt_switch(library, **TILT_SWITCH), False
+        switch, done = tilt_switch(library, **{**TILT_SWITCH, **cfg["train"].get("switch", {})}), False   # the run's teacher
         while not done:
             want = switch(env, obs)
             got = choices(actor, flatten_obs(env.observation_space, obs)[None])[0]

@@ -7,7 +7,8 @@ oracle, and what touch is worth to it:
 METHOD: the method of the evaluate.py touch --json files (adaptive or sac). A bare TOUCH_JSON
 ran premise_40.json's episodes, compared with teacher_40.json; TOUCH_JSON:PREMISE:TEACHER names
 another set's files (e.g. the second 40 episodes: ../terrain_design/patchwork/premise_seeds30040.json
-and teacher_seeds30040.json). With several sets their episodes are pooled. Differences are
+and teacher_seeds30040.json). TEACHER is any file of one method's returns on those episodes
+(teacher_40.py's, or ../adaptors_skin_switch/switch_40.py's). With several sets their episodes are pooled. Differences are
 paired (the same episodes), ± their standard error; z = difference / SE.
 """
 import json
@@ -32,7 +33,7 @@ for spec in sets:
         got = cells.setdefault(t, {"as_is": [], "mean_touch": [], "teacher": [], "oracle": [], "singles": {}})
         got["as_is"] += cell["as_is"]
         got["mean_touch"] += cell["mean_touch"]
-        got["teacher"] += teacher["returns"]["tilt_switch"][t]["returns"]
+        got["teacher"] += next(iter(teacher["returns"].values()))[t]["returns"]     # the file's one method
         got["oracle"] += premise["returns"]["oracle"][t]["returns"]
         for g in premise["library"]:
             got["singles"].setdefault(g, []).extend(premise["returns"][g][t]["returns"])

@@ -8,8 +8,9 @@ of its taxels' positions, and the force a taxel feels pushes the shell inward, a
 force of its contacts, F (3,), in the odom frame: it is vertical on level ground and leans
 by the ground's slope on a slope (friction, tangential, is not sensed). Its tilt from the
 vertical, atan2(|F_xy|, F_z), follows the slope under the link: on the patchwork's fields the
-median reading is 4, 8, 12, 17 and 23 degrees where the heightfield's slope under the link
-lies in 0-5, 5-10, 10-15, 15-20 and 20-30 degrees (results/adaptors_skin_switch/README.md).
+median reading is 4, 8, 14, 17 and 25 degrees where the heightfield's slope under the link
+lies in 0-5, 5-10, 10-15, 15-20 and 20-30 degrees, correlation 0.80, where the tilt of the plane
+through the link positions correlates 0.33 (results/adaptors_skin_switch/README.md).
 
 ``link_forces`` is the one computation of it: CobraAdaptive-v0 calls it on every history
 frame of the simulator's skin, and the /local_nav runtime on the frames of /tactile.

@@ -193,8 +193,14 @@ def test_the_skin_switch_reads_the_last_steps_link_forces(library):
     assert skin_tilt(env) == pytest.approx(45.0)
     switch = TiltSwitch(tilted=4, level=5, threshold_deg=30.0, smoothing=0.0, source="skin")
     assert (switch(env, None) == 4).all()
+    per_joint = skin_tilt(env, per_joint=True)                                 # links j and j + 1
+    assert np.isnan(per_joint[[0, 5, 10]]).all() and per_joint[[1, 2]] == pytest.approx([0.0, 0.0])
+    assert per_joint[[3, 4]] == pytest.approx([90.0, 90.0])
+    joints = TiltSwitch(tilted=4, level=5, threshold_deg=30.0, smoothing=0.0, source="skin_joint")
+    assert joints(env, None).tolist() == [5, 5, 5, 4, 4, 5, 5, 5, 5, 5, 5]         # each joint its own links
     wrapper.forces.fill(0.0)
     assert skin_tilt(env) is None and (switch(env, None) == 4).all()           # nothing felt: the last tilt
+    assert joints(env, None).tolist() == [5, 5, 5, 4, 4, 5, 5, 5, 5, 5, 5]
     assert inner.sim.n_joints == 11
     with pytest.raises(ValueError, match="source one of"):
         TiltSwitch(0, 1, source="map")

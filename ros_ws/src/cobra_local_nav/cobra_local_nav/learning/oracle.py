@@ -107,7 +107,7 @@ TILT_SWITCH = {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 15.
 # draft 2's switch (results/terrain_design/patchwork/adhoc/README.md): rolling on slopes, sidewinding elsewhere
 SKIN_SWITCH = {**TILT_SWITCH, "threshold_deg": 11.0, "source": "skin"}
 # the same gaits on the skin's slope (results/adaptors_skin_switch/README.md: threshold chosen on fields 200000..)
-SOURCES = ("body", "skin")
+SOURCES = ("body", "skin", "skin_joint")
 
 
 def tilt_switch(names, tilted: str, level: str, threshold_deg: float = 15.0, smoothing: float = 0.5,
@@ -120,11 +120,15 @@ def tilt_switch(names, tilted: str, level: str, threshold_deg: float = 15.0, smo
     return TiltSwitch(names.index(tilted), names.index(level), threshold_deg, smoothing, source)
 
 
-def skin_tilt(env) -> float | None:
+def skin_tilt(env, per_joint: bool = False):
     """Degrees: the tilt of the whole skin's resultant contact force over the last policy step's
-    frames of CobraAdaptive-v0 (None when the skin felt less than 1 N)."""
+    frames of CobraAdaptive-v0 (None when the skin felt less than 1 N); with ``per_joint``, (K,)
+    the tilt of each joint's two links' resultant (NaN where they felt less than 1 N)."""
     from cobra_local_nav.contact import tilt_deg
     frames = env.get_wrapper_attr("link_force_history")()[-env.get_wrapper_attr("frames_per_step"):]
+    if per_joint:
+        pair = (frames[:, :-1] + frames[:, 1:]).sum(axis=0)                 # (K, 3): links j and j + 1
+        return np.where(np.linalg.norm(pair, axis=1) >= 1.0, tilt_deg(pair), np.nan)
     total = frames.sum(axis=(0, 1))
     return float(tilt_deg(total)) if np.linalg.norm(total) >= 1.0 else None
 
@@ -134,7 +138,8 @@ class TiltSwitch:
     tilt (smoothed over policy steps: t <- s t + (1 - s) tilt) exceeds ``threshold_deg``, else on
     gait ``level``. ``source`` says whose tilt: ``body``, body_tilt of the link positions
     (proprioception); ``skin``, skin_tilt (touch; a step that felt nothing keeps the last
-    tilt). Stateful: ``reset()`` per episode."""
+    tilt); ``skin_joint``, each joint on its own two links' skin_tilt (what one decSAC Adaptor
+    reads). Stateful: ``reset()`` per episode."""
 
     def __init__(self, tilted: int, level: int, threshold_deg: float = 15.0, smoothing: float = 0.5,
                  source: str = "body"):
@@ -150,9 +155,16 @@ class TiltSwitch:
 
     def __call__(self, env, obs) -> np.ndarray:
         sim = env.unwrapped.sim
-        tilt = body_tilt(sim.link_positions()) if self.source == "body" else skin_tilt(env)
-        if tilt is not None:
-            self.tilt = tilt if self.tilt is None else self.smoothing * self.tilt + (1.0 - self.smoothing) * tilt
-        elif self.tilt is None:
-            self.tilt = 0.0
-        return np.full(sim.n_joints, self.tilted if self.tilt > self.threshold else self.level, np.int64)
+        if self.source == "skin_joint":
+            tilt = skin_tilt(env, per_joint=True)
+        else:
+            one = body_tilt(sim.link_positions()) if self.source == "body" else skin_tilt(env)
+            tilt = np.full(sim.n_joints, np.nan if one is None else one)
+        if self.tilt is None:
+            self.tilt = np.zeros(sim.n_joints)
+            first = np.isfinite(tilt)
+            self.tilt[first] = tilt[first]
+        else:
+            felt = np.isfinite(tilt)
+            self.tilt[felt] = self.smoothing * self.tilt[felt] + (1.0 - self.smoothing) * tilt[felt]
+        return np.where(self.tilt > self.threshold, self.tilted, self.level).astype(np.int64)
