@@ -192,7 +192,7 @@ def test_evaluate_patches_measures_each_gait_against_the_oracle(tmp_path, monkey
     out = run_script("evaluate.py", "patches", "--library", *lib, "--episodes", "2", "--workers", "2", "--json")
     assert out.returncode == 0, out.stderr
     got = json.loads(out.stdout)
-    assert set(got["returns"]) == {*lib, "oracle", "oracle_joint", "tilt_switch", "skin_switch"} and got["library"] == list(lib)
+    assert set(got["returns"]) == {*lib, "oracle", "oracle_joint", "tilt_switch", "skin_switch", "skin_joint_switch"} and got["library"] == list(lib)
     assert all(c["X1"]["n"] == 2 for c in got["returns"].values())
     from cobra_bringup.evaluation.patches import premise_table
     assert "| X1 | oracle" in premise_table(got["returns"], lib, ["X1"])      # what the table mode prints

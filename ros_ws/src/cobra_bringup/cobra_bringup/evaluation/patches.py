@@ -3,20 +3,26 @@ the per-patch oracle (cobra_local_nav.learning.oracle), all in CobraAdaptive-v0 
 library, on the same (terrain seed, reset seed) episodes. One cell (method x terrain) per job,
 run in a worker process. The premise holds on a terrain where no single gait comes within
 10 % of the oracle. Beside them, the tilt switches: what proprioception alone gets (no map), and
-what touch alone gets (the slope the skin feels)."""
+what touch alone gets (the slope the skin feels, under the whole body or under each joint)."""
 
 from __future__ import annotations
 
 ORACLES = ("oracle", "oracle_joint")          # the whole body on the patch under its centre; per joint
-SWITCHES = ("tilt_switch", "skin_switch")    # no map: oracle.TILT_SWITCH and SKIN_SWITCH (where their gaits are in the library)
+SWITCHES = ("tilt_switch", "skin_switch", "skin_joint_switch")
+# no map: oracle.TILT_SWITCH, SKIN_SWITCH and SKIN_JOINT_SWITCH (where their gaits are in the library)
 EPISODE = {"episode_time": 30.0}
 
 
 def switches_for(library) -> list[str]:
     """The SWITCHES whose two gaits ``library`` holds."""
-    from cobra_local_nav.learning.oracle import SKIN_SWITCH, TILT_SWITCH
-    return [name for name, sw in zip(SWITCHES, (TILT_SWITCH, SKIN_SWITCH))
-            if {sw["tilted"], sw["level"]} <= set(library)]
+    return [name for name in SWITCHES if {switch_spec(name)[k] for k in ("tilted", "level")} <= set(library)]
+
+
+def switch_spec(name: str) -> dict:
+    """oracle.tilt_switch's kwargs of the switch ``name`` (one of SWITCHES)."""
+    from cobra_local_nav.learning import oracle
+    return {"tilt_switch": oracle.TILT_SWITCH, "skin_switch": oracle.SKIN_SWITCH,
+            "skin_joint_switch": oracle.SKIN_JOINT_SWITCH}[name]
 
 
 def patch_cell(job: tuple) -> tuple:
@@ -26,13 +32,13 @@ def patch_cell(job: tuple) -> tuple:
     import torch
     torch.set_num_threads(1)
     from cobra_local_nav.learning.episodes import run_episodes
-    from cobra_local_nav.learning.oracle import SKIN_SWITCH, TILT_SWITCH, OneGait, PatchOracle, tilt_switch
+    from cobra_local_nav.learning.oracle import OneGait, PatchOracle, tilt_switch
     from cobra_local_nav.learning.rollout import make_env
     env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"library": list(library), "terrain": terrain,
                                                          "terrain_seed": seeds[0][0], **EPISODE}})
     gaits = env.get_wrapper_attr("library")
     if method in SWITCHES:
-        policy = tilt_switch(library, **(TILT_SWITCH if method == "tilt_switch" else SKIN_SWITCH))
+        policy = tilt_switch(library, **switch_spec(method))
     elif method in ORACLES:
         policy = PatchOracle(gaits, "whole" if method == "oracle" else "joint")
     else:

@@ -107,6 +107,8 @@ TILT_SWITCH = {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 15.
 # draft 2's switch (results/terrain_design/patchwork/adhoc/README.md): rolling on slopes, sidewinding elsewhere
 SKIN_SWITCH = {**TILT_SWITCH, "threshold_deg": 11.0, "source": "skin"}
 # the same gaits on the skin's slope (results/adaptors_skin_switch/README.md: threshold chosen on fields 200000..)
+SKIN_JOINT_SWITCH = {**SKIN_SWITCH, "source": "skin_joint"}
+# each joint on its own two links' slope: what one decSAC Adaptor can read
 SOURCES = ("body", "skin", "skin_joint")
 
 
