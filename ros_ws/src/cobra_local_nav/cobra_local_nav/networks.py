@@ -135,8 +135,8 @@ def force_frames(force: torch.Tensor) -> torch.Tensor:
     return torch.sign(hv) * torch.log1p(hv.abs())
 
 
-FORCE_PER_JOINT = 3          # + 4 per frame: force_summary of the two links over the history, and each
-                             # frame's force_frames of each link
+FORCE_PER_JOINT = 3          # a joint's force features: the force_summary of its two links over the
+                             # history, then 4 a frame (force_frames of each of the two links)
 
 
 class DecentralizedAdaptors(nn.Module):

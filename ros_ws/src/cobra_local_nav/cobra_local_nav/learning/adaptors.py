@@ -3,7 +3,8 @@ that /local_nav runs (DecentralizedAdaptors, CentralizedHeads) live in cobra_loc
 with the runtime and are imported here; JointActionCritic, a critic, is training's own.
 
 All of them read the flat observation of CobraAdaptive-v0 (gymnasium's flatten of its Dict:
-the 21-D state, then the (H, T) taxel history row by row) and treat taxels x time as an
+the 21-D state, then the (H, T) taxel history row by row, then with ``tactile_force`` the
+links' contact forces: networks.split_force) and treat taxels x time as an
 image, the paper's "computer-vision-style" processing. Forces (N) enter as log(1 + f). The
 first convolution takes each ring of 9 taxels as one patch (kernel 3 frames x 9 taxels,
 stride 9 along the taxels, as a vision transformer's patch embedding): a ring's pattern
