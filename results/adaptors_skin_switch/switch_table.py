@@ -1,6 +1,6 @@
-"""The skin switch against the tilt switch, the best single gait of the library and the per-patch
+"""A skin switch (skin_switch or skin_joint_switch) against the tilt switch, the best single gait of the library and the per-patch
 oracle, on the same held-out episodes, pooled over the sets given (each SWITCH_JSON:PREMISE:TILT:
-switch_40.py's file of the skin switch, the premise file of those episodes with the gaits and the
+switch_40.py's file of the switch, the premise file of those episodes with the gaits and the
 oracle, and the tilt switch on them); differences paired, ± their standard error, z = diff / SE:
 
     .venv/bin/python results/adaptors_skin_switch/switch_table.py SWITCH_JSON:PREMISE:TILT ...
@@ -18,7 +18,7 @@ for spec in sys.argv[1:]:
     skin, premise, tilt = (json.loads(Path(p).read_text()) for p in spec.split(":"))
     if not skin["episodes"] == premise["episodes"] == tilt["episodes"]:
         raise SystemExit(f"{spec}: the files ran different episodes: no paired comparison")
-    for t, cell in skin["returns"]["skin_switch"].items():
+    for t, cell in next(iter(skin["returns"].values())).items():          # the file's one switch
         got = cells.setdefault(t, {"skin": [], "tilt": [], "oracle": [], "singles": {}})
         got["skin"] += cell["returns"]
         got["tilt"] += tilt["returns"]["tilt_switch"][t]["returns"]
