@@ -17,13 +17,16 @@ def runs(spec: str) -> tuple[str, dict]:
     return method, got
 
 
+def cell(run: dict) -> str:
+    return f"{run['time_s']:.0f} s, {run['path_m']:.0f} m" if run["success"] else f"no ({run.get('reason', 'failed')})"
+
+
 (ours, mine), others = runs(sys.argv[1]), [runs(s) for s in sys.argv[2:]]
 names = [m for m, _ in others]
 print(f"| cave | {ours} | " + " | ".join(names) + " | / best other |")
 print("|---" * (len(names) + 3) + "|")
 for cave in sorted(mine):
     r = mine[cave]
-    cell = lambda x: f"{x['time_s']:.0f} s, {x['path_m']:.0f} m" if x["success"] else f"no ({x.get('reason', 'failed')})"  # noqa: E731
     times = [o[cave]["time_s"] for _, o in others if cave in o and o[cave]["success"]]
     ratio = f"{r['time_s'] / min(times):.2f}" if r["success"] and times else "-"
     print(f"| {cave} | {cell(r)} | " + " | ".join(cell(o[cave]) if cave in o else "-" for _, o in others) + f" | {ratio} |")

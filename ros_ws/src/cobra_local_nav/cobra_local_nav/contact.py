@@ -50,5 +50,5 @@ class LinkForces:
 def tilt_deg(force) -> np.ndarray:
     """Degrees from the vertical of resultant forces (..., 3); 0 where there is no force."""
     f = np.asarray(force, float)
-    return np.degrees(np.arctan2(np.linalg.norm(f[..., :2], axis=-1), np.maximum(f[..., 2], 0.0)
-                                 + (np.linalg.norm(f, axis=-1) == 0)))
+    horizontal, vertical = np.linalg.norm(f[..., :2], axis=-1), np.maximum(f[..., 2], 0.0)
+    return np.degrees(np.arctan2(horizontal, np.where((horizontal == 0) & (vertical == 0), 1.0, vertical)))

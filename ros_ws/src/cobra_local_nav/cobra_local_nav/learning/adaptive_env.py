@@ -87,15 +87,18 @@ class CobraAdaptiveEnv(gym.Wrapper):
         """(history, n_links, 3) the frames' resultant contact forces per link (N, odom frame), oldest first."""
         return self.forces.read().reshape(self.history, self.n_links, 3)
 
+    def _forces_now(self, tactile) -> np.ndarray:
+        """(n_links * 3,) the links' resultant contact forces of ``tactile`` at the taxels' positions now."""
+        return self.link_forces(self.base.sim.taxel_positions(), tactile).ravel()
+
     def _frame(self) -> None:
-        base = self.base
-        self.tactile.push(base._tactile)
-        self.forces.push(self.link_forces(base.sim.taxel_positions(), base._tactile).ravel())
+        self.tactile.push(self.base._tactile)
+        self.forces.push(self._forces_now(self.base._tactile))
 
     def reset(self, *, seed=None, options=None):
         inner, info = self.env.reset(seed=seed, options=options)
         self.tactile.fill(inner["tactile"])
-        self.forces.fill(self.link_forces(self.base.sim.taxel_positions(), inner["tactile"]).ravel())
+        self.forces.fill(self._forces_now(inner["tactile"]))
         self._started = False
         self._d_prev = info["distance"]
         self.gaits.reset()                 # a steered gait's direction is learnt afresh
