@@ -55,7 +55,7 @@ LEARNED = LIBRARY + ["cpg", "dr", "rj", "tac", "sac", "adaptive", "adaptive_soft
                      "residual_T3", "residual_T4", "residual_T6", "wave_T3", "wave_T5"]
 SCRIPTED = ["scripted_sidewinding", "scripted_lateral_rolling", "scripted_helical_rolling", "scripted_tumbling"]
 MIXING = ["adaptive", "sac", "adaptive_softmax"]
-CAVES = ["rj", "cpg", "dr", "sac", "adaptive", "scripted_sidewinding", "residual_T1"]   # Fig. 10's, and the stack's default
+CAVES = ["rj", "cpg", "dr", "sac", "adaptive", "scripted_sidewinding", "residual_T1"]   # Fig. 10's, and the default before sac
 DEFAULT_CAVES_OUT = ROOT / "results" / "caves"
 
 

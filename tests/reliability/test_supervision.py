@@ -76,15 +76,20 @@ def wait_for_sim_time(out, t, timeout=90):
 
 def test_restart_policy_restarts_a_crashed_local_nav_and_planner_and_the_run_goes_on(tmp_path):
     proc = start(tmp_path, "--restart-policy", "restart", "--sim-time", 40, "--timeout", 240, dom=domain(51))
-    text = read_until(proc, r"started /planner")
-    children = pids(text)
-    wait_for_sim_time(tmp_path, 2.0)
-    os.kill(children["local_nav"], signal.SIGKILL)
-    text += read_until(proc, r"started /local_nav", 30)
-    t_restart = sim_time_in(tmp_path)
-    assert wait_for_sim_time(tmp_path, t_restart + 3.0) >= t_restart + 3.0     # it walks on after the restart
-    os.kill(children["planner"], signal.SIGKILL)
-    rest, _ = proc.communicate(timeout=240)
+    try:
+        text = read_until(proc, r"started /planner")
+        children = pids(text)
+        wait_for_sim_time(tmp_path, 2.0)
+        os.kill(children["local_nav"], signal.SIGKILL)
+        text += read_until(proc, r"started /local_nav", 30)
+        t_restart = sim_time_in(tmp_path)
+        assert wait_for_sim_time(tmp_path, t_restart + 3.0) >= t_restart + 3.0     # it walks on after the restart
+        os.kill(children["planner"], signal.SIGKILL)
+        rest, _ = proc.communicate(timeout=240)
+    finally:            # a failed check leaves no stack running in this domain for the next test
+        if proc.poll() is None:
+            proc.send_signal(signal.SIGINT)
+            proc.wait(timeout=60)
     text += rest
     assert "/local_nav died (exit -9); restarting it in 1 s" in text and "/planner died (exit -9)" in text, text
     summary = json.loads((tmp_path / "summary.json").read_text())

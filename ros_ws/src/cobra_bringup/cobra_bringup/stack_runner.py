@@ -20,6 +20,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry, Path as PathMsg
 from rclpy.node import Node
+from rclpy.qos import QoSProfile
 from std_msgs.msg import UInt8MultiArray
 
 from cobra_common.contract import Topic, yaw_of
@@ -67,7 +68,11 @@ class Observer(Node):
         self.first_tick_wall = None
         # Guarded like the nodes' callbacks: a bad message never ends the run (cobra_common.health_ros).
         guard = Health(self).guard
-        self.create_subscription(Odometry, Topic.ODOM, guard(Topic.ODOM, self.on_odom), TICK_QOS)
+        # The observer is no part of the lockstep (the sim does not wait for it), so a busy CPU
+        # can starve it past TICK_QOS's 10 messages (0.5 s of sim time) and a trajectory row
+        # was lost (seen, session 29): it keeps a minute of /odom instead.
+        self.create_subscription(Odometry, Topic.ODOM, guard(Topic.ODOM, self.on_odom),
+                                 QoSProfile(history=TICK_QOS.history, depth=1200, reliability=TICK_QOS.reliability))
         self.create_subscription(DiagnosticStatus, Topic.NAV_STATUS, guard(Topic.NAV_STATUS, self.on_status),
                                  TICK_QOS)
         self.create_subscription(PathMsg, Topic.PLAN, guard(Topic.PLAN, self.on_plan), LATCHED_QOS)

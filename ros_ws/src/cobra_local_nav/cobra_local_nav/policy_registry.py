@@ -8,10 +8,11 @@ A policy is asked once per policy step (0.5 s) for the CPG inputs and the gait e
 follows, given the robot's pose and the waypoint. Names (BRIEF §3):
 - ``scripted_<gait>`` for the four gaits of config/gaits.yaml: the preset, steered toward the
   waypoint (``SteeredPreset``);
-- ``adaptive`` (gait library + tactile Adaptors; BRIEF's default, not yet config/local_nav.yaml's),
-  ``sac``, ``cpg``, ``dr``, ``tac``, the library's gaits ``M1``..``M6``, ``residual_T1`` (a
-  residual correction of steered sidewinding, trained on T1: docs/residual_gaits.md; the
-  stack's default), ``residual_T3`` (the same recipe trained on T3's slope, before T3's
+- ``adaptive`` (gait library + tactile Adaptors, decSAC; BRIEF's default, not yet config/local_nav.yaml's),
+  ``sac`` (one centralized Adaptor reading the whole skin, over the new library; the stack's
+  default), ``cpg``, ``dr``, ``tac``, the library's gaits ``M1``..``M6``, ``residual_T1`` (a
+  residual correction of steered sidewinding, trained on T1: docs/residual_gaits.md),
+  ``residual_T3`` (the same recipe trained on T3's slope, before T3's
   redesign), ``residual_T2``, ``residual_T4`` and ``residual_T6`` (residual_T1 fine-tuned on
   T2, T4 and T6, anchored at its start) and ``wave_T3``, ``wave_T5`` (steered lateral rolling
   with the wave a CMA-ES search found on T3, T5; no network): the trained policies

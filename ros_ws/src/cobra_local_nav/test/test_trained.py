@@ -217,3 +217,36 @@ def test_adaptors_with_link_forces_read_them_from_the_tactile_points(shipped):
     np.testing.assert_array_equal(seen[-1][21:2091].reshape(10, 207), nav.taxels(10, 5))
     policy.decide(trained.NavObservation(0, 0, 0, 0, 1, 0, 0, np.zeros(11), np.array([1.0, 0, 0, 0]), tac))
     assert not seen[-1][-360:].any()
+
+
+def test_the_stack_default_is_the_shipped_centralized_adaptor_and_it_reads_touch():
+    """config/local_nav.yaml's policy is ``sac``: one centralized Adaptor over the new library
+    that reads the links' contact forces. Fed one frame of skin pressed from below, then the
+    same skin pressed from the side, it is given different inputs (the forces' tilt), and
+    each decision names one library gait per joint."""
+    import json
+    import yaml
+    from cobra_local_nav.library import NEXT_LIBRARY
+    from cobra_local_nav.resources import config_path
+    from cobra_sim.params import load_robot_params
+    from cobra_sim.tactile import TaxelLayout
+    default = yaml.safe_load(config_path("local_nav.yaml").read_text())["local_nav"]["ros__parameters"]["policy"]
+    assert default == "sac"
+    manifest = json.loads((trained.policies_dir() / "sac" / "manifest.json").read_text())
+    kwargs = manifest["env"]["kwargs"]
+    assert manifest["actor"]["arch"] == "central" and kwargs["tactile_force"] and tuple(kwargs["library"]) == NEXT_LIBRARY
+    policy = make_policy("sac")                       # refused if the installed gaits are not the ones it chose among
+    assert len(policy.library) == len(NEXT_LIBRARY) and policy.link_forces is not None
+    seen = []
+    real = policy.net
+    policy.net = lambda x: (seen.append(x[0].numpy().copy()), real(x))[1]
+    layout = TaxelLayout.from_params(load_robot_params())
+    xyz = np.repeat(layout.local_positions()[None], 50, 0).astype(np.float32)
+    below = np.where(xyz[..., 2] < xyz[..., 2].mean(), 2.0, 0.0).astype(np.float32)    # the lower taxels
+    side = np.where(xyz[..., 1] < xyz[..., 1].mean(), 2.0, 0.0).astype(np.float32)     # one flank's
+    for tac in (below, side):
+        nav = trained.NavObservation(0, 0, 0.05, 0.0, 3.0, 0.0, 0.0, np.zeros(11), np.array([1.0, 0, 0, 0]), tac, xyz)
+        d = policy.decide(nav)
+        assert d.gait_selection.shape == (11,) and set(d.gait_selection.tolist()) <= set(range(len(NEXT_LIBRARY)))
+    assert seen[0].shape == seen[1].shape == (manifest["obs_dim"],)
+    assert not np.allclose(seen[0][-360:], seen[1][-360:])         # the links' forces differ

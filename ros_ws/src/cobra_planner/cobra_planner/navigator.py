@@ -65,7 +65,7 @@ class Status:
 class Navigator:
     def __init__(self, config: NavConfig = NavConfig()):
         self.config = config
-        self.costmap = self.blocks = None
+        self.costmap = self.blocks = self.obstacles = None
         self.goal = None                # (x, y, yaw)
         self.route: Route | None = None
         self.pose = None                # last (x, y)
@@ -77,6 +77,7 @@ class Navigator:
     # ---------------------------------------------------------------- inputs
     def set_map(self, costmap: Costmap) -> Status:
         c = self.config
+        self.obstacles = costmap                  # what hides a waypoint from the robot (Route.target)
         self.costmap = inflate(costmap, c.robot_half_width, c.inflation_radius, c.cost_scaling)
         self.blocks = block_grid(self.costmap, c.block_size)
         if self.goal is not None and self.pose is not None:
@@ -133,7 +134,7 @@ class Navigator:
         else:
             k, n = self.route.index + 1, len(self.route.waypoints)
             self.status = Status(OK, f"following {k}/{n}", values=self._values(x, y))
-        return self.route.current, self.status
+        return self.route.target(x, y, self.obstacles), self.status
 
     # ---------------------------------------------------------------- planning
     def _plan(self, reason: str | None) -> Status:

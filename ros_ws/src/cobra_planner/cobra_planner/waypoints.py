@@ -9,7 +9,9 @@ Paper Fig. 4a: the path is cut into contiguous waypoints one block apart. Here
 - ``with_headings`` gives each waypoint the heading of the path leaving it (the goal keeps
   the goal pose's yaw): the local policy's goal is a pose.
 ``Route`` follows the result: it advances within ``tolerance`` (the goal: ``goal_tolerance``),
-measures how far the robot is from the path still ahead, and the distance left.
+measures how far the robot is from the path still ahead, and the distance left, and
+``Route.target`` gives the pose to steer to: the waypoint, or, where a wall hides it from the
+robot, the farthest point of the path to it still in view.
 """
 
 from __future__ import annotations
@@ -17,6 +19,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
+
+from cobra_planner.costmap import LETHAL
 
 
 def cut(points: np.ndarray, spacing: float) -> np.ndarray:
@@ -114,6 +118,25 @@ class Route:
             else:
                 self.index += 1
         return self.reached
+
+    def target(self, x: float, y: float, obstacles) -> tuple[float, float, float]:
+        """The pose to steer to from (x, y): the current waypoint where the straight line to it
+        is clear of ``obstacles`` (a Costmap: its lethal and unknown cells block the view), else
+        the farthest point of the path up to that waypoint that is in view, heading to the
+        waypoint (a carrot around the corner that hides it: a robot pushed off the path toward
+        a wall corner would otherwise steer into the corner). With nothing in view, the waypoint."""
+        wx, wy, _ = self.current
+        if line_of_sight(obstacles, (x, y), (wx, wy), LETHAL - 1):
+            return self.current
+        anchor = self.passed[-1] if self.passed else self.path[0]
+        first = int(np.argmin(np.hypot(*(self.path - anchor).T)))
+        last = first + int(np.argmin(np.hypot(*(self.path[first:] - (wx, wy)).T)))
+        near = first + int(np.argmin(np.hypot(*(self.path[first:last + 1] - (x, y)).T)))
+        for k in range(last, near - 1, -1):
+            px, py = self.path[k]
+            if line_of_sight(obstacles, (x, y), (px, py), LETHAL - 1):
+                return (float(px), float(py), math.atan2(wy - py, wx - px))
+        return self.current
 
     def deviation(self, x: float, y: float) -> float:
         """How far the robot is from the path still ahead: the path from the point nearest to

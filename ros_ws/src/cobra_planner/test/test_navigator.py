@@ -134,3 +134,26 @@ def test_a_goal_before_the_map_gives_no_waypoint_then_the_same_first_waypoint_as
     assert before.set_map(corridor_map()).message.startswith("planning:")
     waypoint, _ = before.update(5.0, 5.0)
     assert np.allclose(waypoint, expected) and np.hypot(waypoint[0] - 5.0, waypoint[1] - 5.0) > 1.0
+
+
+def test_a_waypoint_hidden_behind_the_wall_end_gives_the_farthest_path_point_in_view():
+    """The robot pushed off the path against the wall's end, with the waypoint round the
+    corner: it is told to steer to a point of the path it can see (not into the corner),
+    heading on to the waypoint; once the waypoint is in view again, the waypoint itself."""
+    from cobra_planner.waypoints import line_of_sight
+    nav = make_nav()
+    nav.set_goal(35.0, 5.0)
+    wps = nav.route.waypoints
+    gap = int(np.argmax(wps[:, 1] > 15.0))                 # the waypoint in the gap, past the wall's end
+    nav.route.index = gap + 1                              # the one beyond it, on the far side
+    wx, wy, _ = nav.route.current
+    assert wx > 20.5
+    corner = (19.3, 14.2)                                  # against the wall's west face, just below its end
+    assert not line_of_sight(nav.obstacles, corner, (wx, wy), LETHAL - 1)
+    (tx, ty, tyaw), status = nav.update(*corner)
+    assert status.level == OK and (tx, ty) != (wx, wy)
+    assert line_of_sight(nav.obstacles, corner, (tx, ty), LETHAL - 1) and ty > 15.0     # above the wall's end
+    assert tyaw == np.arctan2(wy - ty, wx - tx)
+    assert any(np.hypot(*(nav.route.path - (tx, ty)).T) < 1e-9)                     # a point of the path
+    (tx, ty, _), _ = nav.update(19.0, 17.5)                 # in the gap: the waypoint is in view
+    assert (tx, ty) == (wx, wy)
