@@ -55,7 +55,8 @@ LEARNED = LIBRARY + ["cpg", "dr", "rj", "tac", "sac", "adaptive", "adaptive_soft
                      "residual_T3", "residual_T4", "residual_T6", "wave_T3", "wave_T5"]
 SCRIPTED = ["scripted_sidewinding", "scripted_lateral_rolling", "scripted_helical_rolling", "scripted_tumbling"]
 MIXING = ["adaptive", "sac", "adaptive_softmax"]
-CAVES = ["rj", "cpg", "dr", "sac", "adaptive", "scripted_sidewinding", "residual_T1"]   # Fig. 10's, and the default before sac
+# Fig. 10's methods, and residual_T1 (/local_nav's default before sac, the fastest in the caves then)
+CAVES = ["rj", "cpg", "dr", "sac", "adaptive", "scripted_sidewinding", "residual_T1"]
 DEFAULT_CAVES_OUT = ROOT / "results" / "caves"
 
 
@@ -212,7 +213,8 @@ def main(argv=None) -> int:
                    f"{' '.join(MIXING)} (mixing)")
     p.add_argument("--terrains", nargs="+", help="default: T1..T8 (worlds.yaml terrains); the phase-2 "
                    "terrains P1.. on request")
-    p.add_argument("--episodes", type=int, default=10)
+    p.add_argument("--episodes", type=int, default=None, help="episodes per cell (default 10; all: 40, the "
+                   "least a paired claim may rest on)")
     p.add_argument("--seeds", type=int, default=30_000, help="first reset seed (episodes use seed, seed+1, ...)")
     p.add_argument("--terrain-seeds", nargs=2, type=int, metavar=("FIRST", "LAST"),
                    help="generalization, mixing: the heightfields, an inclusive range; episode k runs on "
@@ -241,6 +243,8 @@ def main(argv=None) -> int:
                    "cobra_local_nav.library.NEXT_LIBRARY)")
     p.add_argument("--json", action="store_true")
     args = p.parse_args(argv)
+    if args.episodes is None:
+        args.episodes = 40 if args.what == "all" and not args.quick else 10
     args.waves = {}
     for spec in args.wave or []:
         name, sep, path = spec.partition("=")
@@ -267,6 +271,7 @@ def main(argv=None) -> int:
         from cobra_sim.worlds import seed_list
         args.cave_seeds = args.cave_seeds or seed_list("cave_eval")
         args.terrain_seeds = args.terrain_seeds or None
+        args.cave_methods = CAVES
         from cobra_bringup.evaluation.run_all import run_all
         return run_all(args, SCRIPTED + LEARNED, ROOT, "python3 scripts/evaluate.py " + " ".join(argv or sys.argv[1:]))
     if args.methods is None:                   # with --wave and no --methods: the waves alone

@@ -1,6 +1,8 @@
-"""C6 in caves 0-4: a method's evaluate.py caves --json runs against other methods' runs of the same
-caves (each FILE:METHOD), cave by cave: arrival, sim time, path, and the time over the best other
-method that arrived (C6 asks every cave, in at most 0.9x that time):
+"""C6: a method's evaluate.py caves --json runs against other methods' runs of the same caves
+(each FILE:METHOD), cave by cave: arrival, sim time, path, and the time over the best other
+method that arrived (C6 asks every cave, in at most 0.9x that time); then each method's
+arrivals, and over the caves where the method and some other arrived, the mean of that ratio
+with its standard error and the caves at 0.9x or less:
 
     .venv/bin/python results/adaptors_skin_switch/caves_table.py FILE:METHOD OTHER_FILE:OTHER_METHOD ...
 """
@@ -30,3 +32,17 @@ for cave in sorted(mine):
     times = [o[cave]["time_s"] for _, o in others if cave in o and o[cave]["success"]]
     ratio = f"{r['time_s'] / min(times):.2f}" if r["success"] and times else "-"
     print(f"| {cave} | {cell(r)} | " + " | ".join(cell(o[cave]) if cave in o else "-" for _, o in others) + f" | {ratio} |")
+
+ratios = []
+for cave in sorted(mine):
+    times = [o[cave]["time_s"] for _, o in others if cave in o and o[cave]["success"]]
+    if mine[cave]["success"] and times:
+        ratios.append(mine[cave]["time_s"] / min(times))
+print()
+for name, got in [(ours, mine)] + others:
+    print(f"{name}: arrives in {sum(r['success'] for r in got.values())} of {len(got)} caves")
+if ratios:
+    r = sorted(ratios)
+    se = (sum((x - sum(r) / len(r)) ** 2 for x in r) / (len(r) - 1)) ** 0.5 / len(r) ** 0.5 if len(r) > 1 else float("nan")
+    print(f"{ours} / best other: mean {sum(r) / len(r):.2f} ± {se:.2f} over {len(r)} caves (median {r[len(r) // 2]:.2f}), "
+          f"at most 0.9x in {sum(x <= 0.9 for x in r)}")

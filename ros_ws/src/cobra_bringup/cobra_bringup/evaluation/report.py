@@ -55,42 +55,57 @@ def z_text(d) -> str:
     return "" if d is None else f", paired {d['diff']:+.1f} ± {d['sem']:.1f} (z {d['z']:.1f}, {d['n']} episodes)"
 
 
-def claims(returns: dict, mixing: dict | None) -> list[str]:
-    """The paper's claims about Table 1, each with our numbers and whether they reproduce it."""
-    out = []
+def diagonal(returns: dict, library: list[str], label: str) -> str:
+    """The diagonal claim over ``library`` (one gait per curriculum terrain, in order T1..T6)."""
     diag, clearly = [], 0
-    for i, m in enumerate(LIBRARY, 1):
+    for i, m in enumerate(library, 1):
         t = f"T{i}"
-        cells = {k: mean(returns, k, t) for k in LIBRARY}
+        cells = {k: mean(returns, k, t) for k in library}
         if cells[m] is not None and all(v is not None for v in cells.values()):
             diag.append(max(cells, key=cells.get) == m)
-            runner = max((k for k in LIBRARY if k != m), key=cells.get)
+            runner = max((k for k in library if k != m), key=cells.get)
             clearly += diag[-1] and clear(lead(returns, m, runner, t))
-    if len(diag) < 6:
-        out.append(f"- **Diagonal of M1-M6**: {6 - len(diag)} of T1-T6 lack a cell of M1-M6, not decided.")
-    else:
-        out.append(f"- **Diagonal of M1-M6** (each Mi best on its Ti): {sum(diag)} of 6 terrains by the mean, "
-                   f"{clearly} of 6 by {MIN_Z:.0f} paired standard errors over the runner-up (paper: 6 of 6; the "
-                   f"issue asks for 5) -> {'reproduced' if clearly >= 5 else 'not reproduced'}.")
+    if len(diag) < len(library):
+        return f"- **Diagonal of {label}**: {len(library) - len(diag)} of T1-T6 lack a cell of {label}, not decided."
+    return (f"- **Diagonal of {label}** (each gait best on its own terrain): {sum(diag)} of 6 terrains by the mean, "
+            f"{clearly} of 6 by {MIN_Z:.0f} paired standard errors over the runner-up (paper: 6 of 6; the "
+            f"issue asks for 5) -> {'reproduced' if clearly >= 5 else 'not reproduced'}.")
+
+
+def over_dr_and_best_gait(returns: dict, ours: str, library: list[str], label: str) -> list[str]:
+    """C2 on T7 and T8: ``ours`` against DR and against the best gait of the library it chooses among."""
+    out = []
     for t in ("T7", "T8"):
-        ours, dr = mean(returns, "adaptive", t), mean(returns, "dr", t)
-        mis = [mean(returns, m, t) for m in LIBRARY]
+        mine, dr = mean(returns, ours, t), mean(returns, "dr", t)
+        mis = [mean(returns, m, t) for m in library]
         best_mi = max((v for v in mis if v is not None), default=None)
-        r_dr, r_mi = ratio(ours, dr), ratio(ours, best_mi)
+        r_dr, r_mi = ratio(mine, dr), ratio(mine, best_mi)
         if r_dr is None or r_mi is None:
-            out.append(f"- **{t}, Ours / DR and Ours / best Mi**: missing cells, not decided.")
+            out.append(f"- **{t}, {label} / DR and {label} / best Mi**: missing cells, not decided.")
             continue
-        best_m = max((m for m in LIBRARY if mean(returns, m, t) is not None), key=lambda m: mean(returns, m, t))
-        d_dr, d_mi = lead(returns, "adaptive", "dr", t), lead(returns, "adaptive", best_m, t)
+        best_m = max((m for m in library if mean(returns, m, t) is not None), key=lambda m: mean(returns, m, t))
+        d_dr, d_mi = lead(returns, ours, "dr", t), lead(returns, ours, best_m, t)
         paired_known = d_dr is not None and d_mi is not None
         ok = clear(d_dr) and clear(d_mi) if paired_known else r_dr > 1 and r_mi > 1
-        out.append(f"- **{t}, Ours / DR** {fmt(r_dr)}{z_text(d_dr)} (paper {paper.OURS_OVER_DR[t]}) and **Ours / best Mi** "
+        out.append(f"- **{t}, {label} / DR** {fmt(r_dr)}{z_text(d_dr)} (paper {paper.OURS_OVER_DR[t]}) and **{label} / best Mi** "
                    f"({best_m}) {fmt(r_mi)}{z_text(d_mi)} (paper {paper.OURS_OVER_BEST_MI[t]}) -> "
-                   f"{'reproduced (Ours ahead of both)' if ok else 'not reproduced'}.")
+                   f"{'reproduced (ahead of both)' if ok else 'not reproduced'}.")
+    return out
+
+
+def claims(returns: dict, mixing: dict | None) -> list[str]:
+    """The paper's claims about Table 1, each with our numbers and whether they reproduce it:
+    over the first library (M1-M6, which decSAC, ``adaptive``, chooses among) and over the new
+    one (cobra_local_nav.library.NEXT_LIBRARY, which the centralized Adaptor ``sac`` chooses among)."""
+    from cobra_local_nav.library import NEXT_LIBRARY
+    out = [diagonal(returns, LIBRARY, "M1-M6"), diagonal(returns, list(NEXT_LIBRARY), "the new library")]
+    out += over_dr_and_best_gait(returns, "adaptive", LIBRARY, "Ours")
+    out += over_dr_and_best_gait(returns, "sac", list(NEXT_LIBRARY), "SAC")
     terrains = sorted({t for m in returns.values() for t in m})
     r = mean_ratio(returns, "adaptive", "sac", terrains)
     out.append("- **decSAC within 10 % of SAC**: missing cells, not decided." if r is None else
-               f"- **decSAC within 10 % of SAC**: decSAC / SAC over {', '.join(terrains)} = {r:.2f} -> "
+               f"- **decSAC within 10 % of SAC**: decSAC / SAC over {', '.join(terrains)} = {r:.2f} (over different "
+               f"libraries: decSAC chooses among M1-M6, SAC among the new one) -> "
                f"{'reproduced' if r >= 0.9 else 'not reproduced'}.")
     r = mean_ratio(returns, "tac", "cpg", terrains)
     out.append("- **Tac ineffective**: missing cells, not decided." if r is None else

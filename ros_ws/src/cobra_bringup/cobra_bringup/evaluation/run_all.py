@@ -1,7 +1,7 @@
 """evaluate.py all: every part of the evaluation, then REPORT.md (cobra_bringup.evaluation.report).
 
-Full: every method on T1-T8 (``--episodes``, default 10), the mixing ablation, five caves
-with RJ, CPG, DR, SAC, Ours and the stack's default, Ours through the ROS stack in cave 0,
+Full: every method on T1-T8 (``--episodes``, default 40: the paired rule's least), the mixing
+ablation, five caves with RJ, CPG, DR, SAC, Ours, steered sidewinding and residual_T1, Ours through the ROS stack in cave 0,
 the CoM and tactile figures, and the simulator speed. ``--quick``: the same steps, small
 (a few methods and terrains, 1 episode, one cave for 20 s): a smoke test of the pipeline.
 """
@@ -19,7 +19,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
-NON_TACTILE = ["scripted_sidewinding", "cpg", "dr", "rj"]
+NON_TACTILE = ["scripted_sidewinding", "cpg", "dr", "rj", "residual_T1"]
 
 
 def log(msg: str) -> None:
@@ -70,7 +70,7 @@ def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
     mix_methods = [m for m in ("adaptive", "sac", "adaptive_softmax") if m in runnable][:1 if q else 3]
     cave_seeds, time_limit = ([0], 20.0) if q else (args.cave_seeds, args.time_limit)
     cave_methods = []
-    for m in (["scripted_sidewinding", "adaptive"] if q else ["rj", "cpg", "dr", "sac", "adaptive", "scripted_sidewinding"]):
+    for m in (["scripted_sidewinding", "adaptive"] if q else args.cave_methods):      # evaluate.py's CAVES
         try:
             make_policy(m)
             cave_methods.append(m)
@@ -107,8 +107,7 @@ def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
             runs.append({key: run[key] for key in ("cave_seed", "method", "success", "time_s", "path_m", "falls")})
             log(f"caves [{k}/{len(cave_jobs)}] {run['method']} in cave {run['cave_seed']}: {run['reason']} "
                 f"after {run['time_s']:.0f} s")
-    all_cave_methods = ["scripted_sidewinding", "adaptive"] if q else ["rj", "cpg", "dr", "sac", "adaptive",
-                                                                        "scripted_sidewinding"]
+    all_cave_methods = ["scripted_sidewinding", "adaptive"] if q else list(args.cave_methods)
     runs.sort(key=lambda r: (r["cave_seed"], all_cave_methods.index(r["method"])))
     res["caves"] = {"runs": runs, "methods": all_cave_methods, "cave_seeds": cave_seeds, "time_limit_s": time_limit}
     # The ROS check: Ours (else the stack's default) in the first cave, as long as the in-process run.
