@@ -27,15 +27,17 @@ def switch_spec(name: str) -> dict:
 
 def patch_cell(job: tuple) -> tuple:
     """(method, terrain, returns): ``method`` is a library gait's name (every joint on it), one
-    of ORACLES or of SWITCHES; ``library`` the gait names, in order."""
-    method, terrain, seeds, library = job
+    of ORACLES or of SWITCHES; ``library`` the gait names, in order; an optional fifth item,
+    more CobraAdaptive-v0 kwargs (e.g. ``{"phase": "shared"}``)."""
+    method, terrain, seeds, library, *more = job
     import torch
     torch.set_num_threads(1)
     from cobra_local_nav.learning.episodes import run_episodes
     from cobra_local_nav.learning.oracle import OneGait, PatchOracle, tilt_switch
     from cobra_local_nav.learning.rollout import make_env
     env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"library": list(library), "terrain": terrain,
-                                                         "terrain_seed": seeds[0][0], **EPISODE}})
+                                                         "terrain_seed": seeds[0][0], **EPISODE,
+                                                         **(more[0] if more else {})}})
     gaits = env.get_wrapper_attr("library")
     if method in SWITCHES:
         policy = tilt_switch(library, **switch_spec(method))
