@@ -87,3 +87,18 @@ def test_the_tilt_switch_follows_the_smoothed_tilt_and_forgets_it_on_reset():
     assert (switch(env, None) == 4).all()             # no memory of the level ground
     with pytest.raises(ValueError, match="threshold_deg"):
         TiltSwitch(0, 1, threshold_deg=95.0)
+
+
+def test_the_switch_with_hysteresis_turns_past_the_threshold_plus_h_and_back_below_it_minus_h():
+    from cobra_local_nav.learning.oracle import TiltSwitch
+    env, switch = TiltedBody(), TiltSwitch(tilted=4, level=5, threshold_deg=15.0, smoothing=0.0, hysteresis_deg=3.0)
+    seen = []
+    for deg in (10.0, 16.0, 17.0, 18.5, 16.0, 12.5, 11.5, 16.0):       # unsmoothed: the tilt as it is
+        env.deg = deg
+        seen.append(int(switch(env, None)[0]))
+    assert seen == [5, 5, 5, 4, 4, 4, 5, 5]
+    switch.reset()
+    env.deg = 16.0
+    assert switch(env, None)[0] == 4                  # the first step: the threshold alone
+    with pytest.raises(ValueError, match="hysteresis_deg"):
+        TiltSwitch(0, 1, threshold_deg=10.0, hysteresis_deg=10.0)

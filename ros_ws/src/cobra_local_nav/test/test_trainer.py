@@ -66,7 +66,7 @@ def test_the_tilt_switch_warmup_and_its_switch_are_checked():
     cfg = TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "bc_updates": 5, "bc_weight": 0.5,
                                  "switch": {"threshold_deg": 20.0}})
     assert cfg.switch == {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 20.0, "smoothing": 0.5,
-                          "source": "body"}
+                          "source": "body", "hysteresis_deg": 0.0}
     skin = TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "switch": {"source": "skin"}})
     assert skin.switch["source"] == "skin"
     with pytest.raises(ValueError, match="source one of"):
@@ -75,6 +75,8 @@ def test_the_tilt_switch_warmup_and_its_switch_are_checked():
         TrainConfig.from_dict({"algo": "discrete_sac", "switch": {"angle": 20.0}})
     with pytest.raises(ValueError, match="threshold_deg"):
         TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "switch": {"threshold_deg": 0.0}})
+    with pytest.raises(ValueError, match="hysteresis_deg"):
+        TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "switch": {"hysteresis_deg": 30.0}})
     with pytest.raises(ValueError, match="warmup must be one of"):
         TrainConfig.from_dict({"algo": "sac", "warmup": "tilt_switch"})
 

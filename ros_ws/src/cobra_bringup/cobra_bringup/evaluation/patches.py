@@ -27,8 +27,9 @@ def switch_spec(name: str) -> dict:
 
 def patch_cell(job: tuple) -> tuple:
     """(method, terrain, returns): ``method`` is a library gait's name (every joint on it), one
-    of ORACLES or of SWITCHES; ``library`` the gait names, in order; an optional fifth item,
-    more CobraAdaptive-v0 kwargs (e.g. ``{"phase": "shared"}``)."""
+    of ORACLES or of SWITCHES; ``library`` the gait names, in order; optional further items:
+    more CobraAdaptive-v0 kwargs (e.g. ``{"phase": "shared"}``), then the switch's kwargs
+    changed from its spec (e.g. ``{"hysteresis_deg": 4.0}``)."""
     method, terrain, seeds, library, *more = job
     import torch
     torch.set_num_threads(1)
@@ -40,7 +41,7 @@ def patch_cell(job: tuple) -> tuple:
                                                          **(more[0] if more else {})}})
     gaits = env.get_wrapper_attr("library")
     if method in SWITCHES:
-        policy = tilt_switch(library, **switch_spec(method))
+        policy = tilt_switch(library, **{**switch_spec(method), **(more[1] if len(more) > 1 else {})})
     elif method in ORACLES:
         policy = PatchOracle(gaits, "whole" if method == "oracle" else "joint")
     else:

@@ -119,7 +119,7 @@ class TrainConfig:
         if cfg.warmup == "tilt_switch":
             from cobra_local_nav.learning.oracle import TiltSwitch
             TiltSwitch(0, 1, cfg.switch["threshold_deg"], cfg.switch["smoothing"],
-                       cfg.switch["source"])                 # its ranges (gaits: by the worker)
+                       cfg.switch["source"], cfg.switch["hysteresis_deg"])   # its ranges (gaits: by the worker)
         if cfg.exploration not in ("white", "pink", "red"):
             raise ValueError(f"training config: exploration must be white, pink or red, got {cfg.exploration!r}")
         if not 0.0 <= cfg.compact_mb <= 10.0:
