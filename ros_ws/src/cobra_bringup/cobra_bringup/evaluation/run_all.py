@@ -53,12 +53,13 @@ def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
     out = Path(args.report)
     (out / "figures").mkdir(parents=True, exist_ok=True)
     (out / "caves").mkdir(exist_ok=True)
-    from cobra_bringup.evaluation.generalization import load_worker
+    from cobra_bringup.evaluation.generalization import load_worker, shipped_wave
     unavailable = {}
     for m in methods_all:                        # what cannot load is a missing row, with its reason
         if not m.startswith("scripted_"):
             try:
-                load_worker(m, "T1")[0].env.close()
+                if shipped_wave(m) is None:      # a steered wave runs as its search ran it (generalization.cell)
+                    load_worker(m, "T1")[0].env.close()
             except (ValueError, OSError) as exc:   # PolicyFileError: missing, corrupt, mismatched
                 unavailable[m] = str(exc)
                 log(f"{m} cannot be evaluated: {exc}")
