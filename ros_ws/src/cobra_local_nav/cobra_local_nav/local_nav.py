@@ -228,6 +228,16 @@ class LocalNav:
             return store[max(store)]
         return None
 
+    def _has(self, topic: str, ns: int) -> bool:
+        """Lockstep: whether the IMU or taxels of a policy step at ``ns`` are in: those stamped t,
+        or, at the first policy step of a node started again mid-run, any. That step falls on
+        whatever tick the node first sees (the sim re-sends the tick before the one it waits on,
+        and that one), which need not carry a /tactile (it comes every other tick); waiting for
+        one stamped t would wait for ever. ``observation`` then takes the frames up to t, or the
+        earliest one after it."""
+        store = self.inputs[topic]
+        return ns in store or (not self.started and bool(store))
+
     def _inputs_for(self, ns: int):
         if self.lockstep:
             return self._stamped("odom", ns), self._stamped("waypoint", ns)
@@ -240,8 +250,8 @@ class LocalNav:
         if self.lockstep:
             missing = [n for n, m in (("/odom", odom), ("/waypoint", waypoint)) if m is None]
             if self.reads_state:
-                missing += ["/imu/data"] if ns not in self.inputs["imu"] else []
-                missing += ["/tactile"] if self.touch and ns not in self.inputs["tactile"] else []
+                missing += ["/imu/data"] if not self._has("imu", ns) else []
+                missing += ["/tactile"] if self.touch and not self._has("tactile", ns) else []
             return missing
         oldest = ns - int(self.input_timeout * 1e9)
         topics = [("/odom", "odom"), ("/waypoint", "waypoint")]
@@ -258,7 +268,7 @@ class LocalNav:
         joints = np.asarray(states, float) if states is not None else np.zeros(N)
         upto = [k for k in imu_store if k <= ns]
         imu = imu_store[ns] if ns in imu_store else imu_store[max(upto)] if upto else np.array([1.0, 0.0, 0.0, 0.0])
-        frames = sorted(k for k in tactile if k <= ns)[-TACTILE_FRAMES:]
+        frames = sorted(k for k in tactile if k <= ns)[-TACTILE_FRAMES:] or sorted(tactile)[:1]
         cloud = [np.asarray(tactile[k], np.float32) for k in frames]     # (207,) forces or (207, 4) points
         taxels = np.array([c if c.ndim == 1 else c[:, 3] for c in cloud], np.float32).reshape(-1, N_TAXELS)
         if cloud and all(c.ndim == 2 for c in cloud):                   # x, y, z, force of each taxel

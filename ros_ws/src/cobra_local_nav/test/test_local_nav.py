@@ -177,3 +177,43 @@ def test_tactile_points_give_the_observation_the_taxel_positions_too():
     core.put("tactile", 0, np.full(207, 5.0, np.float32))
     got = core.observation(0, POSE, WAYPOINT)
     assert got.tactile.shape == (1, 207) and got.taxel_xyz.shape == (0, 207, 3)
+
+
+def test_lockstep_a_node_started_again_mid_run_decides_on_the_newest_taxels_before_its_first_tick():
+    """Started again at a tick that carries no /tactile of its own (the skin comes every other
+    tick), a touch-reading policy's first step takes the newest frame before it, or with none
+    before it the first one after, instead of waiting for ever; its later policy steps wait for
+    the taxels stamped t as before."""
+    from cobra_local_nav.policy_registry import Decision
+
+    class Touch:
+        touch = True
+
+        def decide(self, o):
+            self.seen = o.tactile
+            z = np.zeros(11)
+            return Decision(z, z, np.zeros(10), z, np.zeros(11, np.uint8))
+    core = LocalNav("scripted_sidewinding")
+    core.policy = Touch()
+    first = 817 * T                                        # odd: the last /tactile was at 816 T
+    core.put("tactile", first - T, np.full(207, 3.0, np.float32))
+    for topic, value in (("states", np.zeros(11)), ("odom", POSE), ("waypoint", WAYPOINT), ("imu", np.array([1.0, 0, 0, 0]))):
+        core.put(topic, first, value)
+    answers, wait = core.update()
+    assert wait is None and [a.ns for a in answers] == [first] and answers[0].selection is not None
+    assert core.policy.seen.shape == (1, 207) and core.policy.seen[0, 0] == 3.0
+    due = 850 * T                                          # the next policy tick (0.5 s)
+    core.put("tactile", due - T, np.full(207, 4.0, np.float32))
+    for k in range(818, 851):
+        core.put("states", k * T, np.zeros(11))
+    for topic, value in (("odom", POSE), ("waypoint", WAYPOINT), ("imu", np.array([1.0, 0, 0, 0]))):
+        core.put(topic, due, value)
+    answers, wait = core.update()
+    assert answers[-1].ns == due - T and wait.policy_step and "/tactile stamped t=8.50 s" in wait.what
+    core = LocalNav("scripted_sidewinding")
+    core.policy = Touch()
+    core.put("tactile", first + T, np.full(207, 5.0, np.float32))      # only the tick after it came
+    for topic, value in (("states", np.zeros(11)), ("odom", POSE), ("waypoint", WAYPOINT), ("imu", np.array([1.0, 0, 0, 0]))):
+        core.put(topic, first, value)
+    answers, wait = core.update()
+    assert [a.ns for a in answers] == [first] and core.policy.seen[:, 0].tolist() == [5.0]
