@@ -75,6 +75,8 @@ def test_two_ray_workers_loss_falls_and_a_killed_worker_is_restarted(tmp_path, t
         time.sleep(0.5)
     workers = [pid for pid in descendants(proc.pid) if cmdline(pid).startswith("ray::RolloutWorker")]
     assert workers, "no Ray rollout worker process found under the training run"
+    # the simulators pace training: at Ray's default nice 15 any busy process starved them
+    assert [os.getpriority(os.PRIO_PROCESS, pid) for pid in workers] == [0] * len(workers)
     os.kill(workers[0], signal.SIGKILL)
     out, _ = proc.communicate(timeout=600)
     assert proc.returncode == 0, out[-3000:]

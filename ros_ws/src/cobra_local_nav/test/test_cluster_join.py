@@ -34,6 +34,8 @@ def test_a_node_runs_without_the_workspace_and_may_join_others():
     assert "PYTHONPATH" not in env and "AMENT_PREFIX_PATH" not in env and env["PATH"] == "/usr/bin"
     assert env["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] == "1"                 # takes other nodes
     assert node_env(base)["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] == "0"     # 127.0.0.1: loopback only
+    assert env["RAY_worker_niceness"] == "0"                               # rollout workers are its work
+    assert node_env({**base, "RAY_worker_niceness": "5"})["RAY_worker_niceness"] == "5"
 
 
 def test_ray_start_arguments_of_a_head_and_of_a_node():

@@ -102,3 +102,26 @@ def test_the_switch_with_hysteresis_turns_past_the_threshold_plus_h_and_back_bel
     assert switch(env, None)[0] == 4                  # the first step: the threshold alone
     with pytest.raises(ValueError, match="hysteresis_deg"):
         TiltSwitch(0, 1, threshold_deg=10.0, hysteresis_deg=10.0)
+
+
+def test_flip_errors_flip_joints_alone_or_the_whole_body_at_the_rate_and_repeat_per_episode():
+    from cobra_local_nav.learning.oracle import FlipErrors
+
+    def level(env, obs):
+        return np.full(11, 5, np.int64)
+
+    def run(policy, steps=400):
+        policy.reset()
+        return np.array([policy(None, None) for _ in range(steps)])
+
+    scattered, whole = FlipErrors(level, 4, 5, 0.1, "joint"), FlipErrors(level, 4, 5, 0.1, "body")
+    a, b = run(scattered), run(whole)
+    assert set(np.unique(a)) == {4, 5} and abs((a == 4).mean() - 0.1) < 0.02
+    assert all(len(set(row)) == 1 for row in b) and abs((b[:, 0] == 4).mean() - 0.1) < 0.04
+    assert 0 < ((a == 4).sum(1) > 0).mean() and any(0 < (row == 4).sum() < 11 for row in a)
+    again = FlipErrors(level, 4, 5, 0.1, "joint")
+    assert (run(again) == a).all()                         # the same episode's draws, in a fresh run
+    assert not (run(again) == a).all()                     # the next episode draws anew
+    assert (run(FlipErrors(level, 4, 5, 0.0, "joint")) == 5).all()
+    with pytest.raises(ValueError, match="flip errors"):
+        FlipErrors(level, 4, 5, 1.5)

@@ -12,6 +12,7 @@ are raised ``wall_height`` above it.
 
 from __future__ import annotations
 
+import copy
 import math
 import os
 from dataclasses import dataclass, field
@@ -175,9 +176,16 @@ def seed_list(which: str) -> list[int]:
     return list(range(lo, hi + 1))
 
 
+@lru_cache(maxsize=2)
+def _parsed(text: str) -> dict:
+    return yaml.safe_load(text)
+
+
 def world_config() -> dict:
-    """worlds.yaml, checked against its schema (unknown keys, types and ranges: ConfigError)."""
-    return yaml.safe_load(_checked_config())
+    """worlds.yaml, checked against its schema (unknown keys, types and ranges: ConfigError): a
+    fresh copy each call, parsed once (a training run draws a new heightfield every episode, and
+    parsing the file each time was half of make_terrain's time)."""
+    return copy.deepcopy(_parsed(_checked_config()))
 
 
 def terrain_names() -> list[str]:

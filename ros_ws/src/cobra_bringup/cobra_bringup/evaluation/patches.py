@@ -29,19 +29,24 @@ def patch_cell(job: tuple) -> tuple:
     """(method, terrain, returns): ``method`` is a library gait's name (every joint on it), one
     of ORACLES or of SWITCHES; ``library`` the gait names, in order; optional further items:
     more CobraAdaptive-v0 kwargs (e.g. ``{"phase": "shared"}``), then the switch's kwargs
-    changed from its spec (e.g. ``{"hysteresis_deg": 4.0}``)."""
+    changed from its spec (e.g. ``{"hysteresis_deg": 4.0}``), where ``"flip"`` holds
+    oracle.FlipErrors' kwargs (errors injected into the switch's choices)."""
     method, terrain, seeds, library, *more = job
     import torch
     torch.set_num_threads(1)
     from cobra_local_nav.learning.episodes import run_episodes
-    from cobra_local_nav.learning.oracle import OneGait, PatchOracle, tilt_switch
+    from cobra_local_nav.learning.oracle import FlipErrors, OneGait, PatchOracle, tilt_switch
     from cobra_local_nav.learning.rollout import make_env
     env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"library": list(library), "terrain": terrain,
                                                          "terrain_seed": seeds[0][0], **EPISODE,
                                                          **(more[0] if more else {})}})
     gaits = env.get_wrapper_attr("library")
     if method in SWITCHES:
-        policy = tilt_switch(library, **{**switch_spec(method), **(more[1] if len(more) > 1 else {})})
+        changed = dict(more[1]) if len(more) > 1 else {}
+        flip = changed.pop("flip", None)          # e.g. {"rate": 0.08, "per": "joint"}: oracle.FlipErrors
+        policy = tilt_switch(library, **{**switch_spec(method), **changed})
+        if flip:
+            policy = FlipErrors(policy, policy.tilted, policy.level, **flip)
     elif method in ORACLES:
         policy = PatchOracle(gaits, "whole" if method == "oracle" else "joint")
     else:

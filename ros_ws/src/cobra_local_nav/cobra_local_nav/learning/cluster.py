@@ -129,6 +129,9 @@ def _why(exc: BaseException) -> str:
     return "\n".join(parts)
 
 
+WORKER_NICENESS = "RAY_worker_niceness"     # Ray's own setting (its default: 15)
+
+
 def connect(address: str | None, n: int, resource: str | None = None, stage_dir: Path | None = None) -> None:
     """ray.init for n workers: a local cluster on 127.0.0.1, or join ``address``, shipping the
     workspace; then check that the cluster offers n units of ``resource``. ClusterError (with
@@ -178,6 +181,11 @@ def _ray_log_held():
 def _init(address: str | None, n: int, stage_dir: Path | None) -> None:
     import ray
     if not address:
+        # Ray starts its workers at nice 15, as background work. Here they are the simulator that
+        # paces training: beside any busy process at nice 0 (the learner itself, an evaluation)
+        # they got a few percent of a core (a 2-worker run beside two busy processes made 3 env
+        # steps/s; docs/training_on_a_cluster.md). Nodes of our own start them at 0 (node_env).
+        os.environ.setdefault(WORKER_NICENESS, "0")
         # "local": a cluster of its own, even where another Ray runs (ray.init() would join it)
         ray.init(address="local", num_cpus=max(n, 1) + 1, include_dashboard=False, log_to_driver=False,
                  configure_logging=False, _node_ip_address="127.0.0.1")
@@ -237,11 +245,13 @@ def node_env(env=None, host: str = "127.0.0.1") -> dict:
     the code a job ships, not a local copy: on every machine the same), and the token mode on
     when a token is found. On loopback Ray stays on 127.0.0.1 and takes no other node (the
     network rule's RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0); on another address it takes nodes
-    (=1, where Ray would also move a "127.0.0.1" to the machine's network address)."""
+    (=1, where Ray would also move a "127.0.0.1" to the machine's network address). Its workers
+    run at nice 0 (_init says why) unless RAY_worker_niceness says otherwise."""
     env = auth_env(env)
     for key in ("PYTHONPATH", "AMENT_PREFIX_PATH", "COBRA_BOOTSTRAPPED"):
         env.pop(key, None)
     env["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0" if is_loopback(host) else "1"
+    env.setdefault(WORKER_NICENESS, "0")        # the rollout workers are the node's work (_init)
     return env
 
 

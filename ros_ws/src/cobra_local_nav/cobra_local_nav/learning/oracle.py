@@ -178,3 +178,33 @@ class TiltSwitch:
             self.rolling = np.where(self.rolling, self.tilt >= self.threshold - self.hysteresis,
                                     self.tilt > self.threshold + self.hysteresis)
         return np.where(self.rolling, self.tilted, self.level).astype(np.int64)
+
+
+class FlipErrors:
+    """A diagnostic, not a policy to ship: ``policy`` (a two-gait switch, gaits ``a`` and ``b``)
+    with its choices flipped to the other gait at ``rate`` per policy step, to measure what errors
+    of a given kind cost. ``per``: ``joint``, each joint flipped on its own draw (errors scattered
+    along the body, as one Adaptor's own reading makes them); ``body``, one draw flips every joint
+    at once (errors of the whole body, coherent, as the whole skin's reading makes them). The
+    draws restart from ``seed`` at each reset, so that two runs of the same episodes flip alike."""
+
+    def __init__(self, policy, a: int, b: int, rate: float, per: str = "joint", seed: int = 0):
+        if not 0.0 <= rate <= 1.0 or per not in ("joint", "body"):
+            raise ValueError(f"flip errors: rate in [0, 1] and per 'joint' or 'body', got {rate!r}, {per!r}")
+        self.policy, self.a, self.b, self.rate, self.per, self.seed = policy, int(a), int(b), float(rate), per, int(seed)
+        self.episodes = 0
+        self.rng = np.random.default_rng(self.seed)
+
+    def reset(self) -> None:
+        reset = getattr(self.policy, "reset", None)
+        if reset is not None:
+            reset()
+        self.rng = np.random.default_rng([self.seed, self.episodes])
+        self.episodes += 1
+
+    def __call__(self, env, obs) -> np.ndarray:
+        choice = np.asarray(self.policy(env, obs), np.int64)
+        draw = self.rng.random(len(choice) if self.per == "joint" else 1) < self.rate
+        flipped = np.where(choice == self.a, self.b, self.a)
+        return np.where(draw, flipped, choice).astype(np.int64)
+
