@@ -143,6 +143,7 @@ def test_bench_train_measures_the_cluster_beside_this_machine(two_nodes):
     assert set(out["env_steps_per_s"]) == {"inproc", "ray_1", "ray_2"}
     assert all(v > 0 for v in out["env_steps_per_s"].values())
     assert {"scaling_efficiency_2", "learner_updates_per_s", "sb3_updates_per_s", "weight_sync_ms"} <= set(out)
+    assert all(v > 0 for v in out["gemm_ms_per_update"].values()) and out["learner_over_sb3_ceiling"] > 0
     c = out["cluster"]
     assert c["address"] == two_nodes.address and c["workers"] == 2 and c["nodes"] == 1
     assert c["env_steps_per_s"] > 0 and c["weight_sync_ms"] > 0

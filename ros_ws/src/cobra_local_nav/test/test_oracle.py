@@ -125,3 +125,18 @@ def test_flip_errors_flip_joints_alone_or_the_whole_body_at_the_rate_and_repeat_
     assert (run(FlipErrors(level, 4, 5, 0.0, "joint")) == 5).all()
     with pytest.raises(ValueError, match="flip errors"):
         FlipErrors(level, 4, 5, 1.5)
+
+
+def test_the_switch_with_a_dwell_turns_a_joint_only_after_n_calls_in_a_row():
+    from cobra_local_nav.learning.oracle import TiltSwitch
+    env, switch = TiltedBody(), TiltSwitch(tilted=4, level=5, threshold_deg=15.0, smoothing=0.0, dwell_steps=3)
+    seen = []
+    for deg in (10.0, 16.0, 16.0, 10.0, 16.0, 16.0, 16.0, 16.0, 10.0, 10.0, 10.0):
+        env.deg = deg
+        seen.append(int(switch(env, None)[0]))
+    assert seen == [5, 5, 5, 5, 5, 5, 4, 4, 4, 4, 5]      # a call that flips back restarts the count
+    switch.reset()
+    env.deg = 16.0
+    assert switch(env, None)[0] == 4                      # the first step: the call itself
+    with pytest.raises(ValueError, match="dwell_steps"):
+        TiltSwitch(0, 1, dwell_steps=0)

@@ -66,7 +66,7 @@ def test_the_tilt_switch_warmup_and_its_switch_are_checked():
     cfg = TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "bc_updates": 5, "bc_weight": 0.5,
                                  "switch": {"threshold_deg": 20.0}})
     assert cfg.switch == {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 20.0, "smoothing": 0.5,
-                          "source": "body", "hysteresis_deg": 0.0}
+                          "source": "body", "hysteresis_deg": 0.0, "dwell_steps": 1}
     skin = TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "switch": {"source": "skin"}})
     assert skin.switch["source"] == "skin"
     with pytest.raises(ValueError, match="source one of"):

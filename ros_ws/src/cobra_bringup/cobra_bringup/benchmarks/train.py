@@ -32,7 +32,20 @@ def sync_ms(pool, weights, repeats: int) -> list[float]:
     return out
 
 
-def learner_updates_per_s(updates: int) -> float:
+GEMM_OPS = ("aten::addmm", "aten::mm", "aten::bmm", "aten::baddbmm")
+
+
+def gemm_ms(step, updates: int) -> float:
+    """CPU ms per update spent in matrix products, over ``updates`` calls of ``step`` under
+    torch.profiler (which slows the rest, not the products' own kernels)."""
+    from torch.profiler import profile
+    with profile() as prof:
+        for _ in range(updates):
+            step()
+    return sum(e.self_cpu_time_total for e in prof.key_averages() if e.key in GEMM_OPS) / 1e3 / updates
+
+
+def learner_updates_per_s(updates: int) -> tuple[float, float]:
     import numpy as np
     from cobra_local_nav.learning.replay import ReplayBuffer
     from cobra_local_nav.learning.sac import SAC, SACConfig
@@ -45,10 +58,11 @@ def learner_updates_per_s(updates: int) -> float:
     t0 = time.perf_counter()
     for _ in range(updates):
         sac.update(buf.sample(256))
-    return updates / (time.perf_counter() - t0)
+    rate = updates / (time.perf_counter() - t0)
+    return rate, gemm_ms(lambda: sac.update(buf.sample(256)), max(updates // 5, 10))
 
 
-def sb3_updates_per_s(updates: int) -> float:
+def sb3_updates_per_s(updates: int) -> tuple[float, float]:
     import gymnasium as gym
     import numpy as np
     from stable_baselines3 import SAC
@@ -64,7 +78,8 @@ def sb3_updates_per_s(updates: int) -> float:
     model.train(gradient_steps=1, batch_size=256)
     t0 = time.perf_counter()
     model.train(gradient_steps=updates, batch_size=256)
-    return updates / (time.perf_counter() - t0)
+    rate = updates / (time.perf_counter() - t0)
+    return rate, gemm_ms(lambda: model.train(gradient_steps=1, batch_size=256), max(updates // 5, 10))
 
 
 def bench_train(args) -> dict:
@@ -100,9 +115,14 @@ def bench_train(args) -> dict:
     eps = out["env_steps_per_s"]
     out["scaling_efficiency_2"] = round(eps["ray_2"] / (2 * eps["ray_1"]), 3)
     out["ray_1_over_inproc"] = round(eps["ray_1"] / eps["inproc"], 3)
-    out["learner_updates_per_s"] = round(learner_updates_per_s(args.updates), 1)
-    out["sb3_updates_per_s"] = round(sb3_updates_per_s(args.updates), 1)
-    out["learner_over_sb3"] = round(out["learner_updates_per_s"] / out["sb3_updates_per_s"], 3)
+    (ours, ours_gemm), (sb3, sb3_gemm) = learner_updates_per_s(args.updates), sb3_updates_per_s(args.updates)
+    out["learner_updates_per_s"], out["sb3_updates_per_s"] = round(ours, 1), round(sb3, 1)
+    out["learner_over_sb3"] = round(ours / sb3, 3)
+    # The matrix products alone: what an update costs with every other op gone, and so the most
+    # that our learner could gain over SB3's without computing less (issue 17 asks for 2x).
+    out["gemm_ms_per_update"] = {"learner": round(ours_gemm, 2), "sb3": round(sb3_gemm, 2)}
+    out["gemm_share"] = {"learner": round(ours_gemm * ours / 1e3, 3), "sb3": round(sb3_gemm * sb3 / 1e3, 3)}
+    out["learner_over_sb3_ceiling"] = round(1e3 / sb3 / ours_gemm, 2)
     out["weight_sync_ms"] = round(statistics.median(sync), 2)
     out["setup"] = {"env": SPEC, "hidden": list(HIDDEN), "batch": 256, "torch_threads": 1,
                     "seconds": args.seconds, "updates": args.updates}
@@ -117,6 +137,10 @@ def print_train(out: dict) -> None:
     print(f"learner updates/s (256x256, batch 256, 1 thread): ours {out['learner_updates_per_s']:.0f}, "
           f"Stable-Baselines3 SAC {out['sb3_updates_per_s']:.0f} "
           f"(ratio {out['learner_updates_per_s'] / out['sb3_updates_per_s']:.2f})")
+    g, share = out["gemm_ms_per_update"], out["gemm_share"]
+    print(f"matrix products per update: ours {g['learner']:.2f} ms ({share['learner']:.0%} of its update), "
+          f"SB3 {g['sb3']:.2f} ms ({share['sb3']:.0%}); with nothing else left, ours could reach "
+          f"{out['learner_over_sb3_ceiling']:.2f}x SB3's updates/s")
     print(f"weight sync to 2 workers (put + set_weights, median): {out['weight_sync_ms']:.1f} ms")
     if "cluster" in out:
         c = out["cluster"]

@@ -103,7 +103,7 @@ def body_tilt(points: np.ndarray) -> float:
 
 
 TILT_SWITCH = {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 15.0, "smoothing": 0.5,
-               "source": "body", "hysteresis_deg": 0.0}
+               "source": "body", "hysteresis_deg": 0.0, "dwell_steps": 1}
 # draft 2's switch (results/terrain_design/patchwork/adhoc/README.md): rolling on slopes, sidewinding elsewhere
 SKIN_SWITCH = {**TILT_SWITCH, "threshold_deg": 11.0, "source": "skin"}
 # the same gaits on the skin's slope (results/adaptors_skin_switch/README.md: threshold chosen on fields 200000..)
@@ -113,13 +113,14 @@ SOURCES = ("body", "skin", "skin_joint")
 
 
 def tilt_switch(names, tilted: str, level: str, threshold_deg: float = 15.0, smoothing: float = 0.5,
-                source: str = "body", hysteresis_deg: float = 0.0) -> "TiltSwitch":
+                source: str = "body", hysteresis_deg: float = 0.0, dwell_steps: int = 1) -> "TiltSwitch":
     """A TiltSwitch with its two gaits given by name among the library's ``names`` (in order)."""
     names = list(names)
     for key, gait in (("tilted", tilted), ("level", level)):
         if gait not in names:
             raise ValueError(f"tilt switch: the {key} gait {gait!r} is not in the env's library {names}")
-    return TiltSwitch(names.index(tilted), names.index(level), threshold_deg, smoothing, source, hysteresis_deg)
+    return TiltSwitch(names.index(tilted), names.index(level), threshold_deg, smoothing, source, hysteresis_deg,
+                      dwell_steps)
 
 
 def skin_tilt(env, per_joint: bool = False):
@@ -142,21 +143,25 @@ class TiltSwitch:
     (proprioception); ``skin``, skin_tilt (touch; a step that felt nothing keeps the last
     tilt); ``skin_joint``, each joint on its own two links' skin_tilt (what one decSAC Adaptor
     reads). With ``hysteresis_deg`` h > 0 a joint turns to ``tilted`` only past threshold + h and
-    back only below threshold - h (it keeps its gait between). Stateful: ``reset()`` per episode."""
+    back only below threshold - h (it keeps its gait between). With ``dwell_steps`` n > 1 a joint
+    changes its gait only once the other one has been called for n policy steps in a row (a call
+    that flips back restarts the count). Stateful: ``reset()`` per episode."""
 
     def __init__(self, tilted: int, level: int, threshold_deg: float = 15.0, smoothing: float = 0.5,
-                 source: str = "body", hysteresis_deg: float = 0.0):
+                 source: str = "body", hysteresis_deg: float = 0.0, dwell_steps: int = 1):
         if (not 0.0 < threshold_deg < 90.0 or not 0.0 <= smoothing < 1.0 or source not in SOURCES
-                or not 0.0 <= hysteresis_deg < threshold_deg):
+                or not 0.0 <= hysteresis_deg < threshold_deg or isinstance(dwell_steps, bool)
+                or not isinstance(dwell_steps, int) or dwell_steps < 1):
             raise ValueError(f"tilt switch: threshold_deg in (0, 90), smoothing in [0, 1), source one of "
-                             f"{list(SOURCES)} and hysteresis_deg in [0, threshold_deg), got {threshold_deg!r}, "
-                             f"{smoothing!r}, {source!r}, {hysteresis_deg!r}")
+                             f"{list(SOURCES)}, hysteresis_deg in [0, threshold_deg) and dwell_steps an integer "
+                             f">= 1, got {threshold_deg!r}, {smoothing!r}, {source!r}, {hysteresis_deg!r}, "
+                             f"{dwell_steps!r}")
         self.tilted, self.level, self.threshold, self.smoothing = int(tilted), int(level), threshold_deg, smoothing
-        self.source, self.hysteresis = source, float(hysteresis_deg)
-        self.tilt = self.rolling = None
+        self.source, self.hysteresis, self.dwell = source, float(hysteresis_deg), dwell_steps
+        self.tilt = self.rolling = self.called = self.streak = None
 
     def reset(self) -> None:
-        self.tilt = self.rolling = None
+        self.tilt = self.rolling = self.called = self.streak = None
 
     def __call__(self, env, obs) -> np.ndarray:
         sim = env.unwrapped.sim
@@ -172,11 +177,19 @@ class TiltSwitch:
         else:
             felt = np.isfinite(tilt)
             self.tilt[felt] = self.smoothing * self.tilt[felt] + (1.0 - self.smoothing) * tilt[felt]
-        if self.rolling is None or not self.hysteresis:
-            self.rolling = self.tilt > self.threshold
+        if self.called is None or not self.hysteresis:
+            call = self.tilt > self.threshold
         else:
-            self.rolling = np.where(self.rolling, self.tilt >= self.threshold - self.hysteresis,
-                                    self.tilt > self.threshold + self.hysteresis)
+            call = np.where(self.called, self.tilt >= self.threshold - self.hysteresis,
+                            self.tilt > self.threshold + self.hysteresis)
+        self.called = call
+        if self.rolling is None:                        # the first step: the call itself
+            self.rolling, self.streak = call.copy(), np.zeros(len(call), np.int64)
+        else:
+            self.streak = np.where(call != self.rolling, self.streak + 1, 0)
+            turn = self.streak >= self.dwell
+            self.rolling = np.where(turn, call, self.rolling)
+            self.streak[turn] = 0
         return np.where(self.rolling, self.tilted, self.level).astype(np.int64)
 
 
