@@ -41,6 +41,14 @@ def tactile_patterns(seconds: float) -> dict:
     return out
 
 
+def _commit(root: Path, git_commit) -> str:
+    """HEAD's commit, and the files (outside results/ and out/) changed from it."""
+    changed = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root, capture_output=True,
+                             text=True).stdout.split("\n")
+    changed = [line[3:] for line in changed if line.strip() and not line[3:].startswith(("results/", "out/"))]
+    return git_commit(root) + (f" with uncommitted changes to {', '.join(changed[:5])}" if changed else "")
+
+
 def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
     import multiprocessing as mp
     from cobra_local_nav.policy_files import git_commit
@@ -50,6 +58,7 @@ def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
     from cobra_bringup.evaluation.caves import ros_check, run_job, write_run
     from cobra_bringup.evaluation.generalization import cell, mixing_cell
     t_start = time.monotonic()
+    commit = _commit(root, git_commit)          # the code the run starts from (its workers import it now)
     out = Path(args.report)
     (out / "figures").mkdir(parents=True, exist_ok=True)
     (out / "caves").mkdir(exist_ok=True)
@@ -149,10 +158,9 @@ def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
     from cobra_bringup.benchmarks.sim import bench_sim
     res["speed"] = bench_sim(SimpleNamespace(seconds=0.5 if q else 10.0, repeats=1 if q else 5, terrain="T2",
                                              json=True))
-    changed = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root, capture_output=True,
-                             text=True).stdout.split("\n")
-    changed = [line[3:] for line in changed if line.strip() and not line[3:].startswith(("results/", "out/"))]
-    commit = git_commit(root) + (f" with uncommitted changes to {', '.join(changed[:5])}" if changed else "")
+    end = _commit(root, git_commit)
+    if end != commit:                           # a long run: say that the tree moved under it
+        commit += f" (the tree was at {end} when the run ended)"
     header = {"command": command, "commit": commit, "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
               "machine": f"{platform.machine()}, {os.cpu_count()} cores",
               "wall_min": (time.monotonic() - t_start) / 60}
