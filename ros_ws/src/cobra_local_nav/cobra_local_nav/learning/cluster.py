@@ -182,9 +182,9 @@ def _init(address: str | None, n: int, stage_dir: Path | None) -> None:
     import ray
     if not address:
         # Ray starts its workers at nice 15, as background work. Here they are the simulator that
-        # paces training: beside any busy process at nice 0 (the learner itself, an evaluation)
-        # they got a few percent of a core (a 2-worker run beside two busy processes made 3 env
-        # steps/s; docs/training_on_a_cluster.md). Nodes of our own start them at 0 (node_env).
+        # paces training, and beside busy processes at nice 0 they got a few percent of a core (a
+        # 2-worker run beside two evaluation processes made 3 env steps/s, 16-20 at nice 0;
+        # docs/training_on_a_cluster.md). Nodes of our own start them at 0 (node_env).
         os.environ.setdefault(WORKER_NICENESS, "0")
         # "local": a cluster of its own, even where another Ray runs (ray.init() would join it)
         ray.init(address="local", num_cpus=max(n, 1) + 1, include_dashboard=False, log_to_driver=False,
