@@ -77,6 +77,8 @@ def test_the_tilt_switch_warmup_and_its_switch_are_checked():
         TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "switch": {"threshold_deg": 0.0}})
     with pytest.raises(ValueError, match="hysteresis_deg"):
         TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "switch": {"hysteresis_deg": 30.0}})
+    with pytest.raises(ValueError, match="dwell_steps"):
+        TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "switch": {"dwell_steps": 0}})
     with pytest.raises(ValueError, match="warmup must be one of"):
         TrainConfig.from_dict({"algo": "sac", "warmup": "tilt_switch"})
 

@@ -206,7 +206,7 @@ class FlipErrors:
             raise ValueError(f"flip errors: rate in [0, 1] and per 'joint' or 'body', got {rate!r}, {per!r}")
         self.policy, self.a, self.b, self.rate, self.per, self.seed = policy, int(a), int(b), float(rate), per, int(seed)
         self.episodes = 0
-        self.rng = np.random.default_rng(self.seed)
+        self.rng = np.random.default_rng([self.seed, 0])       # reset() draws anew per episode
 
     def reset(self) -> None:
         reset = getattr(self.policy, "reset", None)
@@ -218,6 +218,5 @@ class FlipErrors:
     def __call__(self, env, obs) -> np.ndarray:
         choice = np.asarray(self.policy(env, obs), np.int64)
         draw = self.rng.random(len(choice) if self.per == "joint" else 1) < self.rate
-        flipped = np.where(choice == self.a, self.b, self.a)
-        return np.where(draw, flipped, choice).astype(np.int64)
+        return np.where(draw, np.where(choice == self.a, self.b, self.a), choice)
 

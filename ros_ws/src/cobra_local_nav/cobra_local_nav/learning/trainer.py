@@ -118,8 +118,8 @@ class TrainConfig:
                              "discrete.target_entropy_fraction)")
         if cfg.warmup == "tilt_switch":
             from cobra_local_nav.learning.oracle import TiltSwitch
-            TiltSwitch(0, 1, cfg.switch["threshold_deg"], cfg.switch["smoothing"],
-                       cfg.switch["source"], cfg.switch["hysteresis_deg"])   # its ranges (gaits: by the worker)
+            # every kwarg's range, TiltSwitch's own check (the gaits, by name: by the worker)
+            TiltSwitch(0, 1, **{k: v for k, v in cfg.switch.items() if k not in ("tilted", "level")})
         if cfg.exploration not in ("white", "pink", "red"):
             raise ValueError(f"training config: exploration must be white, pink or red, got {cfg.exploration!r}")
         if not 0.0 <= cfg.compact_mb <= 10.0:
