@@ -11,6 +11,7 @@
     python3 scripts/train.py adaptors --mixing softmax           # the softmax-mixture ablation
     python3 scripts/train.py baseline --method dr --ship         # CPG, DR, RJ or Tac
     python3 scripts/train.py wave --terrain T3 --base lateral_rolling   # CMA-ES: T3's own wave
+    python3 scripts/train.py wave --terrain P5 --base sidewinding       # a phase-2 terrain's own wave
 
 Hyperparameters come from the package's config/train_<job>.yaml (or --config); the run
 folder (--out, default out/train/<name>_seed<seed>) keeps the exact config, the commit,
@@ -107,7 +108,7 @@ def parse(argv=None):
         p.error("--export NAME (letters, digits, _ and -) is for wave, with --searches DIR [DIR ...]")
     if args.searches and args.export is None:
         p.error("--searches is for wave --export")
-    if (args.what == "gaits" or (args.what == "wave" and args.export is None)) and args.terrain not in CURRICULUM:
+    if args.what == "gaits" and args.terrain not in CURRICULUM:
         p.error(f"--terrain: phase 1 trains on the curriculum terrains {CURRICULUM}, got {args.terrain!r}")
     if args.export is not None and args.terrain is not None:
         p.error("wave --export: the terrain is the searches' own, not --terrain")
@@ -151,7 +152,7 @@ def wave(parser, args) -> int:
     """CMA-ES over the steered ``--base`` gait's wave on ``--terrain``'s training fields."""
     from cobra_local_nav.gaits import gait_names
     from cobra_local_nav.learning.wave_search import SearchConfig, scan, search
-    from cobra_sim.worlds import seed_range
+    from cobra_sim.worlds import adaptation_terrain_names, seed_range
     if args.export is not None:
         from cobra_local_nav.learning.wave_search import export_wave
         dest = args.out or ROOT / "out" / "wave" / args.export
@@ -166,6 +167,10 @@ def wave(parser, args) -> int:
             shutil.copytree(dest, POLICIES / args.export)
             print(f"shipped to {POLICIES / args.export}")
         return 0
+    # a curriculum terrain's own wave, or a phase-2 terrain's: the single gait that its premise must beat
+    searchable = CURRICULUM + adaptation_terrain_names()
+    if args.terrain not in searchable:
+        parser.error(f"--terrain: a wave searches on a curriculum or phase-2 terrain {searchable}, got {args.terrain!r}")
     if args.base not in gait_names():
         parser.error(f"--base: unknown gait {args.base!r}; choose one of {gait_names()}")
     x0 = None

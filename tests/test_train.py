@@ -316,3 +316,5 @@ def test_a_wave_search_exports_as_a_policy_that_evaluate_runs(tmp_path):
     assert bad.returncode == 2 and "--searches" in bad.stderr
     bad = wave("--export", "w", "--searches", tmp_path / "a", "--terrain", "T1")
     assert bad.returncode == 2 and "--terrain" in bad.stderr
+    bad = wave("--terrain", "P9", "--base", "sidewinding")          # a search runs on T1.. or P1.. alone
+    assert bad.returncode == 2 and "curriculum or phase-2 terrain" in bad.stderr and "'P6'" in bad.stderr
