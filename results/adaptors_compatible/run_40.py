@@ -5,7 +5,7 @@ paired_table.py's format):
 
     COBRA_WORLDS=results/terrain_design/patchwork/worlds_draft.yaml .venv/bin/python \\
         results/adaptors_compatible/run_40.py METHOD OUT --library G1,G2,.. [--phase shared] \\
-        [--switch '{"tilted": "sidelag_T3", "level": "sidelag_T6"}'] [--processes 2]
+        [--switch '{"tilted": "sidelag_T3", "level": "sidelag_T6"}'] [--processes 2] [--episodes N]
 
 METHOD: a gait of --library (every joint on it) or one of patches.SWITCHES; --switch: the switch's
 kwargs changed from its spec (with "flip": oracle.FlipErrors' kwargs). The library's gaits are
@@ -42,9 +42,10 @@ p.add_argument("--phase", default="independent", choices=("independent", "shared
 p.add_argument("--switch", default="{}", type=json.loads)
 p.add_argument("--processes", type=int, default=2)
 p.add_argument("--premise", type=Path, default=PREMISE)
+p.add_argument("--episodes", type=int, default=None, help="the premise's first N episodes only (a screening)")
 args = p.parse_args()
 premise = json.loads(args.premise.read_text())
-seeds = [tuple(e) for e in premise["episodes"]]
+seeds = [tuple(e) for e in premise["episodes"]][:args.episodes]
 jobs = [(args.method, t, seeds, args.library, {"phase": args.phase}, args.switch)
         for t in sorted(premise["returns"]["oracle"])]
 if __name__ == "__main__":
@@ -54,6 +55,6 @@ if __name__ == "__main__":
             cells = pool.map(patch_cell, jobs)
     args.out.write_text(json.dumps({"returns": {args.method: {t: summary(r) for _, t, r in cells}},
                                     "phase": args.phase, "switch_changed": args.switch,
-                                    "episodes": premise["episodes"], "library": list(args.library)}, indent=1))
+                                    "episodes": [list(e) for e in seeds], "library": list(args.library)}, indent=1))
     for _, t, r in cells:
         print(t, round(summary(r)["mean"], 1))

@@ -159,9 +159,9 @@ def test_a_shipped_residual_gait_runs_as_it_was_trained(name):
             assert np.asarray(getattr(d, field))[0] == pytest.approx(getattr(cpg, field), abs=1e-5), field
 
 
-@pytest.mark.parametrize("name", ["wave_T3", "wave_T5"])
+@pytest.mark.parametrize("name", ["wave_T3", "wave_T5", "sidewave_T3"])
 def test_a_shipped_wave_runs_as_its_search_ran_it(name):
-    """A shipped steered wave (a CMA-ES wave of lateral rolling, no network): /local_nav's
+    """A shipped steered wave (a CMA-ES wave of a steered preset, no network): /local_nav's
     policy, fed the env's pose, answers each step the CPG inputs that the search's policy
     (wave_search.wave_policy over the search's result) sent CobraCPG-v0."""
     import csv
