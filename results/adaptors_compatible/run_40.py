@@ -5,7 +5,7 @@ paired_table.py's format):
 
     COBRA_WORLDS=results/terrain_design/patchwork/worlds_draft.yaml .venv/bin/python \\
         results/adaptors_compatible/run_40.py METHOD OUT --library G1,G2,.. [--phase shared] \\
-        [--switch '{"tilted": "sidelag_T3", "level": "sidelag_T6"}'] [--processes 2] [--episodes N]
+        [--switch '{"tilted": "sidelag_T3", "level": "sidelag_T6"}'] [--processes 2] [--episodes N] [--terrains P3 ..]
 
 METHOD: a gait of --library (every joint on it) or one of patches.SWITCHES; --switch: the switch's
 kwargs changed from its spec (with "flip": oracle.FlipErrors' kwargs). The library's gaits are
@@ -45,11 +45,12 @@ p.add_argument("--switch", default="{}", type=json.loads)
 p.add_argument("--processes", type=int, default=2)
 p.add_argument("--premise", type=Path, default=PREMISE)
 p.add_argument("--episodes", type=int, default=None, help="the premise's first N episodes only (a screening)")
+p.add_argument("--terrains", nargs="+", default=None, help="these P only (default: every P the premise ran)")
 args = p.parse_args()
 premise = json.loads(args.premise.read_text())
 seeds = [tuple(e) for e in premise["episodes"]][:args.episodes]
 jobs = [(args.method, t, seeds, args.library, {"phase": args.phase}, args.switch)
-        for t in sorted(premise["returns"]["oracle"])]
+        for t in sorted(premise["returns"]["oracle"]) if args.terrains is None or t in args.terrains]
 if __name__ == "__main__":
     with tempfile.TemporaryDirectory() as tmp:
         os.environ["COBRA_POLICIES"] = str(policies_with_ours(Path(tmp)))     # the workers inherit it
