@@ -25,7 +25,7 @@ methods = [m for m in ours["returns"] if m != "scripted_sidewinding"]
 print("| terrain | " + " | ".join(methods) + " | best of the new library | " +
       " | ".join(f"{m} - best | z" for m in methods) + " |")
 print("|---|" + "---|" * (2 * len(methods) + 1 + len(methods)))
-for t in report["terrains"]:
+for t in [t for t in report["terrains"] if t in ours["returns"][methods[0]]]:
     best = max(NEXT_LIBRARY, key=lambda g: shipped[g][t]["mean"])
     row = [f"{ours['returns'][m][t]['mean']:.1f} ± {ours['returns'][m][t]['sem']:.1f}" for m in methods]
     row.append(f"{best} ({shipped[best][t]['mean']:.1f})")
