@@ -7,27 +7,17 @@ pairs), so that it and the clones compare episode by episode. Writes OUT (JSON):
 
 PHASE: the CPG bank's (CobraAdaptive-v0 ``phase``: independent, the default, or shared);
 SWITCH_JSON: the switch's kwargs changed from its spec, e.g. '{"hysteresis_deg": 4.0}'.
+The premise's library is the switch's. This is ../adaptors_compatible/run_40.py with these
+arguments, the form the commands in README.md were written in.
 """
 import json
-import multiprocessing as mp
+import subprocess
 import sys
 from pathlib import Path
 
-from cobra_bringup.evaluation.patches import patch_cell
-from cobra_local_nav.learning.episodes import summary
-
-method, premise_path, out_path = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
-processes = int(sys.argv[4]) if len(sys.argv) > 4 else 2
-phase = sys.argv[5] if len(sys.argv) > 5 else "independent"
-changed = json.loads(sys.argv[6]) if len(sys.argv) > 6 else {}
-premise = json.loads(premise_path.read_text())
-seeds = [tuple(e) for e in premise["episodes"]]
-jobs = [(method, t, seeds, tuple(premise["library"]), {"phase": phase}, changed)
-        for t in sorted(premise["returns"]["oracle"])]
-if __name__ == "__main__":
-    with mp.get_context("spawn").Pool(processes) as pool:
-        cells = pool.map(patch_cell, jobs)
-    out_path.write_text(json.dumps({"returns": {method: {t: summary(r) for _, t, r in cells}}, "phase": phase,
-                                    "switch_changed": changed, "episodes": premise["episodes"], "library": premise["library"]}, indent=1))
-    for _, t, r in cells:
-        print(t, round(summary(r)["mean"], 1))
+method, premise, out = sys.argv[1:4]
+processes, phase, changed = (sys.argv[4:] + ["2", "independent", "{}"][len(sys.argv[4:]):])[:3]
+library = json.loads(Path(premise).read_text())["library"]
+run_40 = Path(__file__).resolve().parents[1] / "adaptors_compatible" / "run_40.py"
+sys.exit(subprocess.run([sys.executable, str(run_40), method, out, "--premise", premise, "--library", ",".join(library),
+                         "--processes", processes, "--phase", phase, "--switch", changed]).returncode)
