@@ -69,8 +69,9 @@ def parse(argv=None):
                    help="wave --export: search folders in order, each carried on from the last (its --x0): the "
                         "last one's mean is the wave, their logs its curve")
     p.add_argument("--x0", type=Path, metavar="RESULT_JSON",
-                   help="wave: start at a previous search's wave (its result.json) instead of the preset, "
-                        "to carry that search on (give it another --seed: new episodes)")
+                   help="wave: start at a previous search's wave (its result.json, or a wave policy folder such as "
+                        "a shipped one) instead of the preset, to carry that search on (give it another --seed: "
+                        "new episodes)")
     p.add_argument("--terrain", help="gaits: the curriculum terrain T1..T6")
     p.add_argument("--arch", choices=["dec", "central", "state"],
                    help="adaptors: decentralized actors (decSAC, the default), one centralized actor (SAC), or "

@@ -23,7 +23,7 @@ import logging
 import mujoco
 import numpy as np
 
-from cobra_sim.kernels import body_frame, clamp_to_servo, max_abs
+from cobra_sim.kernels import bad_state_count, body_frame, clamp_to_servo, peak_and_bad_states
 from cobra_sim.model import build_model
 from cobra_sim.params import RobotParams, load_robot_params
 from cobra_sim.tactile import TactileSkin, TaxelLayout
@@ -52,6 +52,7 @@ class CobraSim:
         self.tactile_every = self.ticks_per(self.params.simulation["tactile_rate"])   # /tactile's cadence
         r = self.params.robot
         self.torque_limit = r["torque_limit"]
+        self._max_qacc = float(self.params.simulation["max_qacc"])
         self.no_load_speed = r["no_load_speed"]
         self.link_masses = self.model.body_mass[self.info.link_body_ids].copy()
         sensor = {self.model.sensor(i).name: i for i in range(self.model.nsensor)}
@@ -70,6 +71,11 @@ class CobraSim:
                                                 -np.ones(half)])
         self._ctrl = self.data.ctrl[:self.n_joints]      # a view: the kernel writes into MjData
         self._warning_counts = self.data.warning.number  # a view as well
+        # Views of MjData (its buffers live as long as it does: mj_resetData keeps them), for the
+        # per-tick readers that must not copy: the joints' qpos and qvel, the IMU's orientation.
+        self.q_view = self.data.qpos[self._qslice]
+        self.qd_view = self.data.qvel[self._dslice]
+        self.imu_quat_view = self.data.sensordata[self._imu_slices["imu_orientation"]]
         self.divergences = 0
         self._reset_state: tuple | None = None
         self._safe: tuple | None = None      # (time, qpos, act) of the last healthy second
@@ -137,30 +143,33 @@ class CobraSim:
         effort = np.asarray(effort, float)
         if effort.shape != (self.n_joints,):
             raise ValueError(f"effort: expected {self.n_joints} values, got shape {effort.shape}")
+        clamp_to_servo(effort, self.data.qvel, self._dadr, self.torque_limit, self.no_load_speed, self._ctrl)
+        self.step_ctrl()
+
+    def step_ctrl(self) -> None:
+        """``step`` with the efforts already in MjData.ctrl, clamped to the servo's line: for a
+        compiled caller that wrote them there itself (cobra_sim.tick_kernel, the env's tick).
+        The divergence check, the safe state and SimulationDiverged are step's."""
         d = self.data
-        clamp_to_servo(effort, d.qvel, self._dadr, self.torque_limit, self.no_load_speed, self._ctrl)
         self._last_time = d.time
-        before = self._bad_state_count()
+        before = bad_state_count(self._warning_counts, self._BAD)
         mujoco.mj_step(self.model, d, nstep=self.substeps)
-        peak = max_abs(d.qacc)
+        peak, bad = peak_and_bad_states(d.qacc, self._warning_counts, self._BAD)
         # MuJoCo resets the data itself on NaN or huge qpos/qvel/qacc, and counts a warning.
-        if self._bad_state_count() != before or not peak <= self.params.simulation["max_qacc"]:
+        if bad != before or not peak <= self._max_qacc:
             self._diverged(peak)                                     # (the <= also catches NaN)
         self._ticks_since_safe += 1
         if self._ticks_since_safe * self.control_dt >= 1.0:
             self._save_safe()
 
-    def _bad_state_count(self) -> int:
-        w = self._warning_counts      # a view of MjData's warning counters
-        return int(w[self._BAD[0]]) + int(w[self._BAD[1]]) + int(w[self._BAD[2]])
-
-    _BAD = (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
-            mujoco.mjtWarning.mjWARN_BADQACC)
+    # the warnings MuJoCo counts when it resets a bad state itself (indices into warning.number)
+    _BAD = np.array([mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
+                     mujoco.mjtWarning.mjWARN_BADQACC], np.int64)
 
     def _diverged(self, peak: float) -> None:
         self.divergences += 1
         counts = self.data.warning.number
-        bad = {k.name.removeprefix("mjWARN_"): int(counts[k]) for k in self._BAD if counts[k]}
+        bad = {mujoco.mjtWarning(int(k)).name.removeprefix("mjWARN_"): int(counts[k]) for k in self._BAD if counts[k]}
         reason = (f"simulation diverged near t={self._last_time:.3f} s (max |qacc| = {peak:.3g}, "
                   f"MuJoCo bad-state warnings so far: {bad or 'none'}); robot put back at rest in its "
                   f"state of t={self._safe[0]:.2f} s (divergence {self.divergences})")

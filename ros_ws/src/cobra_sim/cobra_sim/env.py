@@ -48,6 +48,7 @@ from cobra_sim import mdp
 from cobra_sim.mdp import GOAL_DISTANCE
 from cobra_sim.core import CobraSim, SimulationDiverged
 from cobra_sim.params import ParamError, load_robot_params
+from cobra_sim.tick_kernel import pid_to_ctrl
 from cobra_sim.worlds import check_seed, make_terrain
 
 log = logging.getLogger(__name__)
@@ -140,6 +141,7 @@ class CobraTerrainEnv(gym.Env):
         self.goal_pos = np.zeros(3)
         self.goal_quat = np.array([1.0, 0, 0, 0])
         self._tactile = np.zeros(n_tax)
+        self._scratch = np.zeros((2, n))              # pid_to_ctrl's: zero target velocity, clamped targets
         self._ticks = 0
         self._d_prev = 0.0
         self._episode_start = 0.0
@@ -163,11 +165,12 @@ class CobraTerrainEnv(gym.Env):
     def advance(self, targets: np.ndarray) -> bool:
         """One control tick with joint ``targets`` through the PID; False if it diverged."""
         sim = self.sim
-        lim = self.joint_limit
-        effort = self.pid.update(np.minimum(np.maximum(targets, -lim), lim),
-                                 sim.data.qpos[sim._qslice], sim.data.qvel[sim._dslice], self.dt)
+        targets = np.asarray(targets, dtype=float)
+        if targets.shape != (sim.n_joints,):
+            raise ValueError(f"targets: expected {sim.n_joints} values, got shape {targets.shape}")
+        pid_to_ctrl(self.pid, sim, targets, self.joint_limit, self._scratch)    # PID and servo clamp, compiled
         try:
-            sim.step(effort)
+            sim.step_ctrl()
         except SimulationDiverged:
             self.pid.reset(sim.joint_positions())
             return False
@@ -202,10 +205,8 @@ class CobraTerrainEnv(gym.Env):
         """The observation; ``frame`` is sim.robot_frame() when the caller has it already."""
         sim = self.sim
         x, y, z, yaw = sim.robot_frame() if frame is None else frame
-        imu_quat = sim.data.sensordata[sim._imu_slices["imu_orientation"]]
-        state = mdp.robot_state(sim.data.qpos[sim._qslice], imu_quat, np.array([x, y, z]),
-                                mdp.yaw_quat(yaw), self.goal_pos, self.goal_quat)
-        return {"state": state.astype(np.float32), "tactile": self._tactile.astype(np.float32)}
+        state = mdp.robot_state_at(sim.q_view, sim.imu_quat_view, x, y, z, yaw, self.goal_pos, self.goal_quat)
+        return {"state": state, "tactile": self._tactile.astype(np.float32)}
 
     def episode_status(self, diverged: bool, frame: tuple | None = None):
         """(distance, terminated, truncated, info) for the current state."""

@@ -113,6 +113,21 @@ def clamp_to_servo(effort, qvel, dof_adr, tau_stall, qd_no_load, ctrl):
 
 
 @numba.njit(cache=True, nogil=True)
+def bad_state_count(warning_number, bad):
+    """sum of MjData.warning.number over the indices ``bad`` (the bad-state warnings, core.py)."""
+    total = 0
+    for k in bad:
+        total += warning_number[k]
+    return total
+
+
+@numba.njit(cache=True, nogil=True)
+def peak_and_bad_states(qacc, warning_number, bad):
+    """(max |qacc|, bad_state_count): the divergence check after every control tick, one call."""
+    return max_abs(qacc), bad_state_count(warning_number, bad)
+
+
+@numba.njit(cache=True, nogil=True)
 def max_abs(values):
     """max |v| (NaN if any v is NaN): the divergence check after every control tick."""
     peak = 0.0

@@ -93,6 +93,14 @@ def robot_state(joint_pos, imu_quat, robot_pos, robot_quat, goal_pos, goal_quat)
     return out
 
 
+@numba.njit(cache=True, nogil=True)
+def robot_state_at(joint_pos, imu_quat, x, y, z, yaw, goal_pos, goal_quat):
+    """robot_state for the robot frame (x, y, z, yaw) of CobraSim.robot_frame, as float32 (the
+    observation's dtype), in one compiled call: the env's per-tick path."""
+    return robot_state(joint_pos, imu_quat, np.array([x, y, z]), yaw_quat(yaw), goal_pos,
+                       goal_quat).astype(np.float32)
+
+
 def goal_distance(robot_pos, goal_pos) -> float:
     return math.hypot(goal_pos[0] - robot_pos[0], goal_pos[1] - robot_pos[1])
 

@@ -62,11 +62,12 @@ def env_overhead(terrain: str, targets) -> dict:
     spec = mujoco.mjtState.mjSTATE_INTEGRATION
     size = mujoco.mj_stateSize(model, spec)
     states = np.zeros((len(targets), size))
-    start = time.perf_counter()
-    for k, target in enumerate(targets):
-        mujoco.mj_getState(model, data, states[k], spec)   # ~1 us; kept inside for the replay
+    env_wall = 0.0
+    for k, target in enumerate(targets):      # each call timed alone, as the bare steps below are
+        mujoco.mj_getState(model, data, states[k], spec)
+        t0 = time.perf_counter()
         env.step(target)
-    env_wall = time.perf_counter() - start
+        env_wall += time.perf_counter() - t0
     bare = 0.0
     for k in range(len(targets)):
         mujoco.mj_setState(model, data, states[k], spec)

@@ -69,7 +69,20 @@ def wave_policy(base_gait: str, x):
 
 
 def load_wave(path) -> tuple[str, np.ndarray]:
-    """(base gait, x) of a search's result.json: the distribution's mean, not its luckiest draw."""
+    """(base gait, x) of a search's result.json (the distribution's mean, not its luckiest draw),
+    or of a wave policy folder that export_wave wrote (a shipped wave: its x)."""
+    if Path(path).is_dir():
+        from cobra_local_nav.policy_files import PolicyFileError, load_policy
+        try:
+            tensors, manifest = load_policy(Path(path), {"kind": "gait"})
+            if manifest["actor"]["kind"] != "steered_wave":
+                raise ValueError(f"a {manifest['actor']['kind']!r} policy, not a steered wave")
+            base, x = manifest["env"]["kwargs"]["base_gait"], tensors["x"].double().numpy()
+        except (PolicyFileError, ValueError, KeyError, TypeError) as err:
+            raise ValueError(f"{path}: not a wave policy folder ({err})") from None
+        if x.shape != (RESIDUAL_DIM,) or not np.all(np.abs(x) <= 1.0):
+            raise ValueError(f"{path}: x must be {RESIDUAL_DIM} numbers in [-1, 1], got {x.tolist()!r}")
+        return base, x
     try:
         result = json.loads(Path(path).read_text())
         base, x = result["config"]["base_gait"], np.asarray(result["x"], float)
