@@ -312,6 +312,11 @@ def test_a_wave_search_exports_as_a_policy_that_evaluate_runs(tmp_path):
     assert GaitActor(tmp_path / "wave_T1").actor is None
     bad = wave("--export", "w", "--searches", tmp_path / "b", tmp_path / "a")
     assert bad.returncode == 2 and "not carried on" in bad.stderr
+    from cobra_local_nav.learning.wave_search import load_wave
+    base, x = load_wave(tmp_path / "wave_T1")              # a wave policy folder is an --x0 too
+    assert base == "sidewinding" and x.tolist() == json.loads((tmp_path / "b" / "result.json").read_text())["x"]
+    with pytest.raises(ValueError, match="not a steered wave"):
+        load_wave(ROOT / "ros_ws" / "src" / "cobra_local_nav" / "policies" / "residual_T1")
     bad = wave("--export", "w")
     assert bad.returncode == 2 and "--searches" in bad.stderr
     bad = wave("--export", "w", "--searches", tmp_path / "a", "--terrain", "T1")
