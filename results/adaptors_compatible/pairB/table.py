@@ -24,6 +24,7 @@ for name, f in [("oracle_v2", "oracle_v2.json"), ("skin_B", "skin_B.json"), ("jo
     cells[name] = load(D + f)
 LIB = ["residual_T1", "residual_T2", "sidewave_T3", "residual_T4", "wave_T5", "residual_T6"]
 print("| run | " + " | ".join(P) + " | pooled |")
+print("|---" * (len(P) + 2) + "|")
 for m in LIB + ["oracle", "oracle_v2", "old_skin_switch", "skin_B", "joint_B_shared", "joint_B_indep", "sidelag_T6"]:
     print(f"| {m} | " + " | ".join(f"{cells[m][t].mean():.1f}" for t in P) + f" | {np.concatenate([cells[m][t] for t in P]).mean():.1f} |")
 def pd(a, b):
