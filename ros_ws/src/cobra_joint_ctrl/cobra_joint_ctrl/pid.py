@@ -111,16 +111,17 @@ class JointPID:
         qd_ref = self._no_velocity if target_velocity is None else \
             self._check("target_velocity", target_velocity)
         g = self.gains
-        _pid_step(target, position, velocity, qd_ref, float(dt), g.kp, g.ki, g.kd, g.i_clamp,
+        pid_step(target, position, velocity, qd_ref, float(dt), g.kp, g.ki, g.kd, g.i_clamp,
                   g.effort_limit, g.kb, self.target, self.integral, self.command)
         return self.command.copy()
 
 
 @numba.njit(cache=True, nogil=True)
-def _pid_step(target, position, velocity, qd_ref, dt, kp, ki, kd, i_clamp, u_max, kb,
-              held, integral, command):
+def pid_step(target, position, velocity, qd_ref, dt, kp, ki, kd, i_clamp, u_max, kb,
+             held, integral, command):
     """The update of the module docstring for every joint, in place (compiled: it runs every
-    control tick, and numpy's per-call cost on 11-element arrays was 3x the arithmetic)."""
+    control tick, and numpy's per-call cost on 11-element arrays was 3x the arithmetic).
+    JointPID.update is the checked entry; compiled callers (cobra_sim.tick_kernel) call this."""
     for j in range(target.shape[0]):
         if math.isfinite(target[j]):                 # NaN = no data: hold the last target
             held[j] = target[j]

@@ -4,7 +4,7 @@ One env step is: the joint targets clamped to the joint range, the PID of cobra_
 the servo's torque-speed clamp of cobra_sim.core, and the physics. Called one by one from
 Python those pieces cost more than the arithmetic inside them (argument checks, copies, a
 kernel dispatch each: ~3.7 us a tick against ~80 us of physics), so ``pid_to_ctrl`` chains the
-same compiled kernels, ``cobra_joint_ctrl.pid._pid_step`` and ``cobra_sim.kernels.clamp_to_servo``,
+same compiled kernels, ``cobra_joint_ctrl.pid.pid_step`` and ``cobra_sim.kernels.clamp_to_servo``,
 and writes the efforts straight into MjData.ctrl; ``CobraSim.step_ctrl`` then steps. The
 formulas live in those two kernels only. ``scripts/bench.py sim`` measures the env's overhead.
 """
@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numba
 
-from cobra_joint_ctrl.pid import JointPID, _pid_step
+from cobra_joint_ctrl.pid import JointPID, pid_step
 from cobra_sim.core import CobraSim
 from cobra_sim.kernels import clamp_to_servo
 
@@ -24,7 +24,7 @@ def _pid_to_ctrl(targets, limit, position, velocity, qd_ref, dt, kp, ki, kd, i_c
     for j in range(targets.shape[0]):       # the joint range; NaN (no data) passes to the PID
         t = targets[j]
         clamped[j] = limit if t > limit else (-limit if t < -limit else t)
-    _pid_step(clamped, position, velocity, qd_ref, dt, kp, ki, kd, i_clamp, u_max, kb, held, integral, command)
+    pid_step(clamped, position, velocity, qd_ref, dt, kp, ki, kd, i_clamp, u_max, kb, held, integral, command)
     clamp_to_servo(command, qvel, dof_adr, tau_stall, qd_no_load, ctrl)
 
 
