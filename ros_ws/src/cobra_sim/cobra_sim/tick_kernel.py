@@ -3,7 +3,7 @@
 One env step is: the joint targets clamped to the joint range, the PID of cobra_joint_ctrl,
 the servo's torque-speed clamp of cobra_sim.core, and the physics. Called one by one from
 Python those pieces cost more than the arithmetic inside them (argument checks, copies, a
-kernel dispatch each: ~3.7 us a tick against ~80 us of physics), so ``pid_to_ctrl`` chains the
+kernel dispatch each: ~3.7 us a tick against ~80 us of physics, timed ad hoc), so ``pid_to_ctrl`` chains the
 same compiled kernels, ``cobra_joint_ctrl.pid.pid_step`` and ``cobra_sim.kernels.clamp_to_servo``,
 and writes the efforts straight into MjData.ctrl; ``CobraSim.step_ctrl`` then steps. The
 formulas live in those two kernels only. ``scripts/bench.py sim`` measures the env's overhead.

@@ -80,16 +80,14 @@ def load_wave(path) -> tuple[str, np.ndarray]:
             base, x = manifest["env"]["kwargs"]["base_gait"], tensors["x"].double().numpy()
         except (PolicyFileError, ValueError, KeyError, TypeError) as err:
             raise ValueError(f"{path}: not a wave policy folder ({err})") from None
-        if x.shape != (RESIDUAL_DIM,) or not np.all(np.abs(x) <= 1.0):
-            raise ValueError(f"{path}: x must be {RESIDUAL_DIM} numbers in [-1, 1], got {x.tolist()!r}")
-        return base, x
-    try:
-        result = json.loads(Path(path).read_text())
-        base, x = result["config"]["base_gait"], np.asarray(result["x"], float)
-    except (OSError, ValueError, KeyError, TypeError) as err:
-        raise ValueError(f"{path}: not a wave search's result.json ({err})") from None
+    else:
+        try:
+            result = json.loads(Path(path).read_text())
+            base, x = result["config"]["base_gait"], np.asarray(result["x"], float)
+        except (OSError, ValueError, KeyError, TypeError) as err:
+            raise ValueError(f"{path}: not a wave search's result.json ({err})") from None
     if x.shape != (RESIDUAL_DIM,) or not np.all(np.abs(x) <= 1.0):
-        raise ValueError(f"{path}: x must be {RESIDUAL_DIM} numbers in [-1, 1], got {result['x']!r}")
+        raise ValueError(f"{path}: x must be {RESIDUAL_DIM} numbers in [-1, 1], got {x.tolist()!r}")
     return base, x
 
 
