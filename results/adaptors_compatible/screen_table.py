@@ -1,7 +1,8 @@
 """A screening's cells side by side (FOLDER: run_40.py's files, one method each, the same
 episodes): each file's mean a P and pooled, and the best of the single gaits against the oracle;
 with --paired, each oracle and switch against that best single gait, and each --pairs A:B, as
-paired differences (± standard error, z):
+paired differences (± standard error, z), a P and pooled over every episode (against the best
+single gait, pooled takes each P's own best):
 
     .venv/bin/python results/adaptors_compatible/screen_table.py results/adaptors_compatible/patch4
     .venv/bin/python results/adaptors_compatible/screen_table.py results/adaptors_compatible/patch4_v2 \\
@@ -40,11 +41,14 @@ if "oracle" in runs and singles:
 
 
 def difference(a: str, b: dict) -> str:
-    """runs[a] - b per terrain (b: terrain -> run name), paired."""
-    cells = []
+    """runs[a] - b per terrain (b: terrain -> run name), paired, then over every episode of every
+    terrain (pooled)."""
+    cells, mine, theirs = [], [], []
     for t in terrains:
-        d = paired(runs[a][1][t]["returns"], runs[b[t]][1][t]["returns"])
-        cells.append(f"{d['diff']:+.1f} ± {d['sem']:.1f} (z {d['z']:.1f})")
+        x, y = runs[a][1][t]["returns"], runs[b[t]][1][t]["returns"]
+        mine, theirs = mine + list(x), theirs + list(y)
+        for d in (paired(x, y),) if t != terrains[-1] else (paired(x, y), paired(mine, theirs)):
+            cells.append(f"{d['diff']:+.1f} ± {d['sem']:.1f} (z {d['z']:.1f})")
     return " | ".join(cells)
 
 
@@ -55,7 +59,7 @@ for pair in args.pairs:
     a, b = pair.split(":")
     rows.append((f"{a} - {b}", difference(a, {t: b for t in terrains})))
 if rows:
-    print("\n| paired difference | " + " | ".join(terrains) + " |")
-    print("|---|" + "---|" * len(terrains))
+    print("\n| paired difference | " + " | ".join(terrains) + " | pooled |")
+    print("|---|" + "---|" * (len(terrains) + 1))
     for name, cells in rows:
         print(f"| {name} | {cells} |")

@@ -99,9 +99,10 @@ def unscale_action(x: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarr
 STATE_DIM = 21
 
 
-def joint_taxels(link_of_taxel: np.ndarray, n_joints: int) -> np.ndarray:
-    """(K, P) taxel ids of links j and j + 1 for each joint j, padded with -1 to the longest."""
-    groups = [np.flatnonzero((link_of_taxel == j) | (link_of_taxel == j + 1)) for j in range(n_joints)]
+def joint_taxels(link_of_taxel: np.ndarray, n_joints: int, reach: int = 0) -> np.ndarray:
+    """(K, P) taxel ids of links j and j + 1 for each joint j (with ``reach`` r > 0, of links
+    j - r .. j + 1 + r, those that exist), padded with -1 to the longest."""
+    groups = [np.flatnonzero((link_of_taxel >= j - reach) & (link_of_taxel <= j + 1 + reach)) for j in range(n_joints)]
     width = max(len(g) for g in groups)
     out = np.full((n_joints, width), -1, dtype=np.int64)
     for j, g in enumerate(groups):
@@ -135,21 +136,23 @@ def force_frames(force: torch.Tensor) -> torch.Tensor:
     return torch.sign(hv) * torch.log1p(hv.abs())
 
 
-FORCE_PER_JOINT = 3          # a joint's force features: the force_summary of its two links over the
-                             # history, then 4 a frame (force_frames of each of the two links)
+FORCE_PER_JOINT = 3          # a joint's force features: the force_summary of its links over the
+                             # history, then 2 a frame for each of its links (force_frames)
 
 
 class DecentralizedAdaptors(nn.Module):
     """decSAC's actor. With ``force``, joint j also reads its two links' resultant contact forces
     (the skin's own, from CobraAdaptive-v0's ``tactile_force``): their tilt summed over the history
-    and each frame's horizontal and vertical parts, beside its CNN's features."""
+    and each frame's horizontal and vertical parts, beside its CNN's features. With ``reach`` r > 0
+    joint j reads links j - r .. j + 1 + r (``groups`` from joint_taxels with the same reach; a
+    link past the body's ends reads as no force): a wider patch of skin, still its own."""
 
     def __init__(self, groups: np.ndarray, history: int, n_taxels: int, n_gaits: int, channels: int = 8,
-                 force: bool = False):
+                 force: bool = False, reach: int = 0):
         super().__init__()
         K, P = groups.shape
-        self.K, self.history, self.n_taxels, self.force = K, history, n_taxels, bool(force)
-        extra = FORCE_PER_JOINT + 4 * history if force else 0
+        self.K, self.history, self.n_taxels, self.force, self.reach = K, history, n_taxels, bool(force), int(reach)
+        extra = FORCE_PER_JOINT + 2 * (2 + 2 * self.reach) * history if force else 0
         idx = torch.as_tensor(np.where(groups < 0, n_taxels, groups))       # -1 -> a zero column
         self.register_buffer("idx", idx.reshape(-1))
         c = channels
@@ -162,7 +165,7 @@ class DecentralizedAdaptors(nn.Module):
         self.n_gaits = n_gaits
 
     def forward(self, flat: torch.Tensor) -> torch.Tensor:
-        """(B, K, m) logits, joint j from its own two links' taxels only."""
+        """(B, K, m) logits, joint j from its own links' taxels only."""
         _, tax = split_obs(flat, self.history, self.n_taxels)
         tax = torch.log1p(torch.clamp(tax, min=0.0))
         tax = torch.cat([tax, torch.zeros_like(tax[..., :1])], dim=-1)      # the padding column
@@ -171,7 +174,11 @@ class DecentralizedAdaptors(nn.Module):
         h = self.conv(local).view(B, self.K, -1)                            # (B, K, c*4), per group
         if self.force:
             f = split_force(flat, self.history, self.n_taxels, self.K + 1)  # (B, H, K+1, 3)
-            pair = torch.stack([f[:, :, :-1], f[:, :, 1:]], 3)              # (B, H, K, 2, 3): links j, j+1
+            if not self.reach:
+                pair = torch.stack([f[:, :, :-1], f[:, :, 1:]], 3)          # (B, H, K, 2, 3): links j, j+1
+            else:                                                           # links j - r .. j + 1 + r
+                padded = nn.functional.pad(f, (0, 0, self.reach, self.reach))
+                pair = padded.unfold(2, 2 + 2 * self.reach, 1).transpose(3, 4)      # (B, H, K, 2 + 2r, 3)
             h = torch.cat([h, force_summary(pair.sum((1, 3))),
                            force_frames(pair).permute(0, 2, 1, 3, 4).reshape(B, self.K, -1)], -1)
         return self.head(h.reshape(B, -1, 1)).view(B, self.K, self.n_gaits)     # group-major channels
@@ -234,12 +241,16 @@ ADAPTOR_ARCHS = ("dec", "central", "state")
 
 
 def adaptor_net(arch: str, history: int, n_taxels: int, n_heads: int, n_options: int,
-                link_of_taxel: np.ndarray, force: bool = False) -> nn.Module:
-    """The Adaptors' actor ``arch``: ``dec`` (decSAC: each joint its two links' taxels),
-    ``central`` (the centralized SAC: the whole skin and the state) or ``state`` (StateHeads);
-    ``force``: dec and central also read the links' resultant contact forces (``tactile_force``)."""
+                link_of_taxel: np.ndarray, force: bool = False, reach: int = 0) -> nn.Module:
+    """The Adaptors' actor ``arch``: ``dec`` (decSAC: each joint its two links' taxels, or with
+    ``reach`` r links j - r .. j + 1 + r), ``central`` (the centralized SAC: the whole skin and the
+    state) or ``state`` (StateHeads); ``force``: dec and central also read the links' resultant
+    contact forces (``tactile_force``)."""
+    if isinstance(reach, bool) or not isinstance(reach, int) or reach < 0 or (reach and arch != "dec"):
+        raise ValueError(f"adaptors: reach must be an integer >= 0, and > 0 for arch dec only; got {reach!r} ({arch!r})")
     if arch == "dec":
-        return DecentralizedAdaptors(joint_taxels(link_of_taxel, n_heads), history, n_taxels, n_options, force=force)
+        return DecentralizedAdaptors(joint_taxels(link_of_taxel, n_heads, reach), history, n_taxels, n_options,
+                                     force=force, reach=reach)
     if arch == "central":
         return CentralizedHeads(history, n_taxels, n_heads, n_options, force=force)
     if arch == "state":

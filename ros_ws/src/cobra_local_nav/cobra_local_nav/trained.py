@@ -88,8 +88,12 @@ class AdaptivePolicy:
         if kwargs.get("tactile_force"):                   # the links' resultant contact forces too
             from cobra_local_nav.contact import LinkForces
             self.link_forces = LinkForces(layout.ring, layout.link, n + 1)
-        self.net = adaptor_net(arch, self.frames, N_TAXELS, n, len(self.library), layout.link,
-                               force=self.link_forces is not None)
+        reach = manifest["actor"].get("reach", 0)       # decSAC: the links a joint reads beyond its two
+        try:
+            self.net = adaptor_net(arch, self.frames, N_TAXELS, n, len(self.library), layout.link,
+                                   force=self.link_forces is not None, reach=reach)
+        except ValueError as e:
+            raise PolicyFileError(f"policy {name!r}: manifest actor {manifest['actor']!r}: {e}") from None
         check_shapes(self.net, tensors, name)
         self.net.load_state_dict(tensors)
         self.net.eval()

@@ -61,6 +61,11 @@ def test_decentralized_adaptor_sees_only_its_two_links(library):
     base = net(torch.cat([flat[1:, :21], torch.zeros(1, flat.shape[1] - 21)], 1))
     changed = (out[1] - base[0]).abs().sum(-1) > 1e-7
     assert changed.tolist() == [False] * 10 + [True]
+    wide = make_actor({"kind": "adaptors", "arch": "dec", "reach": 1}, env)      # links j - 1 .. j + 2
+    assert set(link[wide.idx[wide.idx < 207].numpy()]) == set(range(12))
+    with torch.no_grad():
+        changed = (wide(flat)[1] - wide(torch.cat([flat[1:, :21], torch.zeros(1, flat.shape[1] - 21)], 1))[0])
+    assert ((changed.abs().sum(-1) > 1e-7).tolist()) == [False] * 9 + [True, True]     # link 11: joints 9, 10
 
 
 def test_library_warmup_holds_one_gait_for_the_whole_body(library):
@@ -167,6 +172,10 @@ def test_tactile_force_is_the_skins_link_forces_and_dec_reads_only_its_two_links
         out = net(x)
     changed = (out[1] - out[0]).abs().sum(-1) > 1e-7
     assert changed.tolist() == [j in (6, 7) for j in range(11)]                 # joints 6 and 7 only
+    wide = make_actor({"kind": "adaptors", "arch": "dec", "reach": 2}, env)      # links j - 2 .. j + 3
+    with torch.no_grad():
+        out = wide(x)
+    assert ((out[1] - out[0]).abs().sum(-1) > 1e-7).tolist() == [j in range(4, 10) for j in range(11)]
     central = make_actor({"kind": "adaptors", "arch": "central"}, env)
     with torch.no_grad():
         assert (central(x)[1] - central(x)[0]).abs().max() > 1e-6               # the centralized one reads it too
@@ -196,6 +205,9 @@ def test_the_skin_switch_reads_the_last_steps_link_forces(library):
     per_joint = skin_tilt(env, per_joint=True)                                 # links j and j + 1
     assert np.isnan(per_joint[[0, 5, 10]]).all() and per_joint[[1, 2]] == pytest.approx([0.0, 0.0])
     assert per_joint[[3, 4]] == pytest.approx([90.0, 90.0])
+    wide = skin_tilt(env, per_joint=True, reach=1)                              # links j - 1 .. j + 2
+    assert wide[:6] == pytest.approx([0.0, 0.0, 45.0, 45.0, 90.0, 90.0]) and np.isnan(wide[6:]).all()
+    assert skin_tilt(env, per_joint=True, reach=11) == pytest.approx(np.full(11, 45.0))   # the whole skin
     joints = TiltSwitch(tilted=4, level=5, threshold_deg=30.0, smoothing=0.0, source="skin_joint")
     assert joints(env, None).tolist() == [5, 5, 5, 4, 4, 5, 5, 5, 5, 5, 5]         # each joint its own links
     wrapper.forces.fill(0.0)
@@ -204,3 +216,5 @@ def test_the_skin_switch_reads_the_last_steps_link_forces(library):
     assert inner.sim.n_joints == 11
     with pytest.raises(ValueError, match="source one of"):
         TiltSwitch(0, 1, source="map")
+    with pytest.raises(ValueError, match="reach"):
+        TiltSwitch(0, 1, source="skin", reach=1)                               # the whole skin has no reach

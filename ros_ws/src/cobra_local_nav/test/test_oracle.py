@@ -140,3 +140,42 @@ def test_the_switch_with_a_dwell_turns_a_joint_only_after_n_calls_in_a_row():
     assert switch(env, None)[0] == 4                      # the first step: the call itself
     with pytest.raises(ValueError, match="dwell_steps"):
         TiltSwitch(0, 1, dwell_steps=0)
+
+
+def test_the_switch_with_consensus_leans_each_threshold_toward_the_bodys_last_choice():
+    from cobra_local_nav.learning.oracle import TiltSwitch
+    env = TiltedBody()
+    plain, leaning = (TiltSwitch(tilted=4, level=5, threshold_deg=15.0, smoothing=0.0, consensus_deg=c)
+                      for c in (0.0, 5.0))
+    seen = []
+    for deg in (18.0, 22.0, 12.0, 9.0, 18.0):
+        env.deg = deg
+        seen.append((int(plain(env, None)[0]), int(leaning(env, None)[0])))
+    # the first step: 15 degrees for both; then the whole body rolling lowers it to 10, and
+    # the whole body sidewinding raises it to 20
+    assert seen == [(4, 4), (4, 4), (5, 4), (5, 5), (4, 5)]
+    with pytest.raises(ValueError, match="consensus_deg"):
+        TiltSwitch(0, 1, threshold_deg=10.0, consensus_deg=10.0)
+
+
+def test_the_majority_vote_puts_every_joint_on_the_gait_most_joints_chose():
+    from cobra_local_nav.learning.oracle import MajorityVote
+
+    class Calls:
+        def __init__(self):
+            self.resets = 0
+
+        def reset(self):
+            self.resets += 1
+
+        def __call__(self, env, obs):
+            return self.calls
+
+    inner = Calls()
+    vote = MajorityVote(inner)
+    for calls, want in (([4, 5, 5, 4, 5], 5), ([4, 4, 5], 4), ([5, 4, 4, 5], 5), ([2, 2, 2], 2)):
+        inner.calls = np.array(calls)
+        got = vote(None, None)
+        assert got.tolist() == [want] * len(calls)           # a tie goes to the first joint's gait
+    vote.reset()
+    assert inner.resets == 1

@@ -250,3 +250,27 @@ def test_the_stack_default_is_the_shipped_centralized_adaptor_and_it_reads_touch
         assert d.gait_selection.shape == (11,) and set(d.gait_selection.tolist()) <= set(range(len(NEXT_LIBRARY)))
     assert seen[0].shape == seen[1].shape == (manifest["obs_dim"],)
     assert not np.allclose(seen[0][-360:], seen[1][-360:])         # the links' forces differ
+
+
+def test_a_decsac_policy_with_a_reach_loads_its_wider_actor_and_a_bad_reach_is_a_policy_error(shipped):
+    """A manifest's actor ``reach`` (joint j reads links j - r .. j + 1 + r) rebuilds that actor;
+    a reach the Adaptors cannot take is the policy file's error, with its name."""
+    from cobra_sim.params import load_robot_params
+    from cobra_sim.tactile import TaxelLayout
+    from cobra_local_nav.library import library_sha256, load_library
+    layout = TaxelLayout.from_params(load_robot_params())
+    net = DecentralizedAdaptors(joint_taxels(layout.link, 11, 1), 10, 207, 6, force=True, reach=1)
+    manifest = {"name": "adaptive_wide", "kind": "adaptors", "terrains": ["P1"], "steps": 1, "seed": 0,
+                "final_eval_return": 0.0, "obs_dim": 2451, "act_dim": 11, "hidden": [],
+                "actor": {"kind": "adaptors", "arch": "dec", "reach": 1}, "env": {"kwargs": {"tactile_force": True}},
+                "library_sha256": library_sha256(load_library(folder=shipped))}
+    save_policy(shipped / "adaptive_wide", net.state_dict(), manifest)
+    policy = trained.AdaptivePolicy("adaptive_wide")
+    assert policy.net.reach == 1
+    nav = trained.NavObservation(0, 0, 0, 0, 1, 0, 0, np.zeros(11), np.array([1.0, 0, 0, 0]),
+                                 np.zeros((50, 207), np.float32))
+    assert policy.decide(nav).gait_selection.shape == (11,)
+    save_policy(shipped / "adaptive_bad", net.state_dict(),
+                {**manifest, "name": "adaptive_bad", "actor": {"kind": "adaptors", "arch": "dec", "reach": -1}})
+    with pytest.raises(trained.PolicyFileError, match="adaptive_bad.*reach"):
+        trained.AdaptivePolicy("adaptive_bad")

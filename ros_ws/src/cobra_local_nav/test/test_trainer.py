@@ -3,7 +3,7 @@
 import pytest
 
 from cobra_local_nav.learning import trainer
-from cobra_local_nav.learning.trainer import TrainConfig, train
+from cobra_local_nav.learning.trainer import TrainConfig, actor_spec, train
 
 SPEC = {"id": "CobraCPG-v0", "kwargs": {"tactile": False, "action": "wave", "terrain": "T1", "episode_time": 2.0}}
 
@@ -66,7 +66,7 @@ def test_the_tilt_switch_warmup_and_its_switch_are_checked():
     cfg = TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "bc_updates": 5, "bc_weight": 0.5,
                                  "switch": {"threshold_deg": 20.0}})
     assert cfg.switch == {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 20.0, "smoothing": 0.5,
-                          "source": "body", "hysteresis_deg": 0.0, "dwell_steps": 1}
+                          "source": "body", "hysteresis_deg": 0.0, "dwell_steps": 1, "consensus_deg": 0.0, "reach": 0}
     skin = TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "switch": {"source": "skin"}})
     assert skin.switch["source"] == "skin"
     with pytest.raises(ValueError, match="source one of"):
@@ -79,6 +79,14 @@ def test_the_tilt_switch_warmup_and_its_switch_are_checked():
         TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "switch": {"hysteresis_deg": 30.0}})
     with pytest.raises(ValueError, match="dwell_steps"):
         TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "switch": {"dwell_steps": 0}})
+    with pytest.raises(ValueError, match="reach"):               # a wider patch of skin: per joint only
+        TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "switch": {"reach": 1}})
+    wide = TrainConfig.from_dict({"algo": "discrete_sac", "adaptors": "dec", "reach": 1})
+    assert actor_spec(wide) == {"kind": "adaptors", "arch": "dec", "reach": 1}
+    assert actor_spec(TrainConfig.from_dict({"algo": "discrete_sac"})) == {"kind": "adaptors", "arch": "dec"}
+    for bad in ({"adaptors": "central", "reach": 1}, {"reach": -1}, {"reach": 1.5}):
+        with pytest.raises(ValueError, match="reach"):
+            TrainConfig.from_dict({"algo": "discrete_sac", **bad})
     with pytest.raises(ValueError, match="warmup must be one of"):
         TrainConfig.from_dict({"algo": "sac", "warmup": "tilt_switch"})
 

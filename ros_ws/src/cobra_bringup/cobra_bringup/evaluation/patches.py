@@ -30,12 +30,13 @@ def patch_cell(job: tuple) -> tuple:
     of ORACLES or of SWITCHES; ``library`` the gait names, in order; optional further items:
     more CobraAdaptive-v0 kwargs (e.g. ``{"phase": "shared"}``), then the switch's kwargs
     changed from its spec (e.g. ``{"hysteresis_deg": 4.0}``), where ``"flip"`` holds
-    oracle.FlipErrors' kwargs (errors injected into the switch's choices)."""
+    oracle.FlipErrors' kwargs (errors injected into the switch's choices) and ``"vote": true``
+    puts every joint on the joints' majority (oracle.MajorityVote)."""
     method, terrain, seeds, library, *more = job
     import torch
     torch.set_num_threads(1)
     from cobra_local_nav.learning.episodes import run_episodes
-    from cobra_local_nav.learning.oracle import FlipErrors, OneGait, PatchOracle, tilt_switch
+    from cobra_local_nav.learning.oracle import FlipErrors, MajorityVote, OneGait, PatchOracle, tilt_switch
     from cobra_local_nav.learning.rollout import make_env
     env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"library": list(library), "terrain": terrain,
                                                          "terrain_seed": seeds[0][0], **EPISODE,
@@ -44,7 +45,10 @@ def patch_cell(job: tuple) -> tuple:
     if method in SWITCHES:
         changed = dict(more[1]) if len(more) > 1 else {}
         flip = changed.pop("flip", None)          # e.g. {"rate": 0.08, "per": "joint"}: oracle.FlipErrors
+        vote = changed.pop("vote", False)
         policy = tilt_switch(library, **{**switch_spec(method), **changed})
+        if vote:
+            policy = MajorityVote(policy)
         if flip:
             policy = FlipErrors(policy, policy.tilted, policy.level, **flip)
     elif method in ORACLES:

@@ -103,7 +103,7 @@ def body_tilt(points: np.ndarray) -> float:
 
 
 TILT_SWITCH = {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 15.0, "smoothing": 0.5,
-               "source": "body", "hysteresis_deg": 0.0, "dwell_steps": 1}
+               "source": "body", "hysteresis_deg": 0.0, "dwell_steps": 1, "consensus_deg": 0.0, "reach": 0}
 # draft 2's switch (results/terrain_design/patchwork/adhoc/README.md): rolling on slopes, sidewinding elsewhere
 SKIN_SWITCH = {**TILT_SWITCH, "threshold_deg": 11.0, "source": "skin"}
 # the same gaits on the skin's slope (results/adaptors_skin_switch/README.md: threshold chosen on fields 200000..)
@@ -113,24 +113,31 @@ SOURCES = ("body", "skin", "skin_joint")
 
 
 def tilt_switch(names, tilted: str, level: str, threshold_deg: float = 15.0, smoothing: float = 0.5,
-                source: str = "body", hysteresis_deg: float = 0.0, dwell_steps: int = 1) -> "TiltSwitch":
+                source: str = "body", hysteresis_deg: float = 0.0, dwell_steps: int = 1,
+                consensus_deg: float = 0.0, reach: int = 0) -> "TiltSwitch":
     """A TiltSwitch with its two gaits given by name among the library's ``names`` (in order)."""
     names = list(names)
     for key, gait in (("tilted", tilted), ("level", level)):
         if gait not in names:
             raise ValueError(f"tilt switch: the {key} gait {gait!r} is not in the env's library {names}")
     return TiltSwitch(names.index(tilted), names.index(level), threshold_deg, smoothing, source, hysteresis_deg,
-                      dwell_steps)
+                      dwell_steps, consensus_deg, reach)
 
 
-def skin_tilt(env, per_joint: bool = False):
+def skin_tilt(env, per_joint: bool = False, reach: int = 0):
     """Degrees: the tilt of the whole skin's resultant contact force over the last policy step's
     frames of CobraAdaptive-v0 (None when the skin felt less than 1 N); with ``per_joint``, (K,)
-    the tilt of each joint's two links' resultant (NaN where they felt less than 1 N)."""
+    the tilt of each joint's two links' resultant (NaN where they felt less than 1 N), or with
+    ``reach`` r > 0 of its links j - r .. j + 1 + r (those that exist): a wider patch of skin."""
     from cobra_local_nav.contact import tilt_deg
     frames = env.get_wrapper_attr("link_force_history")()[-env.get_wrapper_attr("frames_per_step"):]
     if per_joint:
-        pair = (frames[:, :-1] + frames[:, 1:]).sum(axis=0)                 # (K, 3): links j and j + 1
+        if not reach:
+            pair = (frames[:, :-1] + frames[:, 1:]).sum(axis=0)                 # (K, 3): links j and j + 1
+        else:
+            summed = np.concatenate([np.zeros((1, 3)), np.cumsum(frames.sum(axis=0), axis=0)])
+            joints = np.arange(frames.shape[1] - 1)
+            pair = summed[np.minimum(joints + 2 + reach, frames.shape[1])] - summed[np.maximum(joints - reach, 0)]
         return np.where(np.linalg.norm(pair, axis=1) >= 1.0, tilt_deg(pair), np.nan)
     total = frames.sum(axis=(0, 1))
     return float(tilt_deg(total)) if np.linalg.norm(total) >= 1.0 else None
@@ -145,19 +152,31 @@ class TiltSwitch:
     reads). With ``hysteresis_deg`` h > 0 a joint turns to ``tilted`` only past threshold + h and
     back only below threshold - h (it keeps its gait between). With ``dwell_steps`` n > 1 a joint
     changes its gait only once the other one has been called for n policy steps in a row (a call
-    that flips back restarts the count). Stateful: ``reset()`` per episode."""
+    that flips back restarts the count). With ``consensus_deg`` c > 0 every joint's threshold
+    leans by c toward the body's majority, threshold - c (2 f - 1), with f the fraction of joints
+    on ``tilted`` at the last step: what the shared CPG bank's one frequency (the mean of the
+    joints' gaits' omegas) tells each joint of the others' choices. With ``reach`` r > 0 (source
+    ``skin_joint`` only) a joint reads links j - r .. j + 1 + r (skin_tilt): an Adaptor whose patch
+    of skin is wider than its own two links. Stateful: ``reset()`` per episode."""
 
     def __init__(self, tilted: int, level: int, threshold_deg: float = 15.0, smoothing: float = 0.5,
-                 source: str = "body", hysteresis_deg: float = 0.0, dwell_steps: int = 1):
+                 source: str = "body", hysteresis_deg: float = 0.0, dwell_steps: int = 1,
+                 consensus_deg: float = 0.0, reach: int = 0):
         if (not 0.0 < threshold_deg < 90.0 or not 0.0 <= smoothing < 1.0 or source not in SOURCES
                 or not 0.0 <= hysteresis_deg < threshold_deg or isinstance(dwell_steps, bool)
-                or not isinstance(dwell_steps, int) or dwell_steps < 1):
+                or not isinstance(dwell_steps, int) or dwell_steps < 1
+                or not 0.0 <= consensus_deg < min(threshold_deg - hysteresis_deg, 90.0 - threshold_deg - hysteresis_deg)
+                or isinstance(reach, bool) or not isinstance(reach, int) or reach < 0
+                or (reach and source != "skin_joint")):
             raise ValueError(f"tilt switch: threshold_deg in (0, 90), smoothing in [0, 1), source one of "
-                             f"{list(SOURCES)}, hysteresis_deg in [0, threshold_deg) and dwell_steps an integer "
-                             f">= 1, got {threshold_deg!r}, {smoothing!r}, {source!r}, {hysteresis_deg!r}, "
-                             f"{dwell_steps!r}")
+                             f"{list(SOURCES)}, hysteresis_deg in [0, threshold_deg), dwell_steps an integer "
+                             f">= 1, consensus_deg >= 0 with threshold +- (consensus + hysteresis) in (0, 90) "
+                             f"and reach an integer >= 0 (> 0 with source skin_joint only), got {threshold_deg!r}, "
+                             f"{smoothing!r}, {source!r}, {hysteresis_deg!r}, {dwell_steps!r}, {consensus_deg!r}, "
+                             f"{reach!r}")
         self.tilted, self.level, self.threshold, self.smoothing = int(tilted), int(level), threshold_deg, smoothing
         self.source, self.hysteresis, self.dwell = source, float(hysteresis_deg), dwell_steps
+        self.consensus, self.reach = float(consensus_deg), reach
         self.tilt = self.rolling = self.called = self.streak = None
 
     def reset(self) -> None:
@@ -166,7 +185,7 @@ class TiltSwitch:
     def __call__(self, env, obs) -> np.ndarray:
         sim = env.unwrapped.sim
         if self.source == "skin_joint":
-            tilt = skin_tilt(env, per_joint=True)
+            tilt = skin_tilt(env, per_joint=True, reach=self.reach)
         else:
             one = body_tilt(sim.link_positions()) if self.source == "body" else skin_tilt(env)
             tilt = np.full(sim.n_joints, np.nan if one is None else one)
@@ -177,11 +196,14 @@ class TiltSwitch:
         else:
             felt = np.isfinite(tilt)
             self.tilt[felt] = self.smoothing * self.tilt[felt] + (1.0 - self.smoothing) * tilt[felt]
+        threshold = self.threshold
+        if self.consensus and self.rolling is not None:         # lean toward the body's majority
+            threshold = self.threshold - self.consensus * (2.0 * self.rolling.mean() - 1.0)
         if self.called is None or not self.hysteresis:
-            call = self.tilt > self.threshold
+            call = self.tilt > threshold
         else:
-            call = np.where(self.called, self.tilt >= self.threshold - self.hysteresis,
-                            self.tilt > self.threshold + self.hysteresis)
+            call = np.where(self.called, self.tilt >= threshold - self.hysteresis,
+                            self.tilt > threshold + self.hysteresis)
         self.called = call
         if self.rolling is None:                        # the first step: the call itself
             self.rolling, self.streak = call.copy(), np.zeros(len(call), np.int64)
@@ -220,3 +242,24 @@ class FlipErrors:
         draw = self.rng.random(len(choice) if self.per == "joint" else 1) < self.rate
         return np.where(draw, np.where(choice == self.a, self.b, self.a), choice)
 
+
+
+class MajorityVote:
+    """A diagnostic, not a policy to ship: every joint on the gait that most joints of ``policy``
+    (a per-joint switch) chose at this step, ties to the first of them in joint order. The
+    per-joint readings with a perfect exchange between the joints: it tells what the joints'
+    disagreement costs apart from what each joint's own reading misses."""
+
+    def __init__(self, policy):
+        self.policy = policy
+
+    def reset(self) -> None:
+        reset = getattr(self.policy, "reset", None)
+        if reset is not None:
+            reset()
+
+    def __call__(self, env, obs) -> np.ndarray:
+        choice = np.asarray(self.policy(env, obs), np.int64)
+        gaits, counts = np.unique(choice, return_counts=True)
+        top = gaits[counts == counts.max()]
+        return np.full_like(choice, choice[np.isin(choice, top)][0])

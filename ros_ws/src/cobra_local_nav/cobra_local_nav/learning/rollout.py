@@ -32,7 +32,8 @@ def make_actor(spec: dict, env):
     """The actor module that ``spec`` names, sized for ``env``'s spaces:
     {"kind": "gaussian", "hidden": [...]}  a SAC actor (continuous actions); an optional
         "noise" (white, pink, red: NOISE) colours its exploration along each episode;
-    {"kind": "adaptors", "arch": "dec" | "central" | "state"}  the Adaptors (networks.adaptor_net)."""
+    {"kind": "adaptors", "arch": "dec" | "central" | "state"}  the Adaptors (networks.adaptor_net),
+        with an optional "reach" (dec: the links each joint reads beyond its two)."""
     from gymnasium import spaces
     obs_dim = int(spaces.flatdim(env.observation_space))
     if spec["kind"] == "gaussian":
@@ -42,7 +43,7 @@ def make_actor(spec: dict, env):
         history, n_tax = env.observation_space["tactile"].shape
         K, m = len(env.action_space.nvec), int(env.action_space.nvec[0])
         return adaptor_net(spec["arch"], history, n_tax, K, m, env.unwrapped.sim.layout.link,
-                           force="tactile_force" in env.observation_space.spaces)
+                           force="tactile_force" in env.observation_space.spaces, reach=spec.get("reach", 0))
     raise ValueError(f"actor spec: unknown {spec!r}")
 
 

@@ -83,6 +83,7 @@ class TrainConfig:
     algo: str = "sac"                  # "sac" (continuous) or "discrete_sac" (the Adaptors)
     adaptors: str = "dec"              # discrete_sac's actor: "dec" (decSAC), "central" (SAC) or "state"
                                        # (networks.StateHeads: the state alone, an ablation)
+    reach: int = 0                     # decSAC: joint j reads links j - reach .. j + 1 + reach (0: its two)
     sac: SACConfig = field(default_factory=SACConfig)
     discrete: DiscreteSACConfig = field(default_factory=DiscreteSACConfig)
 
@@ -102,6 +103,10 @@ class TrainConfig:
         if cfg.algo not in ("sac", "discrete_sac") or cfg.adaptors not in ADAPTOR_ARCHS:
             raise ValueError(f"training config: algo must be sac or discrete_sac and adaptors one of {ADAPTOR_ARCHS}, "
                              f"got {cfg.algo!r}, {cfg.adaptors!r}")
+        if (isinstance(cfg.reach, bool) or not isinstance(cfg.reach, int) or cfg.reach < 0
+                or (cfg.reach and (cfg.algo, cfg.adaptors) != ("discrete_sac", "dec"))):
+            raise ValueError(f"training config: reach must be an integer >= 0, and > 0 for discrete_sac's dec "
+                             f"Adaptors only; got {cfg.reach!r}")
         from cobra_local_nav.gaits import gait_names
         allowed = (["random", "auto", "auto_library", "library", "base"] + [f"scripted_{g}" for g in gait_names()]
                    + list(gait_teachers()) if cfg.algo == "sac" else ["random", "library", "tilt_switch"])
@@ -134,7 +139,8 @@ def actor_spec(cfg: TrainConfig) -> dict:
     if cfg.algo == "sac":
         spec = {"kind": "gaussian", "hidden": list(cfg.sac.hidden)}
         return spec if cfg.exploration == "white" else {**spec, "noise": cfg.exploration}
-    return {"kind": "adaptors", "arch": cfg.adaptors}
+    spec = {"kind": "adaptors", "arch": cfg.adaptors}
+    return {**spec, "reach": cfg.reach} if cfg.reach else spec
 
 
 def make_learner(cfg: TrainConfig, env, seed: int):
