@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 from cobra_local_nav.learning.episodes import paired
-from cobra_local_nav.library import NEXT_LIBRARY
+from cobra_local_nav.library import LIBRARY_WAVE_T3
 
 ROOT = Path(__file__).resolve().parents[2]
 ours = json.loads(Path(sys.argv[1]).read_text())
@@ -26,7 +26,7 @@ print("| terrain | " + " | ".join(methods) + " | best of the new library | " +
       " | ".join(f"{m} - best | z" for m in methods) + " |")
 print("|---|" + "---|" * (2 * len(methods) + 1 + len(methods)))
 for t in [t for t in report["terrains"] if t in ours["returns"][methods[0]]]:
-    best = max(NEXT_LIBRARY, key=lambda g: shipped[g][t]["mean"])
+    best = max(LIBRARY_WAVE_T3, key=lambda g: shipped[g][t]["mean"])
     row = [f"{ours['returns'][m][t]['mean']:.1f} ± {ours['returns'][m][t]['sem']:.1f}" for m in methods]
     row.append(f"{best} ({shipped[best][t]['mean']:.1f})")
     for m in methods:

@@ -22,7 +22,7 @@ import torch
 from cobra_local_nav.contact import tilt_deg
 from cobra_local_nav.learning.oracle import SKIN_SWITCH, kinds_at_joints, tilt_switch
 from cobra_local_nav.learning.rollout import make_env
-from cobra_local_nav.library import NEXT_LIBRARY
+from cobra_local_nav.library import LIBRARY_WAVE_T3
 
 DESCENTS = ("T3", "T5")
 half = int(sys.argv[1]) if len(sys.argv) > 1 else 10
@@ -37,12 +37,12 @@ def collect(first: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
     feats, pitch, tilt, truth = [], [], [], []
     for terrain in ["P1", "P2", "P3", "P4", "P5", "P6"]:
         env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"terrain": terrain, "episode_time": 30.0,
-                                                             "mixing": "onehot", "library": list(NEXT_LIBRARY),
+                                                             "mixing": "onehot", "library": list(LIBRARY_WAVE_T3),
                                                              "tactile_force": True}})
         per_step = env.get_wrapper_attr("frames_per_step")
         for k in range(first, first + half):
             obs, _ = env.reset(seed=50000 + k, options={"terrain_seed": 200000 + k})
-            switch, done = tilt_switch(NEXT_LIBRARY, **SKIN_SWITCH), False
+            switch, done = tilt_switch(LIBRARY_WAVE_T3, **SKIN_SWITCH), False
             while not done:
                 obs, _, terminated, truncated, _ = env.step(switch(env, obs))
                 done = terminated or truncated

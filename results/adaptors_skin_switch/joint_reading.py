@@ -21,7 +21,7 @@ import numpy as np
 from cobra_local_nav.contact import tilt_deg
 from cobra_local_nav.learning.oracle import SKIN_SWITCH, kinds_at_joints, tilt_switch
 from cobra_local_nav.learning.rollout import make_env
-from cobra_local_nav.library import NEXT_LIBRARY
+from cobra_local_nav.library import LIBRARY_WAVE_T3
 
 DESCENTS = ("T3", "T5")
 episodes = int(sys.argv[1]) if len(sys.argv) > 1 else 10
@@ -30,11 +30,11 @@ right = {k: [] for k in ("step", "second", "stance", "whole skin")}
 truth_all, step_tilt = [], []
 for terrain in ["P1", "P2", "P3", "P4", "P5", "P6"]:
     env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"terrain": terrain, "episode_time": 30.0, "mixing": "onehot",
-                                                         "library": list(NEXT_LIBRARY), "tactile_force": True}})
+                                                         "library": list(LIBRARY_WAVE_T3), "tactile_force": True}})
     per_step = env.get_wrapper_attr("frames_per_step")
     for k in range(episodes):
         obs, _ = env.reset(seed=50000 + k, options={"terrain_seed": 200000 + k})
-        switch, done = tilt_switch(NEXT_LIBRARY, **SKIN_SWITCH), False
+        switch, done = tilt_switch(LIBRARY_WAVE_T3, **SKIN_SWITCH), False
         while not done:
             want = switch(env, obs)
             obs, _, terminated, truncated, _ = env.step(want)

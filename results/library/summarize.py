@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The tables of docs/residual_gaits.md "The new library": the six gaits of a library (default:
-cobra_local_nav.library.NEXT_LIBRARY) and the three scripted gaits that win a curriculum
+cobra_local_nav.library.LIBRARY_WAVE_T3) and the three scripted gaits that win a curriculum
 terrain, each on T1-T6's 40 held-out episodes (fields 100000-100039, reset seeds 30000-30039),
 from heldout_library_40.json (evaluate.py generalization, the command in README.md here) and
 any ``--cells`` files of the same episodes (e.g. heldout_sidewave_T3_40.json).
@@ -14,14 +14,14 @@ from pathlib import Path
 
 from cobra_bringup.evaluation.generalization import table
 from cobra_local_nav.learning.episodes import paired
-from cobra_local_nav.library import NEXT_LIBRARY
+from cobra_local_nav.library import LIBRARY_WAVE_T3
 
 HERE = Path(__file__).resolve().parent
 SCRIPTED = ["scripted_sidewinding", "scripted_lateral_rolling", "scripted_tumbling"]
 TERRAINS = [f"T{i}" for i in range(1, 7)]
 
 p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-p.add_argument("--library", nargs=6, default=list(NEXT_LIBRARY), metavar="GAIT", help="M1..M6, one per T1..T6")
+p.add_argument("--library", nargs=6, default=list(LIBRARY_WAVE_T3), metavar="GAIT", help="M1..M6, one per T1..T6")
 p.add_argument("--cells", nargs="*", type=Path, default=[], help="more cells on the same episodes")
 args = p.parse_args()
 data = json.loads((HERE / "heldout_library_40.json").read_text())

@@ -24,9 +24,9 @@ if __name__ == "__main__":
     from cobra_bringup.evaluation.generalization import paired_table, table
     from cobra_bringup.evaluation.patches import patch_cell
     from cobra_local_nav.learning.episodes import episode_pairs, summary
-    from cobra_local_nav.library import NEXT_LIBRARY
+    from cobra_local_nav.library import LIBRARY_WAVE_T3
     from cobra_sim.worlds import seed_range
-    library = list(NEXT_LIBRARY)
+    library = list(LIBRARY_WAVE_T3)
     seeds = episode_pairs(args.seeds, args.episodes, seed_range("terrain_eval"))
     jobs = [(m, t, seeds, tuple(library)) for m in library for t in args.terrains]
     results, t0 = {}, time.monotonic()

@@ -15,12 +15,12 @@ import torch
 torch.set_num_threads(1)
 from cobra_local_nav.learning.episodes import run_episodes  # noqa: E402
 from cobra_local_nav.learning.rollout import make_env  # noqa: E402
-from cobra_local_nav.library import NEXT_LIBRARY  # noqa: E402
+from cobra_local_nav.library import LIBRARY_WAVE_T3  # noqa: E402
 
 episodes, threshold, roll, level = int(sys.argv[1]), float(sys.argv[2]), sys.argv[3], sys.argv[4]
 ref = json.load(open(sys.argv[5] if len(sys.argv) > 5 else "results/terrain_design/patchwork/premise_40.json"))
 seeds = [tuple(e) for e in ref["episodes"][:episodes]]
-library = list(NEXT_LIBRARY)
+library = list(LIBRARY_WAVE_T3)
 
 
 class TiltSwitch:

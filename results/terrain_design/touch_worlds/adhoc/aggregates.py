@@ -7,16 +7,16 @@ import sys
 import numpy as np
 
 from cobra_bringup.evaluation.touch_probe import STATE_DIM, collect, fit_probe, joint_features
-from cobra_local_nav.library import NEXT_LIBRARY
+from cobra_local_nav.library import LIBRARY_WAVE_T3
 from cobra_local_nav.networks import joint_taxels
 from cobra_sim.worlds import seed_range
 
 terrains = sys.argv[1:]
 steps = 4000
-train = collect(terrains, steps, seed_range("terrain_train"), 0, NEXT_LIBRARY)
-val = collect(terrains, steps // 4, seed_range("terrain_eval"), 1, NEXT_LIBRARY)
+train = collect(terrains, steps, seed_range("terrain_train"), 0, LIBRARY_WAVE_T3)
+val = collect(terrains, steps // 4, seed_range("terrain_eval"), 1, LIBRARY_WAVE_T3)
 from cobra_local_nav.learning.rollout import make_env  # noqa: E402
-_env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"library": list(NEXT_LIBRARY), "terrain": "T1"}})
+_env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"library": list(LIBRARY_WAVE_T3), "terrain": "T1"}})
 groups = joint_taxels(_env.unwrapped.sim.layout.link, _env.unwrapped.sim.n_joints)
 _env.close()
 kinds = sorted(set(terrains))

@@ -10,13 +10,13 @@ import torch
 torch.set_num_threads(1)
 from cobra_local_nav.learning.oracle import OneGait  # noqa: E402
 from cobra_local_nav.learning.rollout import make_env, flatten_obs  # noqa: E402
-from cobra_local_nav.library import NEXT_LIBRARY  # noqa: E402
+from cobra_local_nav.library import LIBRARY_WAVE_T3  # noqa: E402
 
 terrains = sys.argv[1:]
-for g, gait in enumerate(NEXT_LIBRARY):
+for g, gait in enumerate(LIBRARY_WAVE_T3):
     line = [gait]
     for t in terrains:
-        env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"library": list(NEXT_LIBRARY), "terrain": t,
+        env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"library": list(LIBRARY_WAVE_T3), "terrain": t,
                                                              "terrain_seed": 100000, "episode_time": 20.0}})
         frames = []
         for ep in range(2):

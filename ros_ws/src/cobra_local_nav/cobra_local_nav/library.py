@@ -28,11 +28,15 @@ from cobra_local_nav.networks import SquashedGaussianActor, scale_action
 from cobra_local_nav.residual import RESIDUAL_DIM, ResidualWave
 from cobra_sim import mdp
 
-LIBRARY = tuple(f"M{i}" for i in range(1, 7))       # what the shipped Adaptors choose among
-# The new library (issue 17): one gait per curriculum terrain T1..T6, each measured against
-# that terrain's best scripted gait on held-out fields (docs/residual_gaits.md "The new
-# library"); the Adaptors are retrained over it (issue 18).
-NEXT_LIBRARY = ("residual_T1", "residual_T2", "wave_T3", "residual_T4", "wave_T5", "residual_T6")
+LIBRARY = tuple(f"M{i}" for i in range(1, 7))       # the first library (phase 1 as the paper ran it)
+# The new library (issues 17, 18): one gait per curriculum terrain T1..T6, each measured
+# against that terrain's best scripted gait on held-out fields (docs/residual_gaits.md "The new
+# library"); both shipped Adaptors, adaptive (decSAC) and sac, choose among it. M3 is
+# sidewave_T3 since session 33 (results/library/README.md: 1.26x lateral rolling on held-out T3).
+NEXT_LIBRARY = ("residual_T1", "residual_T2", "sidewave_T3", "residual_T4", "wave_T5", "residual_T6")
+# The new library as it was until session 33, with wave_T3 as M3: the library of the results
+# committed before then (results/*/ scripts name it, so that they still run what they ran).
+LIBRARY_WAVE_T3 = ("residual_T1", "residual_T2", "wave_T3", "residual_T4", "wave_T5", "residual_T6")
 
 
 POLICIES_ENV = "COBRA_POLICIES"

@@ -87,48 +87,59 @@ terrains:
       - {amplitude: 0.15, wavelength: 2.5, octaves: 2, ridged: true}
 
 
-# Phase 2 (the tactile Adaptors) trains on these: mixtures of the curriculum's features that
-# are neither T1-T6 nor the held-out T7-T8 (paper section 3.3: "multiple new terrains not in
-# the curriculum"). One is drawn per episode (CobraTerrainEnv with a list of terrains).
+# Phase 2 (the tactile Adaptors) trains on these (paper section 3.3: "multiple new terrains not
+# in the curriculum"): patchworks of the curriculum terrains (cobra_sim.patchwork), 4 m patches,
+# so that along an episode the best gait changes, with the goal downhill across stripes of level
+# ground and descents. One is drawn per episode (CobraTerrainEnv with a list of terrains). Why
+# these (results/adaptors_patch4/README.md): the library's gaits split between the descents,
+# where sidewave_T3 leads, and the level patches, where the residual sidewinders and tumbling
+# lead, so no single gait of the library is the per-patch oracle; with 2 m patches (draft 2,
+# results/terrain_design/patchwork/worlds_draft.yaml) a body 1.7 m long straddles too many
+# borders and one tuned wave did what the best switch did. Until session 33 P1-P6 were uniform
+# mixtures of features (results/terrain_design/worlds_before_patchwork.yaml).
 adaptation_terrains:
   P1:
-    description: an 8 degree incline covered in fine roughness
-    friction: 0.9
-    tilt_deg: 8.0
-    layers:
-      - {amplitude: 0.05, wavelength: 0.6, octaves: 2, ridged: false}
+    description: "patchwork: level T1 stripes and T3 descents, the goal downhill"
+    patch: 4.0
+    level: [T1]
+    descent: [T3]
+    descent_fraction: 0.5
+    goal: downhill
   P2:
-    description: long hills with low ridges on them
-    friction: 0.8
-    tilt_deg: 0.0
-    layers:
-      - {amplitude: 0.50, wavelength: 7.0, octaves: 2, ridged: false}
-      - {amplitude: 0.10, wavelength: 2.0, octaves: 1, ridged: true}
+    description: "patchwork: level T6 (low friction) stripes and T3 descents, the goal downhill"
+    patch: 4.0
+    level: [T6]
+    descent: [T3]
+    descent_fraction: 0.5
+    goal: downhill
   P3:
-    description: medium bumps at low friction
-    friction: 0.35
-    tilt_deg: 0.0
-    layers:
-      - {amplitude: 0.15, wavelength: 3.0, octaves: 3, ridged: false}
+    description: "patchwork: level T2 ridges and T3 descents, the goal downhill"
+    patch: 4.0
+    level: [T2]
+    descent: [T3]
+    descent_fraction: 0.5
+    goal: downhill
   P4:
-    description: ridges and ditches with fine roughness between them
-    friction: 0.8
-    tilt_deg: 0.0
-    layers:
-      - {amplitude: 0.25, wavelength: 2.5, octaves: 1, ridged: true}
-      - {amplitude: 0.04, wavelength: 0.6, octaves: 2, ridged: false}
+    description: "patchwork: level T4 roughness and T3 descents, the goal downhill"
+    patch: 4.0
+    level: [T4]
+    descent: [T3]
+    descent_fraction: 0.4
+    goal: downhill
   P5:
-    description: a smooth 10 degree incline at medium-low friction
-    friction: 0.5
-    tilt_deg: 10.0
-    layers:
-      - {amplitude: 0.03, wavelength: 3.0, octaves: 2, ridged: false}
+    description: "patchwork: T1 and T6 patches on the level, T3 descents, the goal downhill"
+    patch: 4.0
+    level: [T1, T6]
+    descent: [T3]
+    descent_fraction: 0.6
+    goal: downhill
   P6:
-    description: short hills at medium friction
-    friction: 0.55
-    tilt_deg: 0.0
-    layers:
-      - {amplitude: 0.35, wavelength: 4.0, octaves: 2, ridged: false}
+    description: "patchwork: T2 and T4 on the level, T3 and T5 descents, the goal downhill"
+    patch: 4.0
+    level: [T2, T4]
+    descent: [T3, T5]
+    descent_fraction: 0.5
+    goal: downhill
 
 # Seeds of the heightfields and caves, as inclusive ranges [first, last], disjoint.
 # - terrain_train: training draws a fresh heightfield from here at every episode

@@ -15,8 +15,8 @@ def advance(self, targets):
     return ok
 CobraTerrainEnv.advance = advance
 from cobra_bringup.evaluation.touch_probe import run, probe_table
-from cobra_local_nav.library import NEXT_LIBRARY
-res = run(terrains, list(NEXT_LIBRARY), steps, val_steps, (0, 9999), (100000, 100039), workers=1)
+from cobra_local_nav.library import LIBRARY_WAVE_T3
+res = run(terrains, list(LIBRARY_WAVE_T3), steps, val_steps, (0, 9999), (100000, 100039), workers=1)
 res["window"] = window
 json.dump(res, open(out, "w"), default=lambda o: o.tolist() if hasattr(o, "tolist") else str(o))
 print(probe_table(res))

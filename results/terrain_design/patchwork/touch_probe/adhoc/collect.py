@@ -3,9 +3,9 @@ import sys, numpy as np, torch
 torch.set_num_threads(1)
 from cobra_local_nav.learning.rollout import make_env, flatten_obs
 from cobra_local_nav.learning.oracle import PatchOracle
-from cobra_local_nav.library import NEXT_LIBRARY
+from cobra_local_nav.library import LIBRARY_WAVE_T3
 out, steps, lo, hi, seed = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
-lib = list(NEXT_LIBRARY)
+lib = list(LIBRARY_WAVE_T3)
 env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"library": lib, "terrain": ["P1","P2","P3","P4","P5","P6"],
                "terrain_seeds": (lo, hi), "episode_time": 30.0}})
 gaits = env.get_wrapper_attr("library")

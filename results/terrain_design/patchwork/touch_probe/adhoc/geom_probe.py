@@ -4,11 +4,11 @@ torch.set_num_threads(1)
 from cobra_local_nav.learning.rollout import make_env, flatten_obs
 from cobra_local_nav.learning.oracle import kinds_at_joints
 from cobra_local_nav.networks import joint_taxels
-from cobra_local_nav.library import NEXT_LIBRARY
+from cobra_local_nav.library import LIBRARY_WAVE_T3
 from cobra_bringup.evaluation.touch_probe import fit_probe, joint_features
 terrains = sys.argv[1].split(","); steps, vsteps = int(sys.argv[2]), int(sys.argv[3])
 def collect(n, seeds, seed):
-    env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"library": list(NEXT_LIBRARY), "terrain": terrains, "terrain_seeds": seeds, "episode_time": 30.0}})
+    env = make_env({"id": "CobraAdaptive-v0", "kwargs": {"library": list(LIBRARY_WAVE_T3), "terrain": terrains, "terrain_seeds": seeds, "episode_time": 30.0}})
     b = env.unwrapped; rng = np.random.default_rng(seed); O, P, F, K = [], [], [], []
     obs, _ = env.reset(seed=int(rng.integers(2**31))); held = 0
     for t in range(n):

@@ -95,17 +95,17 @@ def over_dr_and_best_gait(returns: dict, ours: str, library: list[str], label: s
 
 def claims(returns: dict, mixing: dict | None) -> list[str]:
     """The paper's claims about Table 1, each with our numbers and whether they reproduce it:
-    over the first library (M1-M6, which decSAC, ``adaptive``, chooses among) and over the new
-    one (cobra_local_nav.library.NEXT_LIBRARY, which the centralized Adaptor ``sac`` chooses among)."""
+    the diagonal of the first library (M1-M6) and of the new one
+    (cobra_local_nav.library.NEXT_LIBRARY), which both shipped Adaptors, decSAC (``adaptive``)
+    and the centralized ``sac``, choose among (session 33)."""
     from cobra_local_nav.library import NEXT_LIBRARY
     out = [diagonal(returns, LIBRARY, "M1-M6"), diagonal(returns, list(NEXT_LIBRARY), "the new library")]
-    out += over_dr_and_best_gait(returns, "adaptive", LIBRARY, "Ours")
+    out += over_dr_and_best_gait(returns, "adaptive", list(NEXT_LIBRARY), "Ours")
     out += over_dr_and_best_gait(returns, "sac", list(NEXT_LIBRARY), "SAC")
     terrains = sorted({t for m in returns.values() for t in m})
     r = mean_ratio(returns, "adaptive", "sac", terrains)
     out.append("- **decSAC within 10 % of SAC**: missing cells, not decided." if r is None else
-               f"- **decSAC within 10 % of SAC**: decSAC / SAC over {', '.join(terrains)} = {r:.2f} (over different "
-               f"libraries: decSAC chooses among M1-M6, SAC among the new one) -> "
+               f"- **decSAC within 10 % of SAC**: decSAC / SAC over {', '.join(terrains)} = {r:.2f} -> "
                f"{'reproduced' if r >= 0.9 else 'not reproduced'}.")
     r = mean_ratio(returns, "tac", "cpg", terrains)
     out.append("- **Tac ineffective**: missing cells, not decided." if r is None else
@@ -119,7 +119,8 @@ def claims(returns: dict, mixing: dict | None) -> list[str]:
             r1 = np.mean([c["return"] for c in one.values()])
             r2 = np.mean([c["return"] for c in soft.values()])
             out.append(f"- **One-hot against the softmax mixture**: weight entropy {e1:.2f} against {e2:.2f} log m "
-                       f"(1 = the average gait), return {r1:.1f} against {r2:.1f} -> "
+                       f"(1 = the average gait), return {r1:.1f} against {r2:.1f} (the mixture is still over M1-M6, "
+                       f"decSAC over the new library) -> "
                        f"{'reproduced (the mixture drifts toward the average and scores less)' if e2 > 0.5 and r2 < r1 else 'not reproduced'}.")
     return out
 

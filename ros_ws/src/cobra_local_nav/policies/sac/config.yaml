@@ -1,4 +1,4 @@
-# The centralized actor (the whole skin and the robot state) with the links' resultant contact
+# Over pair B on 4 m patches (session 33). The centralized actor (the whole skin and the robot state) with the links' resultant contact
 # forces among its tactile features (CobraAdaptive-v0 tactile_force, cobra_local_nav.contact),
 # cloned from the skin switch (oracle.SKIN_SWITCH: the whole body rolls while the skin's
 # resultant force leans past the threshold, sidewinds otherwise), 24000 teacher steps, 3000
@@ -6,18 +6,18 @@
 env:
   id: CobraAdaptive-v0
   kwargs:
-    terrain: [P1, P2, P3, P4, P5, P6]   # COBRA_WORLDS=results/terrain_design/patchwork/worlds_draft.yaml
+    terrain: [P1, P2, P3, P4, P5, P6]   # COBRA_WORLDS=results/adaptors_compatible/worlds_patch4.yaml (4 m patches)
     episode_time: 30.0
     mixing: onehot
     tactile_force: true
-    library: [residual_T1, residual_T2, wave_T3, residual_T4, wave_T5, residual_T6]   # the new library
+    library: [residual_T1, residual_T2, sidewave_T3, residual_T4, wave_T5, residual_T6]   # sidewave_T3 as M3
 train:
   algo: discrete_sac
   adaptors: central
   total_steps: 24000
   start_steps: 24000            # the teacher's data: ~800 episodes of 30 s
   warmup: tilt_switch
-  switch: {tilted: wave_T5, level: residual_T6, threshold_deg: 11.0, smoothing: 0.5, source: skin}
+  switch: {tilted: sidewave_T3, level: residual_T6, threshold_deg: 11.0, smoothing: 0.5, source: skin}
   warmup_noise: 0.1             # each joint's chance of a uniform other gait around the teacher's choice
   bc_updates: 3000              # cross-entropy on the teacher's choices
   critic_warmup: 0

@@ -1,0 +1,39 @@
+# Over pair B on 4 m patches (session 33). The centralized actor (the whole skin and the robot state) with the links' resultant contact
+# forces among its tactile features (CobraAdaptive-v0 tactile_force, cobra_local_nav.contact),
+# cloned from the skin switch (oracle.SKIN_SWITCH: the whole body rolls while the skin's
+# resultant force leans past the threshold, sidewinds otherwise), 24000 teacher steps, 3000
+# cross-entropy updates, nothing after. Keys: cobra_local_nav.learning.trainer.TrainConfig.
+env:
+  id: CobraAdaptive-v0
+  kwargs:
+    terrain: [P1, P2, P3, P4, P5, P6]   # COBRA_WORLDS=results/adaptors_compatible/worlds_patch4.yaml (4 m patches)
+    episode_time: 30.0
+    mixing: onehot
+    tactile_force: true
+    library: [residual_T1, residual_T2, sidewave_T3, residual_T4, wave_T5, residual_T6]   # sidewave_T3 as M3
+train:
+  algo: discrete_sac
+  adaptors: central
+  total_steps: 24000
+  start_steps: 24000            # the teacher's data: ~800 episodes of 30 s
+  warmup: tilt_switch
+  switch: {tilted: sidewave_T3, level: residual_T6, threshold_deg: 11.0, smoothing: 0.5, source: skin}
+  warmup_noise: 0.1             # each joint's chance of a uniform other gait around the teacher's choice
+  bc_updates: 3000              # cross-entropy on the teacher's choices
+  critic_warmup: 0
+  bc_weight: 0.0
+  updates_per_step: 0.5
+  buffer_size: 100000
+  chunk: 50
+  sync_every: 50
+  checkpoint_every: 24000
+  log_every: 1000
+  eval_episodes: 10
+  eval_every: 4000
+  discrete:
+    lr: 0.0003
+    gamma: 0.95
+    tau: 0.005
+    batch_size: 128
+    init_alpha: 0.001
+    target_entropy_fraction: 0.3

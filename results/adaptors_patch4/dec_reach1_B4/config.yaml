@@ -1,0 +1,43 @@
+# Over pair B on 4 m patches, each joint reading links j - 1 .. j + 1 + 1 (reach 1; session 33).
+# decSAC's actor (each joint reads only its two links' skin, and their resultant contact forces:
+# CobraAdaptive-v0 tactile_force) cloned from the per-joint skin switch (oracle.TiltSwitch source
+# skin_joint: each joint rolls while its own two links' resultant force leans past 11 degrees,
+# sidewinds otherwise), a teacher that reads what one Adaptor reads. clone_dec.yaml's clone of the
+# whole-body switch scored below the best single gait: a joint cannot see the body's decision.
+# 24000 teacher steps, 3000 cross-entropy updates, nothing after. Keys: TrainConfig.
+env:
+  id: CobraAdaptive-v0
+  kwargs:
+    terrain: [P1, P2, P3, P4, P5, P6]   # COBRA_WORLDS=results/adaptors_compatible/worlds_patch4.yaml (4 m patches)
+    phase: shared                       # one CPG phase for the body, as the teacher's 74.4 (patch4_v2)
+    episode_time: 30.0
+    mixing: onehot
+    tactile_force: true
+    library: [residual_T1, residual_T2, sidewave_T3, residual_T4, wave_T5, residual_T6]   # sidewave_T3 as M3
+train:
+  algo: discrete_sac
+  adaptors: dec
+  reach: 1                      # joint j reads links j - 1 .. j + 1 + 1, its teacher the same
+  total_steps: 24000
+  start_steps: 24000            # the teacher's data: ~800 episodes of 30 s
+  warmup: tilt_switch
+  switch: {tilted: sidewave_T3, level: residual_T6, threshold_deg: 17.0, smoothing: 0.5, source: skin_joint, reach: 1}
+  warmup_noise: 0.1             # each joint's chance of a uniform other gait around the teacher's choice
+  bc_updates: 3000              # cross-entropy on the teacher's choices
+  critic_warmup: 0
+  bc_weight: 0.0
+  updates_per_step: 0.5
+  buffer_size: 100000
+  chunk: 50
+  sync_every: 50
+  checkpoint_every: 24000
+  log_every: 1000
+  eval_episodes: 10
+  eval_every: 4000
+  discrete:
+    lr: 0.0003
+    gamma: 0.95
+    tau: 0.005
+    batch_size: 128
+    init_alpha: 0.001
+    target_entropy_fraction: 0.3
