@@ -1,0 +1,29 @@
+"""The premise on worlds.yaml's P1-P6 (the 4 m patchworks) over the new library, at 80 paired
+held-out episodes a P: ../adaptors_compatible/patch4_v2/'s cells (reset seeds 30000-30039) and
+premise_seeds30040.json (`COBRA_WORLDS=results/adaptors_compatible/worlds_patch4.yaml python3
+scripts/evaluate.py patches --episodes 40 --seeds 30040 --library residual_T1 residual_T2
+sidewave_T3 residual_T4 wave_T5 residual_T6 --workers 1 --json`), pooled episode by episode
+(cobra_bringup.evaluation.patches.premise_table: the premise holds where the best single gait
+scores at most 0.9x the oracle):
+
+    .venv/bin/python results/adaptors_patch4/premise.py
+"""
+import json
+from pathlib import Path
+
+from cobra_bringup.evaluation.patches import premise_table
+from cobra_local_nav.learning.episodes import summary
+
+HERE = Path(__file__).resolve().parent
+FIRST = HERE.parent / "adaptors_compatible" / "patch4_v2"
+second = json.loads((HERE / "premise_seeds30040.json").read_text())
+library = second["library"]
+pooled = {}
+for method in [*library, "oracle"]:
+    first = json.loads((FIRST / f"{method}.json").read_text())
+    if first["library"] != library:
+        raise SystemExit(f"{method}: the two sets ran different libraries")
+    (_, cells), = first["returns"].items()
+    pooled[method] = {t: summary(list(cells[t]["returns"]) + list(second["returns"][method][t]["returns"]))
+                      for t in sorted(cells)}
+print(premise_table(pooled, library, sorted(pooled["oracle"])))
