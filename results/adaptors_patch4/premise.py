@@ -16,14 +16,24 @@ from cobra_local_nav.learning.episodes import summary
 
 HERE = Path(__file__).resolve().parent
 FIRST = HERE.parent / "adaptors_compatible" / "patch4_v2"
-second = json.loads((HERE / "premise_seeds30040.json").read_text())
-library = second["library"]
-pooled = {}
-for method in [*library, "oracle"]:
-    first = json.loads((FIRST / f"{method}.json").read_text())
-    if first["library"] != library:
-        raise SystemExit(f"{method}: the two sets ran different libraries")
-    (_, cells), = first["returns"].items()
-    pooled[method] = {t: summary(list(cells[t]["returns"]) + list(second["returns"][method][t]["returns"]))
-                      for t in sorted(cells)}
-print(premise_table(pooled, library, sorted(pooled["oracle"])))
+
+
+def pooled_cells() -> tuple[dict, list, list]:
+    """({method: {P: summary}} for the library's gaits and the oracle over both sets, the library,
+    the episodes in order: the first set's then the second's)."""
+    second = json.loads((HERE / "premise_seeds30040.json").read_text())
+    library, pooled, episodes = second["library"], {}, None
+    for method in [*library, "oracle"]:
+        first = json.loads((FIRST / f"{method}.json").read_text())
+        if first["library"] != library:
+            raise SystemExit(f"{method}: the two sets ran different libraries")
+        episodes = first["episodes"] + second["episodes"]
+        (_, cells), = first["returns"].items()
+        pooled[method] = {t: summary(list(cells[t]["returns"]) + list(second["returns"][method][t]["returns"]))
+                          for t in sorted(cells)}
+    return pooled, library, episodes
+
+
+if __name__ == "__main__":
+    pooled, library, _ = pooled_cells()
+    print(premise_table(pooled, library, sorted(pooled["oracle"])))
