@@ -16,7 +16,7 @@ env:
 train:
   algo: discrete_sac
   adaptors: dec
-  reach: 1                      # joint j reads links j - 1 .. j + 1 + 1, its teacher the same
+  reach: 1                      # joint j reads links j - 1 .. j + 2, its teacher the same
   total_steps: 24000
   start_steps: 24000            # the teacher's data: ~800 episodes of 30 s
   warmup: tilt_switch

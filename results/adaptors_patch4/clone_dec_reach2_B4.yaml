@@ -13,7 +13,7 @@ env:
 train:
   algo: discrete_sac
   adaptors: dec
-  reach: 2                      # joint j reads links j - 2 .. j + 1 + 2, its teacher the same
+  reach: 2                      # joint j reads links j - 2 .. j + 3, its teacher the same
   total_steps: 24000
   start_steps: 24000            # the teacher's data: ~800 episodes of 30 s
   warmup: tilt_switch

@@ -159,8 +159,12 @@ def test_a_flood_delays_ticks_but_never_stops_the_stack(tmp_path, mode):
 def test_messages_lost_in_a_flood_change_nothing_in_a_lockstep_run(tmp_path):
     """The same run, with and without a flood that makes the nodes' queues drop messages: the
     sim re-publishes the ticks nobody answered, each node answers them with what it sent the
-    first time, and the trajectories are the same, row for row (every column of trajectory.csv).
-    The topics flooded are listed below."""
+    first time, and the trajectories are the same, row for row (time, CoM and heading of
+    trajectory.csv), and so is the sequence of waypoints and gait selections the observer saw.
+    Those last columns are the latest /waypoint and /gait_selection that run_stack's observer,
+    no part of the lockstep, had taken when an /odom row came; on a busy CPU it can take them a
+    row later (seen in session 33: the first selection at 0.2 s in place of 0.1 s), so they are
+    compared as the sequence of their values. The topics flooded are listed below."""
     import csv
     import subprocess
     import sys
@@ -207,4 +211,10 @@ def test_messages_lost_in_a_flood_change_nothing_in_a_lockstep_run(tmp_path):
             assert stats["republished_ticks"] > 0, stats             # some answers were lost
     common = sorted(set(runs[0]) & set(runs[1]), key=float)
     assert len(common) >= 70                                         # 10 Hz over 8 s of sim time
-    assert [runs[0][t] for t in common] == [runs[1][t] for t in common]
+    assert [runs[0][t][:5] for t in common] == [runs[1][t][:5] for t in common]     # time, CoM, yaw
+
+    def seen(run, column):      # a column's values, each once, in the order they came
+        values = [run[t][column] for t in common if run[t][column] not in ("", "nan")]
+        return [v for k, v in enumerate(values) if k == 0 or v != values[k - 1]]
+    for column in range(5, 9):  # waypoint x, y, its number, the gait selection
+        assert seen(runs[0], column) == seen(runs[1], column) and seen(runs[0], column), column

@@ -4,7 +4,8 @@ shipped policies folder (cobra_local_nav.library.policies_dir):
 - ``M1``..``M6``, ``cpg``, ``dr``: a gait actor on the 21-D state (one CPG);
 - ``tac``: a gait actor on the state plus the last taxel frames;
 - ``adaptive`` (decSAC) and ``sac`` (centralized): the tactile Adaptors choosing, per joint,
-  one of the library's gaits M1..M6, whose CPGs all run (cpg.CPGBank);
+  one of the six gaits of the library in their manifest (M1..M6, or the new library), whose
+  CPGs all run (cpg.CPGBank);
 - ``rj``: the joint targets themselves, every 0.1 s (no CPG).
 
 Each is asked once per policy step with a ``NavObservation`` and answers a policy_registry.Decision.
@@ -67,7 +68,7 @@ class GaitPolicy:
 
 
 class AdaptivePolicy:
-    """The gait library M1..M6 and the Adaptors' choice per joint (most likely gait)."""
+    """The gait library of the manifest and the Adaptors' choice per joint (most likely gait)."""
 
     def __init__(self, name: str, n: int = N_JOINTS):
         from cobra_local_nav.networks import ADAPTOR_ARCHS, adaptor_net

@@ -92,8 +92,10 @@ terrains:
 # so that along an episode the best gait changes, with the goal downhill across stripes of level
 # ground and descents. One is drawn per episode (CobraTerrainEnv with a list of terrains). Why
 # these (results/adaptors_patch4/README.md): the library's gaits split between the descents,
-# where sidewave_T3 leads, and the level patches, where the residual sidewinders and tumbling
-# lead, so no single gait of the library is the per-patch oracle; with 2 m patches (draft 2,
+# where sidewave_T3 (on T5, wave_T5) leads, and the level patches, where the residual
+# sidewinders lead, so no single gait of the library is the per-patch oracle (measured, 80 held-out episodes
+# a P: the best single gait at 0.75-0.85x the oracle on P1-P4 and P6, each lead beyond 2 paired
+# standard errors; on P5 sidewave_T3 comes to 0.93x, z 1.3); with 2 m patches (draft 2,
 # results/terrain_design/patchwork/worlds_draft.yaml) a body 1.7 m long straddles too many
 # borders and one tuned wave did what the best switch did. Until session 33 P1-P6 were uniform
 # mixtures of features (results/terrain_design/worlds_before_patchwork.yaml).
