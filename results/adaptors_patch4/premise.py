@@ -18,19 +18,25 @@ HERE = Path(__file__).resolve().parent
 FIRST = HERE.parent / "adaptors_compatible" / "patch4_v2"
 
 
+def first_set(stem: str) -> tuple[dict, list, list]:
+    """({P: returns} of the first set's file ``stem`` (patch4_v2's, one method each), its episodes,
+    its library)."""
+    data = json.loads((FIRST / f"{stem}.json").read_text())
+    (_, cells), = data["returns"].items()
+    return {t: list(c["returns"]) for t, c in cells.items()}, data["episodes"], data["library"]
+
+
 def pooled_cells() -> tuple[dict, list, list]:
     """({method: {P: summary}} for the library's gaits and the oracle over both sets, the library,
     the episodes in order: the first set's then the second's)."""
     second = json.loads((HERE / "premise_seeds30040.json").read_text())
     library, pooled, episodes = second["library"], {}, None
     for method in [*library, "oracle"]:
-        first = json.loads((FIRST / f"{method}.json").read_text())
-        if first["library"] != library:
+        cells, first_episodes, first_library = first_set(method)
+        if first_library != library:
             raise SystemExit(f"{method}: the two sets ran different libraries")
-        episodes = first["episodes"] + second["episodes"]
-        (_, cells), = first["returns"].items()
-        pooled[method] = {t: summary(list(cells[t]["returns"]) + list(second["returns"][method][t]["returns"]))
-                          for t in sorted(cells)}
+        episodes = first_episodes + second["episodes"]
+        pooled[method] = {t: summary(cells[t] + list(second["returns"][method][t]["returns"])) for t in sorted(cells)}
     return pooled, library, episodes
 
 

@@ -16,14 +16,12 @@ import numpy as np
 
 from cobra_local_nav.library import NEXT_LIBRARY
 from cobra_local_nav.learning.episodes import paired
-
-CELLS = Path(__file__).resolve().parent.parent / "adaptors_compatible" / "patch4_v2"
+from premise import first_set
 
 
 def cells(stem: str) -> tuple[dict, list]:
-    data = json.loads((CELLS / f"{stem}.json").read_text())
-    (_, by_terrain), = data["returns"].items()
-    return {t: np.asarray(c["returns"], float) for t, c in by_terrain.items()}, data["episodes"]
+    returns, episodes, _ = first_set(stem)
+    return {t: np.asarray(r, float) for t, r in returns.items()}, episodes
 
 
 spec, teacher_stem = sys.argv[1], sys.argv[2]

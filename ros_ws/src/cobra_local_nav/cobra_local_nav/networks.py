@@ -174,11 +174,8 @@ class DecentralizedAdaptors(nn.Module):
         h = self.conv(local).view(B, self.K, -1)                            # (B, K, c*4), per group
         if self.force:
             f = split_force(flat, self.history, self.n_taxels, self.K + 1)  # (B, H, K+1, 3)
-            if not self.reach:
-                pair = torch.stack([f[:, :, :-1], f[:, :, 1:]], 3)          # (B, H, K, 2, 3): links j, j+1
-            else:                                                           # links j - r .. j + 1 + r
-                padded = nn.functional.pad(f, (0, 0, self.reach, self.reach))
-                pair = padded.unfold(2, 2 + 2 * self.reach, 1).transpose(3, 4)      # (B, H, K, 2 + 2r, 3)
+            padded = nn.functional.pad(f, (0, 0, self.reach, self.reach))   # no force past the ends
+            pair = padded.unfold(2, 2 + 2 * self.reach, 1).transpose(3, 4)  # (B, H, K, 2 + 2r, 3): links j-r..j+1+r
             h = torch.cat([h, force_summary(pair.sum((1, 3))),
                            force_frames(pair).permute(0, 2, 1, 3, 4).reshape(B, self.K, -1)], -1)
         return self.head(h.reshape(B, -1, 1)).view(B, self.K, self.n_gaits)     # group-major channels
@@ -240,14 +237,20 @@ class StateHeads(nn.Module):
 ADAPTOR_ARCHS = ("dec", "central", "state")
 
 
+def check_reach(arch: str, reach) -> None:
+    """ValueError unless ``reach`` (the links a decSAC joint reads beyond its two on each side) is
+    an integer >= 0, and 0 for every actor but ``dec``."""
+    if isinstance(reach, bool) or not isinstance(reach, int) or reach < 0 or (reach and arch != "dec"):
+        raise ValueError(f"adaptors: reach must be an integer >= 0, and > 0 for arch dec only; got {reach!r} ({arch!r})")
+
+
 def adaptor_net(arch: str, history: int, n_taxels: int, n_heads: int, n_options: int,
                 link_of_taxel: np.ndarray, force: bool = False, reach: int = 0) -> nn.Module:
     """The Adaptors' actor ``arch``: ``dec`` (decSAC: each joint its two links' taxels, or with
     ``reach`` r links j - r .. j + 1 + r), ``central`` (the centralized SAC: the whole skin and the
     state) or ``state`` (StateHeads); ``force``: dec and central also read the links' resultant
     contact forces (``tactile_force``)."""
-    if isinstance(reach, bool) or not isinstance(reach, int) or reach < 0 or (reach and arch != "dec"):
-        raise ValueError(f"adaptors: reach must be an integer >= 0, and > 0 for arch dec only; got {reach!r} ({arch!r})")
+    check_reach(arch, reach)
     if arch == "dec":
         return DecentralizedAdaptors(joint_taxels(link_of_taxel, n_heads, reach), history, n_taxels, n_options,
                                      force=force, reach=reach)

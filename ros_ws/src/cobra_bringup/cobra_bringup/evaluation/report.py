@@ -3,6 +3,8 @@ claims with the numbers that decide them, and links to the figures."""
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 
 from cobra_bringup.evaluation import paper
@@ -93,19 +95,39 @@ def over_dr_and_best_gait(returns: dict, ours: str, library: list[str], label: s
     return out
 
 
+def chooses_among(policy: str) -> list[str]:
+    """The gait library a shipped Adaptor policy chooses among, in order: the names of its
+    manifest's ``library_sha256`` (what library.check_library holds it to); M1-M6 where the
+    manifest cannot be read or names none."""
+    from cobra_local_nav.library import policies_dir
+    try:
+        names = list(json.loads((policies_dir() / policy / "manifest.json").read_text())["library_sha256"])
+    except (OSError, ValueError, KeyError, TypeError):
+        names = []
+    return names or list(LIBRARY)
+
+
+def library_label(names: list[str]) -> str:
+    from cobra_local_nav.library import NEXT_LIBRARY
+    return {tuple(LIBRARY): "M1-M6", tuple(NEXT_LIBRARY): "the new library"}.get(tuple(names), ", ".join(names))
+
+
 def claims(returns: dict, mixing: dict | None) -> list[str]:
     """The paper's claims about Table 1, each with our numbers and whether they reproduce it:
     the diagonal of the first library (M1-M6) and of the new one
-    (cobra_local_nav.library.NEXT_LIBRARY), which both shipped Adaptors, decSAC (``adaptive``)
-    and the centralized ``sac``, choose among (session 33)."""
+    (cobra_local_nav.library.NEXT_LIBRARY); C2 for each shipped Adaptor, decSAC (``adaptive``)
+    and the centralized ``sac``, over the library it chooses among (chooses_among)."""
     from cobra_local_nav.library import NEXT_LIBRARY
+    dec, central = chooses_among("adaptive"), chooses_among("sac")
     out = [diagonal(returns, LIBRARY, "M1-M6"), diagonal(returns, list(NEXT_LIBRARY), "the new library")]
-    out += over_dr_and_best_gait(returns, "adaptive", list(NEXT_LIBRARY), "Ours")
-    out += over_dr_and_best_gait(returns, "sac", list(NEXT_LIBRARY), "SAC")
+    out += over_dr_and_best_gait(returns, "adaptive", dec, "Ours")
+    out += over_dr_and_best_gait(returns, "sac", central, "SAC")
     terrains = sorted({t for m in returns.values() for t in m})
     r = mean_ratio(returns, "adaptive", "sac", terrains)
+    apart = "" if dec == central else (f" (over different libraries: decSAC chooses among {library_label(dec)}, "
+                                       f"SAC among {library_label(central)})")
     out.append("- **decSAC within 10 % of SAC**: missing cells, not decided." if r is None else
-               f"- **decSAC within 10 % of SAC**: decSAC / SAC over {', '.join(terrains)} = {r:.2f} -> "
+               f"- **decSAC within 10 % of SAC**: decSAC / SAC over {', '.join(terrains)} = {r:.2f}{apart} -> "
                f"{'reproduced' if r >= 0.9 else 'not reproduced'}.")
     r = mean_ratio(returns, "tac", "cpg", terrains)
     out.append("- **Tac ineffective**: missing cells, not decided." if r is None else
@@ -118,9 +140,11 @@ def claims(returns: dict, mixing: dict | None) -> list[str]:
             e2 = np.mean([c["entropy_over_log_m"] for c in soft.values()])
             r1 = np.mean([c["return"] for c in one.values()])
             r2 = np.mean([c["return"] for c in soft.values()])
+            mixture = chooses_among("adaptive_softmax")
+            apart = "" if mixture == dec else (f" (over different libraries: the mixture over {library_label(mixture)}, "
+                                               f"decSAC over {library_label(dec)})")
             out.append(f"- **One-hot against the softmax mixture**: weight entropy {e1:.2f} against {e2:.2f} log m "
-                       f"(1 = the average gait), return {r1:.1f} against {r2:.1f} (the mixture is still over M1-M6, "
-                       f"decSAC over the new library) -> "
+                       f"(1 = the average gait), return {r1:.1f} against {r2:.1f}{apart} -> "
                        f"{'reproduced (the mixture drifts toward the average and scores less)' if e2 > 0.5 and r2 < r1 else 'not reproduced'}.")
     return out
 

@@ -144,7 +144,7 @@ def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
                           "best non-tactile method in the caves (most successes, then the shortest time).")
     res["selection_of"] = label
     sel = ref["selection"] if ref else []
-    names = [g.name for g in make_policy("adaptive").library] if ours == "adaptive" else ["sidewinding"]
+    names = report.chooses_among("adaptive") if ours == "adaptive" else ["sidewinding"]
     if sel:
         figures.gait_selection(sel, names, out / "figures" / "gait_selection.png",
                                f"{ours}: gait per joint in cave {cave_seeds[0]}")

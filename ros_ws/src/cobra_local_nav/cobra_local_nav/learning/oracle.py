@@ -131,13 +131,9 @@ def skin_tilt(env, per_joint: bool = False, reach: int = 0):
     ``reach`` r > 0 of its links j - r .. j + 1 + r (those that exist): a wider patch of skin."""
     from cobra_local_nav.contact import tilt_deg
     frames = env.get_wrapper_attr("link_force_history")()[-env.get_wrapper_attr("frames_per_step"):]
-    if per_joint:
-        if not reach:
-            pair = (frames[:, :-1] + frames[:, 1:]).sum(axis=0)                 # (K, 3): links j and j + 1
-        else:
-            summed = np.concatenate([np.zeros((1, 3)), np.cumsum(frames.sum(axis=0), axis=0)])
-            joints = np.arange(frames.shape[1] - 1)
-            pair = summed[np.minimum(joints + 2 + reach, frames.shape[1])] - summed[np.maximum(joints - reach, 0)]
+    if per_joint:       # (K, 3): links j - reach .. j + 1 + reach, those past the ends as no force
+        padded = np.pad(frames, ((0, 0), (reach, reach), (0, 0)))
+        pair = np.lib.stride_tricks.sliding_window_view(padded, 2 + 2 * reach, axis=1).sum(axis=-1).sum(axis=0)
         return np.where(np.linalg.norm(pair, axis=1) >= 1.0, tilt_deg(pair), np.nan)
     total = frames.sum(axis=(0, 1))
     return float(tilt_deg(total)) if np.linalg.norm(total) >= 1.0 else None

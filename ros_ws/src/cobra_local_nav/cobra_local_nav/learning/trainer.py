@@ -37,7 +37,7 @@ from cobra_local_nav.learning.cluster import Workers
 from cobra_local_nav.learning.oracle import TILT_SWITCH
 from cobra_local_nav.learning.rollout import make_actor, make_env
 from cobra_local_nav.learning.sac import SAC, SACConfig
-from cobra_local_nav.networks import ADAPTOR_ARCHS
+from cobra_local_nav.networks import ADAPTOR_ARCHS, check_reach
 
 CSV_FIELDS = ["env_steps", "updates", "wall_s", "episodes", "return_mean", "success_rate", "alpha",
               "critic_loss", "actor_loss", "entropy", "env_steps_per_s", "staleness", "eval_return"]
@@ -103,10 +103,10 @@ class TrainConfig:
         if cfg.algo not in ("sac", "discrete_sac") or cfg.adaptors not in ADAPTOR_ARCHS:
             raise ValueError(f"training config: algo must be sac or discrete_sac and adaptors one of {ADAPTOR_ARCHS}, "
                              f"got {cfg.algo!r}, {cfg.adaptors!r}")
-        if (isinstance(cfg.reach, bool) or not isinstance(cfg.reach, int) or cfg.reach < 0
-                or (cfg.reach and (cfg.algo, cfg.adaptors) != ("discrete_sac", "dec"))):
-            raise ValueError(f"training config: reach must be an integer >= 0, and > 0 for discrete_sac's dec "
-                             f"Adaptors only; got {cfg.reach!r}")
+        try:                                # the actor's own check, before any env is built
+            check_reach(cfg.adaptors if cfg.algo == "discrete_sac" else cfg.algo, cfg.reach)
+        except ValueError as e:
+            raise ValueError(f"training config: {e}") from None
         from cobra_local_nav.gaits import gait_names
         allowed = (["random", "auto", "auto_library", "library", "base"] + [f"scripted_{g}" for g in gait_names()]
                    + list(gait_teachers()) if cfg.algo == "sac" else ["random", "library", "tilt_switch"])
