@@ -57,6 +57,49 @@ def test_evaluate_caves_json_and_bad_args(tmp_path):
     assert bad.returncode == 2 and "--time-limit" in bad.stderr
 
 
+@pytest.fixture
+def patched_caves(tmp_path, monkeypatch):
+    """A draft worlds.yaml (COBRA_WORLDS) whose cave floors have 4 m patches of T1 and T6."""
+    import yaml
+    from cobra_sim import worlds
+    cfg = worlds.world_config()
+    cfg["cave"]["patches"] = {"patch": 4.0, "level": ["T1", "T6"]}
+    (tmp_path / "draft.yaml").write_text(yaml.safe_dump(cfg))
+    monkeypatch.setenv(worlds.WORLDS_ENV, str(tmp_path / "draft.yaml"))
+    worlds._config_text.cache_clear()
+    worlds._checked_config.cache_clear()
+    yield tmp_path / "draft.yaml"
+    monkeypatch.delenv(worlds.WORLDS_ENV)
+    worlds._config_text.cache_clear()
+    worlds._checked_config.cache_clear()
+
+
+def test_the_cave_oracles_choose_the_gait_of_the_patch_under_each_joint_or_the_body(patched_caves):
+    from cobra_local_nav.learning.oracle import kind_at_com, kinds_at_joints
+    world = make_world("cave", "T1", 0)
+    start, goal = corners(world)
+    gait = {"T1": 0, "T6": 5}           # residual_T1 and residual_T6 in the shipped adaptive's library
+    for method in ("oracle_joint", "oracle"):
+        stack = InProcessStack(0, method, start, goal)
+        run = stack.run(3.0)
+        assert run.reason == "time limit" and run.path_m > 0.05 and len(run.selection) == 7
+        assert all(set(g) <= {0, 5} for _, g in run.selection)
+        base = stack.core.policy.base
+        want = [gait[k] for k in kinds_at_joints(base)] if method == "oracle_joint" else [gait[kind_at_com(base)]] * 11
+        assert stack.core.policy.choose(None, None).tolist() == want
+    out = run_script("evaluate.py", "caves", "--methods", "oracle_joint", "--cave-seeds", "0", "--time-limit", "1",
+                     "--workers", "1", "--out", patched_caves.parent / "runs", "--json")
+    assert out.returncode == 0 and json.loads(out.stdout)["runs"][0]["method"] == "oracle_joint", out.stderr
+
+
+def test_the_cave_oracles_need_patches():
+    world = make_world("cave", "T1", 0)
+    with pytest.raises(ValueError, match="no patches"):
+        InProcessStack(0, "oracle", *corners(world))
+    bad = run_script("evaluate.py", "caves", "--methods", "oracle")
+    assert bad.returncode == 2 and "need cave floors with patches" in bad.stderr
+
+
 @pytest.mark.parametrize("policy", ["scripted_sidewinding", "M4", "adaptive", "rj"])
 def test_the_in_process_run_is_the_ros_stacks_run(tmp_path, policy):
     """The same cave, start, goal and policy through run_stack.py (lockstep) and in process:

@@ -110,14 +110,18 @@ class AdaptivePolicy:
         state = obs.state()
         pose = (obs.x, obs.y, obs.yaw, obs.goal_x, obs.goal_y)
         stacked = self.gaits.inputs(state, pose)
+        choice = self.choose(obs, state)
+        self.gaits.followed(choice)
+        return _decision(stacked, choice, choice)
+
+    def choose(self, obs: NavObservation, state: np.ndarray) -> np.ndarray:
+        """(n,) the library gait of each joint: the Adaptors' most likely one."""
         parts = [state, obs.taxels(self.frames, self.every).ravel()]
         if self.link_forces is not None:                  # as CobraAdaptive-v0's tactile_force: after the taxels
             parts.append(obs.link_forces(self.frames, self.every, self.link_forces).ravel())
         flat = np.concatenate(parts).astype(np.float32)
         with torch.no_grad():
-            choice = self.net(torch.from_numpy(flat)[None])[0].argmax(-1).numpy()
-        self.gaits.followed(choice)
-        return _decision(stacked, choice, choice)
+            return self.net(torch.from_numpy(flat)[None])[0].argmax(-1).numpy()
 
 
 class JointTargetsPolicy:

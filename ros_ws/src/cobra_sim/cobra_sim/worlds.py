@@ -6,8 +6,9 @@ the planner works on. ``World.origin`` is the world position of height sample (0
 world frame is the odom frame (REP-105): x east, y north, z up.
 
 Caves (paper section 4): a cellular automaton on the block grid makes the layout, a flood
-fill keeps its largest 4-connected free region, the floor is fBm noise and the wall blocks
-are raised ``wall_height`` above it.
+fill keeps its largest 4-connected free region, the floor is fBm noise (with ``cave.patches``,
+patches of curriculum terrains laid over it: cobra_sim.patchwork) and the wall blocks are
+raised ``wall_height`` above it.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ import numpy as np
 import yaml
 
 from cobra_sim.noise import fbm
-from cobra_sim.patchwork import Patches, make_patchwork
+from cobra_sim.patchwork import Patches, make_cave_patches, make_patchwork
 from cobra_sim.params import ParamError
 from cobra_sim.resources import config_path
 
@@ -131,7 +132,10 @@ def _worlds_schema() -> dict:
         "cave": record({"width": number(0.0, exclusive_lo=True), "height": number(0.0, exclusive_lo=True),
                         "block": number(0.0, exclusive_lo=True), "wall_fill": fraction, "ca_iterations": integer(0, 100),
                         "min_free_fraction": fraction, "wall_height": number(0.0, exclusive_lo=True),
-                        "friction": number(0.0, 5.0, exclusive_lo=True), "floor": {"type": "array", "items": layer}}),
+                        "friction": number(0.0, 5.0, exclusive_lo=True), "floor": {"type": "array", "items": layer}},
+                       {"patches": record({"patch": number(0.0, 1000.0, exclusive_lo=True), "level": {**kinds, "minItems": 1}},
+                                          {"descent": kinds, "descent_fraction": fraction, "alternate": {"type": "boolean"},
+                                           "blend": number(0.0, 10.0)})}),
         "traversability": record({"resolution": number(0.0, exclusive_lo=True), "lethal_slope_deg": number(0.0, 90.0),
                                   "lethal_roughness": number(0.0, exclusive_lo=True)})},
         {"adaptation_terrains": mapping_of(phase2),
@@ -315,10 +319,17 @@ def make_cave(seed: int = 0) -> World:
     # Sample (i, j) at world (j*cell, i*cell) lies in block (i*cell // block, j*cell // block).
     brow = np.minimum((np.arange(ny) * cell // cfg["block"]).astype(int), blocks.shape[0] - 1)
     bcol = np.minimum((np.arange(nx) * cell // cfg["block"]).astype(int), blocks.shape[1] - 1)
+    patches, friction, meta = None, float(cfg["friction"]), {"wall_height": cfg["wall_height"]}
+    if "patches" in cfg:        # curriculum terrains laid over the floor (cobra_sim.patchwork), own draws
+        texture, patches, stripes = make_cave_patches(cfg["patches"], full["terrains"], cell, (ny, nx),
+                                                      np.random.default_rng([seed, 2000]), _layers)
+        heights += texture
+        friction = max(patches.friction)
+        meta.update(tilt_deg=stripes["tilt_deg"], stripes_descending=stripes["stripes_descending"])
     heights += cfg["wall_height"] * (blocks[np.ix_(brow, bcol)] == WALL)
     return World(name=f"cave_{seed}", description=f"cave layout {seed}", heights=heights,
-                 cell=cell, origin=(0.0, 0.0), friction=float(cfg["friction"]), seed=seed,
-                 blocks=blocks, block=cfg["block"], meta={"wall_height": cfg["wall_height"]})
+                 cell=cell, origin=(0.0, 0.0), friction=friction, seed=seed,
+                 blocks=blocks, block=cfg["block"], meta=meta, patches=patches)
 
 
 def make_world(kind: str, name: str = "T1", seed: int = 0) -> World:

@@ -14,16 +14,17 @@ def flat_world():
 @pytest.fixture
 def draft_worlds(tmp_path, monkeypatch):
     """A draft worlds.yaml named by COBRA_WORLDS (the terrain design's way to try presets):
-    ``use(terrains, adaptation)`` adds presets to ``terrains`` and, if given, replaces the
-    phase-2 ``adaptation_terrains``."""
+    ``use(terrains, adaptation, cave)`` adds presets to ``terrains`` and, if given, replaces the
+    phase-2 ``adaptation_terrains`` and updates ``cave`` with the keys of ``cave``."""
     import yaml
     from cobra_sim import worlds
 
-    def use(extra: dict, adaptation: dict | None = None):
+    def use(extra: dict, adaptation: dict | None = None, cave: dict | None = None):
         cfg = worlds.world_config()
         cfg["terrains"].update(extra)
         if adaptation is not None:
             cfg["adaptation_terrains"] = adaptation
+        cfg["cave"].update(cave or {})
         path = tmp_path / "draft.yaml"
         path.write_text(yaml.safe_dump(cfg))
         monkeypatch.setenv(worlds.WORLDS_ENV, str(path))

@@ -1,5 +1,6 @@
 """Patchwork terrains (cobra_sim.patchwork): square patches of curriculum terrains, descending
-stripes, continuous heights, and one heightfield geom per patch with its kind's friction."""
+stripes, continuous heights, and one heightfield geom per patch with its kind's friction; cave
+floors with patches."""
 
 import math
 
@@ -87,3 +88,76 @@ def test_alternating_stripes_descend_every_other_one(phase2):
         stripes = p.grid if abs(math.cos(down)) < 0.5 else p.grid.T
         falls = [bool((s == p.kinds.index("T3")).all()) for s in stripes]
         assert falls[::2] == [falls[0]] * 4 and falls[1::2] == [not falls[0]] * 4
+
+
+CAVE_PATCHES = {"patch": 4.0, "level": ["T1", "T2", "T6"], "blend": 0.4}
+
+
+def test_a_cave_floor_with_patches_keeps_its_layout_and_floor_and_adds_each_kinds_texture(draft_worlds):
+    plain = worlds.make_cave(3)
+    draft_worlds({}, cave={"patches": CAVE_PATCHES})
+    a, b = worlds.make_cave(3), worlds.make_cave(3)
+    assert np.array_equal(a.heights, b.heights) and np.array_equal(a.patches.grid, b.patches.grid)
+    assert plain.patches is None and np.array_equal(a.blocks, plain.blocks)
+    p = a.patches
+    assert p.grid.shape == (26, 39) and p.origin == (0.0, 0.0) and p.kinds == ("T1", "T2", "T6")
+    assert set(np.unique(p.grid)) == {0, 1, 2} and p.friction == pytest.approx((1.0, 0.9, 0.4))
+    # the texture is the kind's own: T2's ridges (0.08 m) stand out of the plain floor, T1 (0.01 m) hardly
+    texture = a.heights - plain.heights
+    for kind, lo, hi in (("T1", 0.0, 0.03), ("T2", 0.05, 0.2)):
+        r, c = np.argwhere(p.grid == p.kinds.index(kind))[len(p.grid) // 2]
+        inner = texture[r * 40 + 8:(r + 1) * 40 - 8, c * 40 + 8:(c + 1) * 40 - 8]     # away from the blended border
+        assert lo <= np.ptp(inner) <= hi, kind
+    # the kind under a point, the last row and column cut short by the cave's edge
+    assert p.kind_at(154.9, 101.9) == p.kinds[p.grid[25, 38]] and p.kind_at(1.0, 5.0) == p.kinds[p.grid[1, 0]]
+
+
+def test_a_patched_cave_has_a_heightfield_per_patch_with_its_kinds_friction(draft_worlds):
+    from cobra_sim.model import build_model
+    from cobra_sim.params import load_robot_params
+    draft_worlds({}, cave={"patches": CAVE_PATCHES})
+    world = worlds.make_cave(1)
+    model, info, _ = build_model(load_robot_params(), world)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    fields = [g for g in range(model.ngeom) if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_HFIELD]
+    assert len(fields) == world.patches.grid.size and info.terrain_geom_id in fields
+    geom = np.zeros(1, np.int32)
+    for x, y in np.random.default_rng(1).uniform((0.2, 0.2), (154.8, 101.8), size=(20, 2)):
+        top = np.array([x, y, world.heights.max() + 5.0])
+        dist = mujoco.mj_ray(model, data, top, np.array([0.0, 0.0, -1.0]), None, 1, -1, geom)
+        assert top[2] - dist == pytest.approx(world.height_at(x, y), abs=0.02)
+        kind = world.patches.kinds.index(world.patches.kind_at(x, y))
+        assert model.geom_friction[geom[0], 0] == pytest.approx(world.patches.friction[kind])
+
+
+def test_a_cave_floor_with_descents_falls_along_x_column_by_column(draft_worlds):
+    plain = worlds.make_cave(2)
+    draft_worlds({}, cave={"patches": {**CAVE_PATCHES, "descent": ["T3"], "alternate": True}})
+    cave = worlds.make_cave(2)
+    p = cave.patches
+    columns = [p.grid[:, c] for c in range(p.grid.shape[1])]
+    falls = [bool((col == p.kinds.index("T3")).all()) for col in columns]
+    assert falls[::2] == [falls[0]] * 20 and falls[1::2] == [not falls[0]] * 19
+    assert cave.meta["stripes_descending"] == sum(falls) and cave.meta["tilt_deg"] == 25.0
+    # the texture's profile along x: a descending column falls by tan(25 deg) a metre, a level one not
+    profile = (cave.heights - plain.heights).mean(axis=0)
+    drop = np.diff(profile[::40])                       # one value per 4 m column
+    for c, fell in enumerate(falls[:-1]):
+        assert (drop[c] < -4 * math.tan(math.radians(25.0)) + 0.3) if fell else abs(drop[c]) < 0.3, c
+    assert np.array_equal(cave.blocks, plain.blocks)
+
+
+def test_cave_patches_that_do_not_fit_are_refused(draft_worlds):
+    draft_worlds({}, cave={"patches": {**CAVE_PATCHES, "level": ["T1", "T9"]}})
+    with pytest.raises(ParamError, match="curriculum terrains"):
+        worlds.make_cave(0)
+    draft_worlds({}, cave={"patches": {**CAVE_PATCHES, "patch": 0.25}})
+    with pytest.raises(ParamError, match="whole number of cells"):
+        worlds.make_cave(0)
+    draft_worlds({}, cave={"patches": {**CAVE_PATCHES, "descent": ["T1"]}})
+    with pytest.raises(ParamError, match="tilt_deg"):
+        worlds.make_cave(0)
+    draft_worlds({}, cave={"patches": {**CAVE_PATCHES, "kinds": ["T1"]}})
+    with pytest.raises(ConfigError, match="kinds"):
+        worlds.make_cave(0)

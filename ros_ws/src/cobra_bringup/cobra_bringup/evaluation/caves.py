@@ -29,6 +29,9 @@ import numpy as np
 import yaml
 
 FALL_SPEED = 1.0          # m/s: a CoM descending faster than this is falling (a gait moves < 0.6 m/s)
+# The per-patch oracle over the shipped adaptive's library (oracle.NavPatchOracle), on a cave
+# floor with patches (worlds.yaml cave.patches): a yardstick that reads the world, not a policy
+ORACLES = {"oracle": "whole", "oracle_joint": "joint"}
 
 
 def node_parameters(package: str, node: str, file: str) -> dict:
@@ -110,7 +113,15 @@ class InProcessStack:
                                                 grid["height"], np.asarray(grid["data"]).ravel()))
         self.goal = goal
         ln_p = node_parameters("cobra_local_nav", "local_nav", "local_nav.yaml")
-        self.core = LocalNav(policy, ln_p["joint_range"], self.sim.control_dt, ln_p["policy_period"])
+        self.core = LocalNav("adaptive" if policy in ORACLES else policy, ln_p["joint_range"], self.sim.control_dt,
+                             ln_p["policy_period"])
+        if policy in ORACLES:
+            from types import SimpleNamespace
+            from cobra_local_nav.learning.oracle import NavPatchOracle
+            if self.world.patches is None:
+                raise ValueError(f"{policy}: cave {cave_seed} has no patches (worlds.yaml cave.patches)")
+            base = SimpleNamespace(world=self.world, sim=self.sim, terrain=self.world.name)
+            self.core.policy_name, self.core.policy = policy, NavPatchOracle(base, ORACLES[policy])
         n = self.sim.n_joints
         pid_p = node_parameters("cobra_joint_ctrl", "joint_ctrl", "pid.yaml")
         self.ctrl = JointCtrl(JointPID(n, load_gains(n)), lockstep=True,

@@ -26,6 +26,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from cobra_local_nav.trained import AdaptivePolicy
+
 
 def kind_index(library) -> dict[str, int]:
     """{curriculum terrain: index of its gait in ``library``} (the first gait trained there)."""
@@ -45,7 +47,11 @@ class PatchOracle:
         self.index, self.per = kind_index(library), per
 
     def __call__(self, env, obs) -> np.ndarray:
-        base = env.unwrapped
+        return self.choose(env.unwrapped)
+
+    def choose(self, base) -> np.ndarray:
+        """(n,) per joint, the gait of its patch's terrain (``base``: a CobraTerrainEnv, or what
+        has its ``world``, ``sim`` and ``terrain``)."""
         if base.world.patches is None:
             raise ValueError(f"oracle: terrain {base.terrain} is no patchwork (worlds.yaml: a 'patch' key)")
         if self.per == "whole":
@@ -58,6 +64,22 @@ class PatchOracle:
             raise ValueError(f"oracle: no library gait was trained on {kind}, a patch of this terrain "
                              f"(the library covers {sorted(self.index)})")
         return self.index[kind]
+
+
+class NavPatchOracle(AdaptivePolicy):
+    """The per-patch oracle as a /local_nav policy (decide(NavObservation)), for the in-process
+    cave runs (cobra_bringup.evaluation.caves): the shipped Adaptors ``name``, their library,
+    CPG bank and goal horizon (the same gait inputs), with the choice replaced by PatchOracle's.
+    ``base`` is what kind_at_com and kinds_at_joints read (``world``, ``sim``, ``terrain``),
+    read live at each policy step. Privileged (it reads the world): a yardstick for the caves'
+    premise, not a policy to ship."""
+
+    def __init__(self, base, per: str = "whole", name: str = "adaptive"):
+        super().__init__(name)
+        self.base, self.rule, self.touch = base, PatchOracle(self.library, per), False
+
+    def choose(self, obs, state) -> np.ndarray:
+        return self.rule.choose(self.base)
 
 
 def kind_at_com(base) -> str:
