@@ -54,7 +54,7 @@ PARAMETERS = {
     "cost_weight": ("step cost = length (1 + w cost / 100)", (0.0, 100.0), False),
     "unknown_cost": ("-1: unknown cells are lethal; 0..99: their cost", (-1, 99), False),
     "plan_tolerance": ("a lethal start or goal moves to a passable cell this near (m)", (0.0, 20.0), False),
-    "waypoint_tolerance": ("advance to the next waypoint within this distance (m)", (0.05, 10.0), True),
+    "waypoint_tolerance": ("advance to the next waypoint within this distance (m; or once past it along the path)", (0.05, 10.0), True),
     "goal_tolerance": ("the goal is reached within this distance (m)", (0.05, 10.0), True),
     "replan_distance": ("replan when this far from the path ahead (m)", (0.1, 100.0), True),
     "shortcut": ("shortcut waypoints with line of sight on the costmap", None, False),

@@ -8,7 +8,8 @@ Paper Fig. 4a: the path is cut into contiguous waypoints one block apart. Here
   than ``max_spacing``;
 - ``with_headings`` gives each waypoint the heading of the path leaving it (the goal keeps
   the goal pose's yaw): the local policy's goal is a pose.
-``Route`` follows the result: it advances within ``tolerance`` (the goal: ``goal_tolerance``),
+``Route`` follows the result: it advances within ``tolerance`` (the goal: ``goal_tolerance``)
+or once the robot is past the waypoint along the path (not the goal),
 measures how far the robot is from the path still ahead, and the distance left, and
 ``Route.target`` gives the pose to steer to: the waypoint, or, where a wall hides it from the
 robot, the farthest point of the path to it still in view.
@@ -106,11 +107,13 @@ class Route:
         return tuple(float(v) for v in self.waypoints[self.index])
 
     def update(self, x: float, y: float) -> bool:
-        """Advance past every waypoint within tolerance; True once the goal is reached."""
+        """Advance past every waypoint within tolerance, and past every waypoint but the goal
+        that the robot has passed along the path (``beyond``); True once the goal is reached."""
         while not self.reached:
             wx, wy, _ = self.waypoints[self.index]
             last = self.index == len(self.waypoints) - 1
-            if math.hypot(wx - x, wy - y) > (self.goal_tolerance if last else self.tolerance):
+            if math.hypot(wx - x, wy - y) > (self.goal_tolerance if last else self.tolerance) \
+                    and (last or not self.beyond(x, y)):
                 break
             self.passed.append((float(wx), float(wy)))
             if last:
@@ -137,6 +140,19 @@ class Route:
             if line_of_sight(obstacles, (x, y), (px, py), LETHAL - 1):
                 return (float(px), float(py), math.atan2(wy - py, wx - px))
         return self.current
+
+    def beyond(self, x: float, y: float) -> bool:
+        """Whether the robot at (x, y) is past the current waypoint along the path: the point of
+        the path nearest to it, between the last waypoint passed and the next waypoint, lies
+        after the current one. A robot carried past a waypoint (a slide down a slope, a turn cut
+        short) goes on to the next instead of turning back to it, which on a slope it may not
+        climb to (results/cave_patches/README.md)."""
+        anchor = self.passed[-1] if self.passed else self.path[0]
+        first = int(np.argmin(np.hypot(*(self.path - anchor).T)))
+        here = first + int(np.argmin(np.hypot(*(self.path[first:] - self.waypoints[self.index, :2]).T)))
+        nxt = here + int(np.argmin(np.hypot(*(self.path[here:] - self.waypoints[self.index + 1, :2]).T)))
+        near = first + int(np.argmin(np.hypot(*(self.path[first:nxt + 1] - (x, y)).T)))
+        return near > here
 
     def deviation(self, x: float, y: float) -> float:
         """How far the robot is from the path still ahead: the path from the point nearest to

@@ -13,7 +13,7 @@ planner:
     cost_weight: 3.0           # step cost = length (1 + w cost / 100): a cost-100 detour is worth 4x
     unknown_cost: -1           # -1: unknown cells are lethal (Nav2 allow_unknown: false)
     plan_tolerance: 1.0        # m: a lethal start/goal moves to the nearest passable cell this near
-    waypoint_tolerance: 1.0    # m: advance to the next waypoint within this distance
+    waypoint_tolerance: 1.0    # m: advance to the next waypoint within this distance (or once past it along the path)
     goal_tolerance: 0.5        # m: the goal is reached within this distance
     replan_distance: 3.0       # m: replan when the robot is this far from the path ahead
     shortcut: true

@@ -118,7 +118,7 @@ def _striped(spec: dict, curriculum: dict, cell: float, shape: tuple[int, int], 
         if falls[s]:
             k = descent[rng.integers(len(descent))]
             grid[s] = kinds.index(k)
-            slope[s] = math.tan(math.radians(curriculum[k]["tilt_deg"]))
+            slope[s] = math.tan(math.radians(spec.get("tilt_deg", curriculum[k]["tilt_deg"])))
         else:
             grid[s] = [kinds.index(level[i]) for i in rng.integers(len(level), size=across)]
     # the profile: down the axis (stripe index) the height falls by each stripe's slope
@@ -133,7 +133,8 @@ def _striped(spec: dict, curriculum: dict, cell: float, shape: tuple[int, int], 
 
 
 def _descent_meta(spec: dict, curriculum: dict, descent: list, falls: np.ndarray, downhill: float) -> dict:
-    return {"tilt_deg": float(max((curriculum[k]["tilt_deg"] for k in descent), default=0.0)) if falls.any() else 0.0,
+    steepest = spec.get("tilt_deg", max((curriculum[k]["tilt_deg"] for k in descent), default=0.0))
+    return {"tilt_deg": float(steepest) if falls.any() else 0.0,
             "tilt_direction": (downhill + math.pi) % (2 * math.pi),      # uphill, as a tilted terrain's
             "goal": spec.get("goal", "any"), "stripes_descending": int(falls.sum())}
 
@@ -144,7 +145,9 @@ def make_cave_patches(spec: dict, curriculum: dict, cell: float, shape: tuple[in
     keys but ``goal``), whose stripes are the columns of patches and whose downhill axis is +x,
     the way every cave's start corner faces its goal corner (evaluation.caves.corners). The
     texture (heights to add to the cave's floor) is the descents' profile and the kinds' noise;
-    each patch takes its kind's friction. ParamError for a spec that does not fit."""
+    each patch takes its kind's friction. With ``tilt_deg`` every descent falls at that slope
+    instead of its kind's (a cave's routes cross the descents at an angle, beside walls).
+    ParamError for a spec that does not fit."""
     what = "cave patches"
     per = _whole_cells(what, float(spec["patch"]), cell)
     level, descent, kinds = _check_kinds(what, spec, curriculum)

@@ -135,7 +135,7 @@ def _worlds_schema() -> dict:
                         "friction": number(0.0, 5.0, exclusive_lo=True), "floor": {"type": "array", "items": layer}},
                        {"patches": record({"patch": number(0.0, 1000.0, exclusive_lo=True), "level": {**kinds, "minItems": 1}},
                                           {"descent": kinds, "descent_fraction": fraction, "alternate": {"type": "boolean"},
-                                           "blend": number(0.0, 10.0)})}),
+                                           "blend": number(0.0, 10.0), "tilt_deg": number(0.0, 45.0)})}),
         "traversability": record({"resolution": number(0.0, exclusive_lo=True), "lethal_slope_deg": number(0.0, 90.0),
                                   "lethal_roughness": number(0.0, exclusive_lo=True)})},
         {"adaptation_terrains": mapping_of(phase2),

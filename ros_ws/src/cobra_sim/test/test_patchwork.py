@@ -146,6 +146,13 @@ def test_a_cave_floor_with_descents_falls_along_x_column_by_column(draft_worlds)
     for c, fell in enumerate(falls[:-1]):
         assert (drop[c] < -4 * math.tan(math.radians(25.0)) + 0.3) if fell else abs(drop[c]) < 0.3, c
     assert np.array_equal(cave.blocks, plain.blocks)
+    # tilt_deg: every descent at that slope in place of its kind's, the same columns
+    draft_worlds({}, cave={"patches": {**CAVE_PATCHES, "descent": ["T3"], "alternate": True, "tilt_deg": 12.0}})
+    gentle = worlds.make_cave(2)
+    assert np.array_equal(gentle.patches.grid, p.grid) and gentle.meta["tilt_deg"] == 12.0
+    drop = np.diff((gentle.heights - plain.heights).mean(axis=0)[::40])
+    fell = [c for c, f in enumerate(falls[:-1]) if f]
+    assert np.allclose(drop[fell], -4 * math.tan(math.radians(12.0)), atol=0.3)
 
 
 def test_cave_patches_that_do_not_fit_are_refused(draft_worlds):
