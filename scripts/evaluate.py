@@ -118,6 +118,25 @@ def use_policies(p, specs) -> None:
     print(f"policies: {', '.join(f'{n} from {f}' for n, f in chosen.items())}, the others shipped", file=sys.stderr)
 
 
+def planner_params(p, specs) -> dict:
+    """--planner-param NAME=VALUE (repeatable): planner parameters in place of config/planner.yaml's
+    for the cave runs, each a NavConfig field in its range (cobra_planner.navigator.PARAMETERS), the value
+    as YAML."""
+    import yaml
+    from cobra_planner.navigator import PARAMETERS, check_parameters
+    out = {}
+    for spec in specs or []:
+        name, sep, value = spec.partition("=")
+        if not sep or name not in PARAMETERS:
+            p.error(f"--planner-param {spec!r}: expected NAME=VALUE with NAME one of {sorted(PARAMETERS)}")
+        out[name] = yaml.safe_load(value)
+    try:
+        check_parameters(out)
+    except ValueError as exc:
+        p.error(f"--planner-param: {exc}")
+    return out
+
+
 def caves(p, args) -> int:
     """Each method from one corner of each cave to the opposite one (cobra_bringup.evaluation.caves)."""
     methods = args.methods or CAVES
@@ -145,7 +164,8 @@ def caves(p, args) -> int:
             make_policy("adaptive" if m in CAVE_ORACLES else m)
         except PolicyError as exc:
             p.error(f"--methods {m}: {exc}")
-    jobs = [(s, m, args.time_limit) for s in args.cave_seeds for m in methods]
+    planner = planner_params(p, args.planner_param)
+    jobs = [(s, m, args.time_limit, planner) for s in args.cave_seeds for m in methods]
     print(f"{len(jobs)} cave runs on {args.workers} processes (at most {args.time_limit:.0f} sim s each; "
           f"about {len(jobs) * args.time_limit / 30 / args.workers / 60:.0f} min at most, at ~30x real time)",
           file=sys.stderr)
@@ -237,6 +257,9 @@ def main(argv=None) -> int:
                    help="caves: the caves (default: cave_eval of worlds.yaml seeds, caves 0-4)")
     p.add_argument("--time-limit", type=float, default=900.0,
                    help="caves: sim seconds before a run counts as failed")
+    p.add_argument("--planner-param", action="append", metavar="NAME=VALUE",
+                   help="caves: a planner parameter in place of config/planner.yaml's (repeatable), "
+                        "e.g. pass_beyond=true")
     p.add_argument("--out", type=Path, default=DEFAULT_CAVES_OUT,
                    help="caves: folder for each run's trajectory (CSV) and gait selection")
     p.add_argument("--policy", action="append", metavar="NAME=DIR",
@@ -261,6 +284,8 @@ def main(argv=None) -> int:
     if args.policy and args.what not in ("generalization", "mixing", "touch", "caves"):
         p.error(f"--policy is for generalization, mixing, touch and caves (the report is of the shipped policies), "
                 f"not {args.what}")
+    if args.planner_param and args.what != "caves":
+        p.error(f"--planner-param is for caves, not {args.what}")
     if args.what == "caves":
         return caves(p, args)
     if args.what == "patches":

@@ -28,6 +28,13 @@ def test_the_same_cave_and_policy_give_the_same_run_twice():
     assert len(a.trajectory) == 81 and a.trajectory == b.trajectory and a.path_m == b.path_m > 0.5
 
 
+def test_a_cave_run_takes_planner_parameters_in_place_of_the_packages():
+    start, goal = corners(make_world("cave", "T1", 1))
+    assert InProcessStack(1, "scripted_sidewinding", start, goal).nav.config.pass_beyond is False
+    stack = InProcessStack(1, "scripted_sidewinding", start, goal, {"pass_beyond": True, "replan_distance": 5.0})
+    assert stack.nav.config.pass_beyond is True and stack.nav.config.replan_distance == 5.0
+
+
 def test_a_run_that_does_not_arrive_in_time_counts_as_failed_and_one_that_does_succeeds():
     world = make_world("cave", "T1", 0)
     start, far = corners(world)
@@ -55,6 +62,10 @@ def test_evaluate_caves_json_and_bad_args(tmp_path):
     assert bad.returncode == 2 and "not cave methods" in bad.stderr
     bad = run_script("evaluate.py", "caves", "--time-limit", "0")
     assert bad.returncode == 2 and "--time-limit" in bad.stderr
+    bad = run_script("evaluate.py", "caves", "--planner-param", "pass_beyond=1")
+    assert bad.returncode == 2 and "pass_beyond: expected a bool" in bad.stderr
+    bad = run_script("evaluate.py", "speed", "--planner-param", "pass_beyond=true")
+    assert bad.returncode == 2 and "--planner-param is for caves" in bad.stderr
 
 
 @pytest.fixture

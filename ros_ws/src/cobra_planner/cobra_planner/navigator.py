@@ -41,6 +41,7 @@ class NavConfig:
     waypoint_tolerance: float = 1.0    # m
     goal_tolerance: float = 0.5        # m
     replan_distance: float = 3.0       # m from the path ahead
+    pass_beyond: bool = False          # also pass a waypoint the robot is past along the path (Route.beyond)
     shortcut: bool = True
     shortcut_max_cost: int = 60        # a shortcut crosses no cell costlier than this
     max_waypoint_spacing: float = 8.0  # m: a shortcut skips at most to here
@@ -52,6 +53,43 @@ class NavConfig:
             raise ValueError(f"grid: expected 'costmap' or 'block', got {self.grid!r}")
         if not 0 <= self.robot_half_width <= self.inflation_radius:
             raise ValueError("need 0 <= robot_half_width <= inflation_radius")
+
+
+# The /planner node's parameters, NavConfig's fields: (description, range, changeable at run time)
+PARAMETERS = {
+    "grid": ("plan on 'costmap' (the /map cells) or 'block' (the paper's 4 m blocks)", None, False),
+    "block_size": ("the paper's block (m)", (0.5, 20.0), False),
+    "robot_half_width": ("inflation: lethal within this distance of a wall (m)", (0.0, 5.0), False),
+    "inflation_radius": ("inflation: cost decays to 0 at this distance (m)", (0.0, 10.0), False),
+    "cost_scaling": ("inflation: exp(-scaling (d - half width)) (1/m)", (0.0, 100.0), False),
+    "cost_weight": ("step cost = length (1 + w cost / 100)", (0.0, 100.0), False),
+    "unknown_cost": ("-1: unknown cells are lethal; 0..99: their cost", (-1, 99), False),
+    "plan_tolerance": ("a lethal start or goal moves to a passable cell this near (m)", (0.0, 20.0), False),
+    "waypoint_tolerance": ("advance to the next waypoint within this distance (m)", (0.05, 10.0), True),
+    "goal_tolerance": ("the goal is reached within this distance (m)", (0.05, 10.0), True),
+    "replan_distance": ("replan when this far from the path ahead (m)", (0.1, 100.0), True),
+    "pass_beyond": ("also pass a waypoint the robot is past along the path (not the goal)", None, False),
+    "shortcut": ("shortcut waypoints with line of sight on the costmap", None, False),
+    "shortcut_max_cost": ("a shortcut crosses no cell costlier than this", (0, 99), False),
+    "max_waypoint_spacing": ("a shortcut skips to at most this far (m)", (0.5, 100.0), False),
+    "max_iterations": ("A*: give up after this many expansions", (1, 100_000_000), False),
+    "max_planning_time": ("A*: give up after this long (wall s)", (0.001, 600.0), False),
+}
+
+
+def check_parameters(values: dict) -> NavConfig:
+    """The NavConfig of ``values`` (planner parameters by name), each checked against its range
+    in PARAMETERS; ValueError naming the first that does not fit (as the node's descriptors do)."""
+    for name, value in values.items():
+        if name not in PARAMETERS:
+            raise ValueError(f"unknown planner parameter {name!r}; choose one of {sorted(PARAMETERS)}")
+        rng = PARAMETERS[name][1]
+        default = getattr(NavConfig, name)
+        if type(value) is not type(default) and not (isinstance(default, float) and type(value) is int):
+            raise ValueError(f"{name}: expected a {type(default).__name__}, got {value!r}")
+        if rng is not None and not rng[0] <= value <= rng[1]:
+            raise ValueError(f"{name}: {value!r} is outside [{rng[0]}, {rng[1]}]")
+    return NavConfig(**values)
 
 
 @dataclass
@@ -160,7 +198,8 @@ class Navigator:
         if c.shortcut and len(points) > 1:
             points = points[shortcut((x, y), points, self.costmap, c.shortcut_max_cost, c.max_waypoint_spacing)]
         points = self._not_passed(points)
-        self.route = Route(with_headings(points, (x, y), gyaw), path, c.waypoint_tolerance, c.goal_tolerance)
+        self.route = Route(with_headings(points, (x, y), gyaw), path, c.waypoint_tolerance, c.goal_tolerance,
+                           c.pass_beyond)
         self.hold = None
         n = len(points)
         if reason is None:

@@ -41,28 +41,9 @@ from cobra_common.spin_ros import LATCHED_QOS, TICK_QOS, WAYPOINT_QOS, run
 from cobra_common.tick_sync import stamp_ns
 from cobra_planner.costmap import Costmap
 from cobra_planner.grid_astar import PlanError
-from cobra_planner.navigator import ERROR, OK, NavConfig, Navigator
+from cobra_planner.navigator import ERROR, OK, PARAMETERS, NavConfig, Navigator
 
 LEVELS = {OK: DiagnosticStatus.OK, "WARN": DiagnosticStatus.WARN, ERROR: DiagnosticStatus.ERROR}
-# parameter: (description, range, changeable at run time)
-PARAMETERS = {
-    "grid": ("plan on 'costmap' (the /map cells) or 'block' (the paper's 4 m blocks)", None, False),
-    "block_size": ("the paper's block (m)", (0.5, 20.0), False),
-    "robot_half_width": ("inflation: lethal within this distance of a wall (m)", (0.0, 5.0), False),
-    "inflation_radius": ("inflation: cost decays to 0 at this distance (m)", (0.0, 10.0), False),
-    "cost_scaling": ("inflation: exp(-scaling (d - half width)) (1/m)", (0.0, 100.0), False),
-    "cost_weight": ("step cost = length (1 + w cost / 100)", (0.0, 100.0), False),
-    "unknown_cost": ("-1: unknown cells are lethal; 0..99: their cost", (-1, 99), False),
-    "plan_tolerance": ("a lethal start or goal moves to a passable cell this near (m)", (0.0, 20.0), False),
-    "waypoint_tolerance": ("advance to the next waypoint within this distance (m; or once past it along the path)", (0.05, 10.0), True),
-    "goal_tolerance": ("the goal is reached within this distance (m)", (0.05, 10.0), True),
-    "replan_distance": ("replan when this far from the path ahead (m)", (0.1, 100.0), True),
-    "shortcut": ("shortcut waypoints with line of sight on the costmap", None, False),
-    "shortcut_max_cost": ("a shortcut crosses no cell costlier than this", (0, 99), False),
-    "max_waypoint_spacing": ("a shortcut skips to at most this far (m)", (0.5, 100.0), False),
-    "max_iterations": ("A*: give up after this many expansions", (1, 100_000_000), False),
-    "max_planning_time": ("A*: give up after this long (wall s)", (0.001, 600.0), False),
-}
 NODE_PARAMETERS = {   # the node's own (not NavConfig's): name -> (default, description, range)
     "odom_timeout": (2.0, "wall s without /odom, while a goal is active, that mean localization is lost",
                      (0.3, 600.0)),

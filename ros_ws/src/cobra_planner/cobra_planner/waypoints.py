@@ -8,8 +8,8 @@ Paper Fig. 4a: the path is cut into contiguous waypoints one block apart. Here
   than ``max_spacing``;
 - ``with_headings`` gives each waypoint the heading of the path leaving it (the goal keeps
   the goal pose's yaw): the local policy's goal is a pose.
-``Route`` follows the result: it advances within ``tolerance`` (the goal: ``goal_tolerance``)
-or once the robot is past the waypoint along the path (not the goal),
+``Route`` follows the result: it advances within ``tolerance`` (the goal: ``goal_tolerance``),
+with ``pass_beyond`` also once the robot is past the waypoint along the path (not the goal),
 measures how far the robot is from the path still ahead, and the distance left, and
 ``Route.target`` gives the pose to steer to: the waypoint, or, where a wall hides it from the
 robot, the farthest point of the path to it still in view.
@@ -94,10 +94,11 @@ def distance_to_polyline(p, poly: np.ndarray) -> float:
 class Route:
     """Waypoints (n, 3) and the path they came from (m, 2), followed from ``index``."""
 
-    def __init__(self, waypoints: np.ndarray, path: np.ndarray, tolerance: float, goal_tolerance: float):
+    def __init__(self, waypoints: np.ndarray, path: np.ndarray, tolerance: float, goal_tolerance: float,
+                 pass_beyond: bool = False):
         self.waypoints = np.asarray(waypoints, float)
         self.path = np.asarray(path, float)
-        self.tolerance, self.goal_tolerance = tolerance, goal_tolerance
+        self.tolerance, self.goal_tolerance, self.pass_beyond = tolerance, goal_tolerance, bool(pass_beyond)
         self.index = 0
         self.reached = False
         self.passed: list[tuple[float, float]] = []
@@ -107,13 +108,14 @@ class Route:
         return tuple(float(v) for v in self.waypoints[self.index])
 
     def update(self, x: float, y: float) -> bool:
-        """Advance past every waypoint within tolerance, and past every waypoint but the goal
-        that the robot has passed along the path (``beyond``); True once the goal is reached."""
+        """Advance past every waypoint within tolerance, and with ``pass_beyond`` past every
+        waypoint but the goal that the robot is past along the path (``beyond``); True once
+        the goal is reached."""
         while not self.reached:
             wx, wy, _ = self.waypoints[self.index]
             last = self.index == len(self.waypoints) - 1
             if math.hypot(wx - x, wy - y) > (self.goal_tolerance if last else self.tolerance) \
-                    and (last or not self.beyond(x, y)):
+                    and (last or not self.pass_beyond or not self.beyond(x, y)):
                 break
             self.passed.append((float(wx), float(wy)))
             if last:

@@ -13,9 +13,14 @@ planner:
     cost_weight: 3.0           # step cost = length (1 + w cost / 100): a cost-100 detour is worth 4x
     unknown_cost: -1           # -1: unknown cells are lethal (Nav2 allow_unknown: false)
     plan_tolerance: 1.0        # m: a lethal start/goal moves to the nearest passable cell this near
-    waypoint_tolerance: 1.0    # m: advance to the next waypoint within this distance (or once past it along the path)
+    waypoint_tolerance: 1.0    # m: advance to the next waypoint within this distance
     goal_tolerance: 0.5        # m: the goal is reached within this distance
     replan_distance: 3.0       # m: replan when the robot is this far from the path ahead
+    # Also pass a waypoint the robot is past along the path (the goal still needs its
+    # tolerance). Off: on the plain caves 0-24 it cost decSAC 2 arrivals (wall corners after a
+    # replan); on cave floors with descents robots slid past their waypoint and turned back up
+    # the slope for good without it (results/cave_patches/README.md).
+    pass_beyond: false
     shortcut: true
     shortcut_max_cost: 60
     max_waypoint_spacing: 8.0  # m: two blocks

@@ -1,3 +1,4 @@
+import pytest
 import numpy as np
 
 from cobra_planner.costmap import LETHAL, Costmap
@@ -157,3 +158,13 @@ def test_a_waypoint_hidden_behind_the_wall_end_gives_the_farthest_path_point_in_
     assert any(np.hypot(*(nav.route.path - (tx, ty)).T) < 1e-9)                     # a point of the path
     (tx, ty, _), _ = nav.update(19.0, 17.5)                 # in the gap: the waypoint is in view
     assert (tx, ty) == (wx, wy)
+
+
+def test_planner_parameters_are_checked_against_their_ranges():
+    from cobra_planner.navigator import PARAMETERS, check_parameters
+    assert set(PARAMETERS) == set(NavConfig.__dataclass_fields__)        # the node's parameters are NavConfig's
+    assert check_parameters({"pass_beyond": True, "waypoint_tolerance": 2}).pass_beyond is True
+    for bad, match in (({"waypoint_tolerance": -1.0}, "outside"), ({"pass_beyond": 1}, "expected a bool"),
+                       ({"pass_beyon": True}, "unknown planner parameter"), ({"grid": "hex"}, "grid")):
+        with pytest.raises(ValueError, match=match):
+            check_parameters(bad)

@@ -47,13 +47,15 @@ def test_route_advances_and_measures_deviation():
 
 
 def test_a_robot_carried_past_a_waypoint_goes_on_to_the_next_but_the_goal_needs_its_tolerance():
-    """A robot 1.5 m beside the path (outside the 1 m tolerance) advances once the path point
-    nearest to it lies past the waypoint, not before; the goal is reached only within its own
-    tolerance. On a cave floor with descents a robot slid past its waypoint and turned back
+    """With pass_beyond, a robot 1.5 m beside the path (outside the 1 m tolerance) advances once
+    the path point nearest to it lies past the waypoint, not before; the goal is reached only
+    within its own tolerance. On a cave floor with descents a robot slid past its waypoint and turned back
     uphill to it for good (results/cave_patches/README.md)."""
     path = np.column_stack([np.linspace(0, 12, 25), np.zeros(25)])
     wps = with_headings(np.array([[4.0, 0.0], [8.0, 0.0], [12.0, 0.0]]), (0, 0), 0.0)
-    route = Route(wps, path, tolerance=1.0, goal_tolerance=0.5)
+    plain = Route(wps, path, tolerance=1.0, goal_tolerance=0.5)
+    assert not plain.update(4.6, 1.5) and plain.index == 0          # without pass_beyond: tolerance only
+    route = Route(wps, path, tolerance=1.0, goal_tolerance=0.5, pass_beyond=True)
     assert not route.update(3.8, 1.5) and route.index == 0          # beside it, not past it
     assert not route.update(4.0, 1.5) and route.index == 0          # level with it
     assert not route.update(4.6, 1.5) and route.index == 1 and route.passed == [(4.0, 0.0)]
@@ -62,7 +64,7 @@ def test_a_robot_carried_past_a_waypoint_goes_on_to_the_next_but_the_goal_needs_
     # a path that turns: a robot that cuts the corner goes on to the waypoint after it
     path = np.vstack([np.column_stack([np.linspace(0, 4, 9), np.zeros(9)]),
                       np.column_stack([np.full(8, 4.0), np.linspace(0.5, 4, 8)])])
-    route = Route(with_headings(np.array([[4.0, 0.0], [4.0, 4.0]]), (0, 0), 0.0), path, 1.0, 0.5)
+    route = Route(with_headings(np.array([[4.0, 0.0], [4.0, 4.0]]), (0, 0), 0.0), path, 1.0, 0.5, True)
     assert not route.update(3.2, 1.5) and route.index == 1
 
 

@@ -88,7 +88,7 @@ class CaveRun:
 class InProcessStack:
     """The four nodes' cores on one cave, stepped in lockstep (module docstring)."""
 
-    def __init__(self, cave_seed: int, policy: str, start: tuple, goal: tuple):
+    def __init__(self, cave_seed: int, policy: str, start: tuple, goal: tuple, planner: dict | None = None):
         from cobra_joint_ctrl.joint_ctrl import JointCtrl
         from cobra_joint_ctrl.pid import JointPID, load_gains
         from cobra_local_nav.local_nav import LocalNav
@@ -106,7 +106,7 @@ class InProcessStack:
         self.cave_seed, self.policy_name = cave_seed, policy
         self.sim.reset(float(start[0]), float(start[1]), 0.0)
         self.tick_ns = int(round(self.sim.control_dt * 1e9))
-        nav_p = node_parameters("cobra_planner", "planner", "planner.yaml")
+        nav_p = {**node_parameters("cobra_planner", "planner", "planner.yaml"), **(planner or {})}
         self.nav = Navigator(NavConfig(**nav_p))
         grid = self.world.traversability_grid()
         self.nav.set_map(Costmap.from_occupancy(grid["resolution"], grid["origin"], grid["width"],
@@ -206,14 +206,15 @@ class InProcessStack:
 
 
 def run_job(job: tuple) -> dict:
-    """One (cave_seed, method, time_limit) run in a worker process: its summary, trajectory,
-    gait selection and first plan (for the report's figures)."""
-    cave_seed, method, time_limit = job
+    """One (cave_seed, method, time_limit[, planner]) run in a worker process: its summary,
+    trajectory, gait selection and first plan (for the report's figures). ``planner``: planner
+    parameters in place of config/planner.yaml's (evaluate.py caves --planner-param)."""
+    cave_seed, method, time_limit, *planner = job
     import torch
     torch.set_num_threads(1)
     from cobra_sim.worlds import make_world
     start, goal = corners(make_world("cave", "T1", cave_seed))
-    run = InProcessStack(cave_seed, method, start, goal).run(time_limit)
+    run = InProcessStack(cave_seed, method, start, goal, planner[0] if planner else None).run(time_limit)
     return {**run.summary(), "diverged": run.diverged, "replans": run.replans, "start": list(start),
             "goal": list(goal), "trajectory": run.trajectory, "selection": run.selection, "plan": run.plan}
 
