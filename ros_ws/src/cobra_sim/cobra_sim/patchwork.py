@@ -15,9 +15,9 @@ borders. With ``goal: downhill`` the goal lies down the axis, so an episode cros
 Friction cannot vary inside one MuJoCo geom, so the model (cobra_sim.model) builds one
 heightfield geom per patch, with its kind's friction; their border samples are shared.
 
-A cave floor may take patches too (worlds.yaml ``cave.patches``, ``make_cave_patches``): level
-patches of curriculum kinds, each with its kind's noise and friction, laid over the cave's own
-floor, so that the cave test meets more than one terrain.
+A cave floor may take a patchwork too (worlds.yaml ``cave.patches``, ``make_cave_patches``): the
+same stripes, the columns of patches falling along +x, laid over the cave's own floor, so that
+the cave test meets more than one terrain.
 
 ``Patches.kind_at(x, y)`` names the curriculum terrain under a point: what a per-patch oracle
 (a scripted switcher that knows the patch) reads, and what the Adaptors must infer by touch.
@@ -100,7 +100,7 @@ def _striped(spec: dict, curriculum: dict, cell: float, shape: tuple[int, int], 
     """(heights, grid, falls) of a field of ``shape`` samples (along the downhill axis, across it)
     cut into patches ``per`` samples across (the last ones cut short by the edge). The rows of
     patches across the axis are the stripes: ``falls[s]`` whether stripe s descends (all of it
-    one descent kind, at its tilt), else each patch a level kind; ``grid`` [stripe, across] the
+    one descent kind, at its tilt or at ``spec``'s ``tilt_deg``), else each patch a level kind; ``grid`` [stripe, across] the
     index into ``kinds`` of each patch. Heights fall along the axis by the stripes' slopes (the
     profile, kinks rounded over ``blend``) and carry each kind's noise, blended at the borders."""
     n_along, n_across = shape
