@@ -135,7 +135,7 @@ def test_record_writes_every_contract_topic_and_the_scene(tmp_path):
     from cobra_bringup.stack_runner import CONTRACT_TOPICS
     from cobra_viz.scene import SCENE_TOPICS
     assert topics == {**CONTRACT_TOPICS, **SCENE_TOPICS}
-    assert all(counts[t] > 0 for t in topics), counts
+    assert not [t for t in topics if counts[t] == 0], counts          # names the empty ones
     assert counts["/joint_states"] >= 250            # 100 Hz over 3 s of sim time
     # a stock MCAP reader (the mcap package) finds the scene with its schema, and it decodes
     from mcap.reader import make_reader
