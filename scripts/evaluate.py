@@ -58,7 +58,6 @@ MIXING = ["adaptive", "sac", "adaptive_softmax"]
 # Fig. 10's methods, and residual_T1 (/local_nav's default before sac, the fastest in the caves then)
 CAVES = ["rj", "cpg", "dr", "sac", "adaptive", "scripted_sidewinding", "residual_T1"]
 DEFAULT_CAVES_OUT = ROOT / "results" / "caves"
-CAVE_ORACLES = ["oracle", "oracle_joint"]     # cobra_bringup.evaluation.caves.ORACLES: patched caves only
 
 
 def speed_or_tactile(args) -> int:
@@ -139,14 +138,16 @@ def planner_params(p, specs) -> dict:
 
 def caves(p, args) -> int:
     """Each method from one corner of each cave to the opposite one (cobra_bringup.evaluation.caves)."""
-    methods = args.methods or CAVES
-    bad = [m for m in methods if m not in SCRIPTED + LEARNED + CAVE_ORACLES or m == "adaptive_softmax"]
-    if bad:        # a cave run is /local_nav's policy; the softmax ablation is not one of its names
-        p.error(f"--methods: {bad} are not cave methods (/local_nav policies, or the oracles on patched caves); "
-                f"choose from {SCRIPTED + LEARNED[:-1] + CAVE_ORACLES}")
     if not 1 <= args.workers <= 64 or not 1.0 <= args.time_limit <= 36_000 or min(args.cave_seeds or [0]) < 0:
         p.error("--workers in 1..64, --time-limit in 1..36000 sim s, --cave-seeds >= 0")
     bootstrap()
+    from cobra_bringup.evaluation.caves import ORACLES
+    oracles = list(ORACLES)
+    methods = args.methods or CAVES
+    bad = [m for m in methods if m not in SCRIPTED + LEARNED + oracles or m == "adaptive_softmax"]
+    if bad:        # a cave run is /local_nav's policy; the softmax ablation is not one of its names
+        p.error(f"--methods: {bad} are not cave methods (/local_nav policies, or the oracles on patched caves); "
+                f"choose from {SCRIPTED + LEARNED[:-1] + oracles}")
     from cobra_sim.worlds import seed_list
     args.cave_seeds = args.cave_seeds or seed_list("cave_eval")
     use_policies(p, args.policy)
@@ -156,12 +157,12 @@ def caves(p, args) -> int:
     from cobra_bringup.evaluation.caves import run_job, write_run
     from cobra_local_nav.policy_registry import PolicyError, make_policy
     from cobra_sim.worlds import world_config
-    if set(methods) & set(CAVE_ORACLES) and "patches" not in world_config()["cave"]:
-        p.error(f"--methods {CAVE_ORACLES}: the per-patch oracles need cave floors with patches (worlds.yaml "
+    if set(methods) & set(oracles) and "patches" not in world_config()["cave"]:
+        p.error(f"--methods {oracles}: the per-patch oracles need cave floors with patches (worlds.yaml "
                 "cave.patches; e.g. COBRA_WORLDS=results/cave_patches/worlds_draft.yaml)")
     for m in methods:                          # refuse an unloadable policy before the runs
         try:
-            make_policy("adaptive" if m in CAVE_ORACLES else m)
+            make_policy("adaptive" if m in oracles else m)
         except PolicyError as exc:
             p.error(f"--methods {m}: {exc}")
     planner = planner_params(p, args.planner_param)

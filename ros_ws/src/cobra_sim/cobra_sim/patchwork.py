@@ -163,13 +163,11 @@ def make_patchwork(name: str, preset: dict, curriculum: dict, cell: float, size:
     ``curriculum``: worlds.yaml's terrains (the kinds); ``layers_fn(shape, cell, layers, rng)``:
     worlds._layers. ParamError for a preset that does not fit."""
     patch, n = float(preset["patch"]), int(round(size / cell)) + 1
-    per = patch / cell
-    if abs(per - round(per)) > 1e-6 or abs(size / patch - round(size / patch)) > 1e-6:
-        raise ParamError(f"terrain {name}: patch {patch} m must be a whole number of cells ({cell} m) and "
-                         f"divide the field ({size} m)")
+    per = _whole_cells(f"terrain {name}", patch, cell)
+    if abs(size / patch - round(size / patch)) > 1e-6:
+        raise ParamError(f"terrain {name}: patch {patch} m must divide the field ({size} m)")
     level, descent, kinds = _check_kinds(f"terrain {name}", preset, curriculum)
-    heights, grid, falls = _striped(preset, curriculum, cell, (n, n), int(round(per)), level, descent, kinds, rng,
-                                    layers_fn)
+    heights, grid, falls = _striped(preset, curriculum, cell, (n, n), per, level, descent, kinds, rng, layers_fn)
     # orient: the stripe axis runs along one of +x, -x, +y, -y (axis-aligned, so that every
     # patch is a rectangle of samples: a heightfield geom of its own)
     turn = int(rng.integers(4))
