@@ -138,6 +138,7 @@ def test_evaluate_mixing_reports_one_hot_adaptors():
     assert out.returncode == 0, out.stderr
     cell = json.loads(out.stdout)["mixing"]["adaptive"]["P1"]
     assert cell["entropy_over_log_m"] == 0.0 and cell["max_weight"] == 1.0 and cell["n"] == 1
+    assert len(cell["returns"]) == 1 and cell["returns"][0] == cell["return"]    # each episode's: paired
     bad = run_script("evaluate.py", "mixing", "--methods", "M1")
     assert bad.returncode == 2 and "the Adaptors" in bad.stderr
 

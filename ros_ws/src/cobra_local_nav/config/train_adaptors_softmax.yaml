@@ -1,14 +1,18 @@
 # The softmax ablation of phase 2 (paper section 3.3): each joint's target is a softmax-
 # weighted mixture of the six gaits' channels, the 66 logits a continuous SAC action (the
 # state and taxels flattened into an MLP). The paper reports it drifts to the average gait.
+# Since session 35 over the library of the shipped `adaptive`, with a fresh training field per
+# episode: the shipped `adaptive_softmax` is this run (results/adaptors_patch4/softmax_B4/), so
+# that the one-hot vs softmax claim compares Adaptors over the same gaits. Until then: M1-M6 on
+# terrain_seed 0 (results/adaptors_M1M6_softmax/policy/config.yaml).
 # Keys: cobra_local_nav.learning.trainer.TrainConfig (an unknown key is an error).
 env:
   id: CobraAdaptive-v0
   kwargs:
     terrain: [P1, P2, P3, P4, P5, P6]   # worlds.yaml adaptation_terrains: not T1-T8
-    terrain_seed: 0
     episode_time: 30.0
     mixing: softmax
+    library: [residual_T1, residual_T2, sidewave_T3, residual_T4, wave_T5, residual_T6]   # the shipped adaptive's (NEXT_LIBRARY)
 train:
   algo: sac
   total_steps: 16000

@@ -73,7 +73,8 @@ def cell(job: tuple) -> tuple:
 def mixing_cell(job: tuple) -> tuple:
     """(method, terrain, stats) of the Adaptors' gait weights: per step and joint, the
     entropy of the weights over the m gaits (in units of log m: 0 is one gait, 1 the average
-    gait) and the largest weight, with the return."""
+    gait) and the largest weight, with the mean return and each episode's (``returns``, in the
+    order of ``seeds``: paired with every other cell on the same episodes)."""
     method, terrain, seeds, *_ = job
     import numpy as np
     import torch
@@ -91,7 +92,8 @@ def mixing_cell(job: tuple) -> tuple:
     w = np.stack(weights)                                       # (steps, m, n)
     entropy = -(w * np.log(np.clip(w, 1e-12, 1.0))).sum(1) / np.log(w.shape[1])
     return method, terrain, {"entropy_over_log_m": float(entropy.mean()), "max_weight": float(w.max(1).mean()),
-                             "return": float(np.mean([e["return"] for e in eps])), "n": len(seeds)}
+                             "return": float(np.mean([e["return"] for e in eps])), "n": len(seeds),
+                             "returns": [float(e["return"]) for e in eps]}
 
 
 TOUCH_KEYS = ("tactile", "tactile_force")    # what the skin says: the taxels, and the links' forces from them
