@@ -22,7 +22,8 @@ held-out test seeds 20000.. of the manifests). Cells run in parallel processes (
 --json prints {"returns": {METHOD: {TERRAIN: {"mean": x, "std": x, "n": n}}}}; otherwise a
 markdown table. ``mixing`` measures how far the Adaptors' gait weights are from one gait per
 joint (one-hot: entropy 0) toward the average gait (entropy log m), the paper's softmax
-ablation ({"mixing": {METHOD: {TERRAIN: {"entropy_over_log_m", "max_weight", "return", "n"}}}}).
+ablation ({"mixing": {METHOD: {TERRAIN: {"entropy_over_log_m", "max_weight", "return", "n", "returns"}}}},
+returns in episode order).
 ``touch`` runs the Adaptors on the same episodes as they are and with the taxel history replaced by
 its mean ({"touch": {METHOD: {TERRAIN: {"as_is", "mean_touch"}}}}, returns in episode order).
 Returns are on the 0.5 s policy step (RJ's 0.1 s steps: r1 weighted by 0.2). ``caves`` runs each
@@ -373,7 +374,7 @@ def main(argv=None) -> int:
     if args.what == "mixing":
         if args.json:
             print(json.dumps({"mixing": results, "seeds": [seeds[0][1], seeds[-1][1]],
-                              "terrain_seeds": list(terrain_seeds)}, indent=1))
+                              "terrain_seeds": list(terrain_seeds), "episodes": seeds}, indent=1))
         else:
             print(mixing_table(results, methods, args.terrains))
         return 0

@@ -1,19 +1,29 @@
-"""Two policies on the same episodes, from evaluate.py touch --json files: A - B as they are, a P
-and pooled over every P (paired, ± standard error, z), and A / B pooled:
+"""Two policies on the same episodes, from evaluate.py touch --json or mixing --json files (either
+kind for A and for B): A - B as they are, a P and pooled over every P (paired, ± standard error,
+z), and A / B pooled:
 
     .venv/bin/python results/adaptors_patch4/pair_touch.py A.json:METHOD B.json:METHOD
+
+A mixing file written before session 35 has no "episodes": they are rebuilt from its seeds as
+evaluate.py ran them (episodes.episode_pairs).
 """
 import json
 import sys
 from pathlib import Path
 
-from cobra_local_nav.learning.episodes import paired
+from cobra_local_nav.learning.episodes import episode_pairs, paired
 
 
 def load(spec: str):
+    """({P: {"as_is": returns in episode order}}, the episodes) of METHOD in a touch or mixing file."""
     path, method = spec.rsplit(":", 1)
     data = json.loads(Path(path).read_text())
-    return data["touch"][method], data["episodes"]
+    if "touch" in data:
+        return data["touch"][method], data["episodes"]
+    cells = data["mixing"][method]
+    n = {c["n"] for c in cells.values()}.pop()
+    episodes = data.get("episodes") or episode_pairs(data["seeds"][0], n, tuple(data["terrain_seeds"]))
+    return {t: {"as_is": c["returns"]} for t, c in cells.items()}, [list(e) for e in episodes]
 
 
 (a, eps_a), (b, eps_b) = (load(s) for s in sys.argv[1:3])

@@ -179,3 +179,35 @@ def test_the_majority_vote_puts_every_joint_on_the_gait_most_joints_chose():
         assert got.tolist() == [want] * len(calls)           # a tie goes to the first joint's gait
     vote.reset()
     assert inner.resets == 1
+
+
+def test_the_switch_with_a_rough_gait_takes_it_on_a_tilt_that_swings_and_not_on_the_level():
+    from cobra_local_nav.learning.oracle import TiltSwitch, tilt_switch
+    env = TiltedBody()
+    switch = TiltSwitch(tilted=4, level=5, threshold_deg=15.0, smoothing=0.0, rough=3, roughness_deg=5.0,
+                        roughness_smoothing=0.0)                  # roughness: |tilt - last tilt| as it is
+    seen = []
+    for deg in (20.0, 20.0, 30.0, 20.0, 20.0, 0.0, 20.0):
+        env.deg = deg
+        seen.append(int(switch(env, None)[0]))
+    # steady at 20: tilted; a swing of 10 degrees: rough while it lasts; level ground stays level
+    # whatever its swing (20 to 0); back at 20 after a swing of 20: rough
+    assert seen == [4, 4, 3, 3, 4, 5, 3]
+    switch.reset()
+    env.deg = 20.0
+    assert switch(env, None)[0] == 4                  # no memory of the swings
+    smoothed = TiltSwitch(tilted=4, level=5, threshold_deg=15.0, smoothing=0.0, rough=3, roughness_deg=5.0,
+                          roughness_smoothing=0.5)
+    seen = []
+    for deg in (20.0, 30.0, 30.0, 30.0):              # roughness 0, 5, 2.5, 1.25: never past 5
+        env.deg = deg
+        seen.append(int(smoothed(env, None)[0]))
+    assert seen == [4, 4, 4, 4]
+    names = ["a", "b", "c", "d"]
+    assert tilt_switch(names, "a", "b", rough="c", roughness_deg=2.0).rough == 2
+    assert tilt_switch(names, "a", "b").rough is None
+    with pytest.raises(ValueError, match="rough gait 'z'"):
+        tilt_switch(names, "a", "b", rough="z", roughness_deg=2.0)
+    for bad in ({"rough": 3}, {"roughness_deg": 2.0}, {"rough": 3, "roughness_deg": 2.0, "roughness_smoothing": 1.0}):
+        with pytest.raises(ValueError, match="roughness"):
+            TiltSwitch(0, 1, **bad)

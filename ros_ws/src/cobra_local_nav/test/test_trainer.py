@@ -66,7 +66,13 @@ def test_the_tilt_switch_warmup_and_its_switch_are_checked():
     cfg = TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "bc_updates": 5, "bc_weight": 0.5,
                                  "switch": {"threshold_deg": 20.0}})
     assert cfg.switch == {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 20.0, "smoothing": 0.5,
-                          "source": "body", "hysteresis_deg": 0.0, "dwell_steps": 1, "consensus_deg": 0.0, "reach": 0}
+                          "source": "body", "hysteresis_deg": 0.0, "dwell_steps": 1, "consensus_deg": 0.0, "reach": 0,
+                          "rough": None, "roughness_deg": 0.0, "roughness_smoothing": 0.9}
+    rough = TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch",
+                                   "switch": {"rough": "sidewave_T3", "roughness_deg": 1.6}})
+    assert rough.switch["rough"] == "sidewave_T3"                # a third gait, by name (checked by the worker)
+    with pytest.raises(ValueError, match="roughness_deg"):
+        TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "switch": {"rough": "sidewave_T3"}})
     skin = TrainConfig.from_dict({"algo": "discrete_sac", "warmup": "tilt_switch", "switch": {"source": "skin"}})
     assert skin.switch["source"] == "skin"
     with pytest.raises(ValueError, match="source one of"):

@@ -125,7 +125,8 @@ def body_tilt(points: np.ndarray) -> float:
 
 
 TILT_SWITCH = {"tilted": "wave_T5", "level": "residual_T6", "threshold_deg": 15.0, "smoothing": 0.5,
-               "source": "body", "hysteresis_deg": 0.0, "dwell_steps": 1, "consensus_deg": 0.0, "reach": 0}
+               "source": "body", "hysteresis_deg": 0.0, "dwell_steps": 1, "consensus_deg": 0.0, "reach": 0,
+               "rough": None, "roughness_deg": 0.0, "roughness_smoothing": 0.9}
 # draft 2's switch (results/terrain_design/patchwork/adhoc/README.md): rolling on slopes, sidewinding elsewhere
 SKIN_SWITCH = {**TILT_SWITCH, "threshold_deg": 11.0, "source": "skin"}
 # the same gaits on the skin's slope (results/adaptors_skin_switch/README.md: threshold chosen on fields 200000..)
@@ -136,14 +137,17 @@ SOURCES = ("body", "skin", "skin_joint")
 
 def tilt_switch(names, tilted: str, level: str, threshold_deg: float = 15.0, smoothing: float = 0.5,
                 source: str = "body", hysteresis_deg: float = 0.0, dwell_steps: int = 1,
-                consensus_deg: float = 0.0, reach: int = 0) -> "TiltSwitch":
-    """A TiltSwitch with its two gaits given by name among the library's ``names`` (in order)."""
+                consensus_deg: float = 0.0, reach: int = 0, rough: str | None = None,
+                roughness_deg: float = 0.0, roughness_smoothing: float = 0.9) -> "TiltSwitch":
+    """A TiltSwitch with its gaits (two, or three with ``rough``) given by name among the
+    library's ``names`` (in order)."""
     names = list(names)
-    for key, gait in (("tilted", tilted), ("level", level)):
-        if gait not in names:
+    for key, gait in (("tilted", tilted), ("level", level), ("rough", rough)):
+        if gait is not None and gait not in names:
             raise ValueError(f"tilt switch: the {key} gait {gait!r} is not in the env's library {names}")
     return TiltSwitch(names.index(tilted), names.index(level), threshold_deg, smoothing, source, hysteresis_deg,
-                      dwell_steps, consensus_deg, reach)
+                      dwell_steps, consensus_deg, reach, None if rough is None else names.index(rough), roughness_deg,
+                      roughness_smoothing)
 
 
 def skin_tilt(env, per_joint: bool = False, reach: int = 0):
@@ -167,8 +171,12 @@ class TiltSwitch:
     gait ``level``. ``source`` says whose tilt: ``body``, body_tilt of the link positions
     (proprioception); ``skin``, skin_tilt (touch; a step that felt nothing keeps the last
     tilt); ``skin_joint``, each joint on its own two links' skin_tilt (what one decSAC Adaptor
-    reads). With ``hysteresis_deg`` h > 0 a joint turns to ``tilted`` only past threshold + h and
-    back only below threshold - h (it keeps its gait between). With ``dwell_steps`` n > 1 a joint
+    reads). With ``rough`` (a third gait) and ``roughness_deg`` r > 0, a joint called to
+    ``tilted`` takes ``rough`` instead while its roughness exceeds r: the change of its tilt from
+    one policy step to the next, |tilt - last tilt|, smoothed by ``roughness_smoothing`` (a
+    smooth descent's force leans the same way step after step, a ridged one's swings; screened
+    and dropped: results/adaptors_patch4/rough_screen/). With ``hysteresis_deg`` h > 0 a joint
+    turns to ``tilted`` only past threshold + h and back only below threshold - h (it keeps its gait between). With ``dwell_steps`` n > 1 a joint
     changes its gait only once the other one has been called for n policy steps in a row (a call
     that flips back restarts the count). With ``consensus_deg`` c > 0 every joint's threshold
     leans by c toward the body's majority, threshold - c (2 f - 1), with f the fraction of joints
@@ -180,7 +188,13 @@ class TiltSwitch:
 
     def __init__(self, tilted: int, level: int, threshold_deg: float = 15.0, smoothing: float = 0.5,
                  source: str = "body", hysteresis_deg: float = 0.0, dwell_steps: int = 1,
-                 consensus_deg: float = 0.0, reach: int = 0):
+                 consensus_deg: float = 0.0, reach: int = 0, rough: int | None = None, roughness_deg: float = 0.0,
+                 roughness_smoothing: float = 0.9):
+        if ((rough is None) != (roughness_deg == 0.0) or not 0.0 <= roughness_deg < 90.0
+                or not 0.0 <= roughness_smoothing < 1.0):
+            raise ValueError(f"tilt switch: rough (a third gait) and roughness_deg in (0, 90) come together, "
+                             f"and roughness_smoothing is in [0, 1), got {rough!r}, {roughness_deg!r} and "
+                             f"{roughness_smoothing!r}")
         if (not 0.0 < threshold_deg < 90.0 or not 0.0 <= smoothing < 1.0 or source not in SOURCES
                 or not 0.0 <= hysteresis_deg < threshold_deg or isinstance(dwell_steps, bool)
                 or not isinstance(dwell_steps, int) or dwell_steps < 1
@@ -196,10 +210,13 @@ class TiltSwitch:
         self.tilted, self.level, self.threshold, self.smoothing = int(tilted), int(level), threshold_deg, smoothing
         self.source, self.hysteresis, self.dwell = source, float(hysteresis_deg), dwell_steps
         self.consensus, self.reach = float(consensus_deg), reach
-        self.tilt = self.rolling = self.called = self.streak = None
+        self.rough, self.roughness_deg = (None if rough is None else int(rough)), float(roughness_deg)
+        self.roughness_smoothing = float(roughness_smoothing)
+        self.reset()
 
     def reset(self) -> None:
         self.tilt = self.rolling = self.called = self.streak = None
+        self.last = self.roughness = None           # the last raw tilt, the smoothed |change| (rough only)
 
     def __call__(self, env, obs) -> np.ndarray:
         sim = env.unwrapped.sim
@@ -215,6 +232,13 @@ class TiltSwitch:
         else:
             felt = np.isfinite(tilt)
             self.tilt[felt] = self.smoothing * self.tilt[felt] + (1.0 - self.smoothing) * tilt[felt]
+        if self.rough is not None:
+            if self.roughness is None:
+                self.roughness, self.last = np.zeros(sim.n_joints), np.full(sim.n_joints, np.nan)
+            both = np.isfinite(tilt) & np.isfinite(self.last)
+            s = self.roughness_smoothing
+            self.roughness[both] = s * self.roughness[both] + (1.0 - s) * np.abs(tilt[both] - self.last[both])
+            self.last = np.where(np.isfinite(tilt), tilt, self.last)
         threshold = self.threshold
         if self.consensus and self.rolling is not None:         # lean toward the body's majority
             threshold = self.threshold - self.consensus * (2.0 * self.rolling.mean() - 1.0)
@@ -231,7 +255,9 @@ class TiltSwitch:
             turn = self.streak >= self.dwell
             self.rolling = np.where(turn, call, self.rolling)
             self.streak[turn] = 0
-        return np.where(self.rolling, self.tilted, self.level).astype(np.int64)
+        tilted = self.tilted if self.rough is None else np.where(self.roughness > self.roughness_deg, self.rough,
+                                                                 self.tilted)
+        return np.where(self.rolling, tilted, self.level).astype(np.int64)
 
 
 class FlipErrors:

@@ -124,7 +124,8 @@ class TrainConfig:
         if cfg.warmup == "tilt_switch":
             from cobra_local_nav.learning.oracle import TiltSwitch
             # every kwarg's range, TiltSwitch's own check (the gaits, by name: by the worker)
-            TiltSwitch(0, 1, **{k: v for k, v in cfg.switch.items() if k not in ("tilted", "level")})
+            TiltSwitch(0, 1, **{k: v for k, v in cfg.switch.items() if k not in ("tilted", "level", "rough")},
+                       rough=2 if cfg.switch.get("rough") is not None else None)
         if cfg.exploration not in ("white", "pink", "red"):
             raise ValueError(f"training config: exploration must be white, pink or red, got {cfg.exploration!r}")
         if not 0.0 <= cfg.compact_mb <= 10.0:
