@@ -31,8 +31,9 @@ method across each cave through the stack's cores in process (cobra_bringup.eval
 {"runs": [{"cave_seed", "method", "success", "time_s", "path_m", "falls"}]}); ``all`` runs every
 step and writes REPORT.md (cobra_bringup.evaluation.run_all, README "Evaluation"). ``--policy NAME=DIR``
 (generalization, mixing, touch, caves) runs the policy folder DIR (a run's ``policy/``, before or
-instead of shipping it) as NAME, the other methods as shipped; cave runs then go to out/caves
-unless --out says where. ``--wave NAME=RESULT`` (generalization) adds the method NAME: the steered
+instead of shipping it) as NAME, the other methods as shipped. ``caves`` writes each run to out/caves
+unless --out says where (results/caves/ holds the report's runs, which only ``all`` writes: a cave
+run on a draft worlds.yaml or with other planner parameters never lands among them). ``--wave NAME=RESULT`` (generalization) adds the method NAME: the steered
 wave that a CMA-ES search found (``train.py wave``'s result.json; learning/wave_search.py).
 ``patches`` runs, on the patchwork terrains P1.. in the Adaptors' env, each gait of --library
 alone and the per-patch oracle that knows which curriculum terrain each patch is
@@ -58,7 +59,7 @@ SCRIPTED = ["scripted_sidewinding", "scripted_lateral_rolling", "scripted_helica
 MIXING = ["adaptive", "sac", "adaptive_softmax"]
 # Fig. 10's methods, and residual_T1 (/local_nav's default before sac, the fastest in the caves then)
 CAVES = ["rj", "cpg", "dr", "sac", "adaptive", "scripted_sidewinding", "residual_T1"]
-DEFAULT_CAVES_OUT = ROOT / "results" / "caves"
+DEFAULT_CAVES_OUT = ROOT / "out" / "caves"
 
 
 def speed_or_tactile(args) -> int:
@@ -97,8 +98,7 @@ def use_policies(p, specs) -> None:
     import os
     import shutil
     import tempfile
-    from cobra_local_nav.library import POLICIES_ENV, policies_dir
-    shipped = policies_dir()
+    from cobra_local_nav.library import POLICIES_ENV, linked_policies
     chosen = {}
     for spec in specs:
         name, sep, folder = spec.partition("=")
@@ -109,12 +109,7 @@ def use_policies(p, specs) -> None:
     (ROOT / "out").mkdir(exist_ok=True)
     root = Path(tempfile.mkdtemp(prefix="policies_", dir=ROOT / "out"))
     atexit.register(shutil.rmtree, root, ignore_errors=True)       # the links, not what they name
-    for entry in shipped.iterdir():
-        if entry.is_dir() and entry.name not in chosen:
-            (root / entry.name).symlink_to(entry.resolve())
-    for name, folder in chosen.items():
-        (root / name).symlink_to(folder)
-    os.environ[POLICIES_ENV] = str(root)
+    os.environ[POLICIES_ENV] = str(linked_policies(root, chosen))
     print(f"policies: {', '.join(f'{n} from {f}' for n, f in chosen.items())}, the others shipped", file=sys.stderr)
 
 
@@ -152,8 +147,6 @@ def caves(p, args) -> int:
     from cobra_sim.worlds import seed_list
     args.cave_seeds = args.cave_seeds or seed_list("cave_eval")
     use_policies(p, args.policy)
-    if args.policy and args.out == DEFAULT_CAVES_OUT:       # not over the shipped policies' runs
-        args.out = ROOT / "out" / "caves"
     import multiprocessing as mp
     from cobra_bringup.evaluation.caves import run_job, write_run
     from cobra_local_nav.policy_registry import PolicyError, make_policy

@@ -29,11 +29,8 @@ PREMISE = HERE.parent / "terrain_design" / "patchwork" / "premise_40.json"
 def policies_with_ours(tmp: Path) -> Path:
     """A policies folder: links to every shipped policy and to each of this folder's policies/
     (ours in place of a shipped one of the same name)."""
-    from cobra_local_nav.library import policies_dir
-    folders = {f.name: f for f in [*policies_dir().iterdir(), *(HERE / "policies").iterdir()] if f.is_dir()}
-    for name, folder in folders.items():
-        (tmp / name).symlink_to(folder.resolve(), target_is_directory=True)
-    return tmp
+    from cobra_local_nav.library import linked_policies
+    return linked_policies(tmp, {f.name: f for f in (HERE / "policies").iterdir() if f.is_dir()})
 
 
 p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])

@@ -170,6 +170,18 @@ class GaitLibrary:
         self.selection = np.asarray(selection, np.int64).reshape(-1)
 
 
+def linked_policies(root: Path, chosen: dict) -> Path:
+    """Fill the folder ``root`` with a link to every shipped policy and to each of ``chosen``
+    ({name: policy folder}, in place of a shipped one of the same name): a policies folder for
+    COBRA_POLICIES that runs policies not shipped beside the shipped ones. Returns ``root``."""
+    root, chosen = Path(root), {name: Path(folder).resolve() for name, folder in chosen.items()}
+    for entry in policies_dir().iterdir():
+        if entry.is_dir() and entry.name not in chosen:
+            (root / entry.name).symlink_to(entry.resolve(), target_is_directory=True)
+    for name, folder in chosen.items():
+        (root / name).symlink_to(folder, target_is_directory=True)
+    return root
+
 def steered_wave(kwargs: dict, tensors: dict, n: int = N_JOINTS) -> tuple[ResidualWave, np.ndarray]:
     """A policy of action kind ``steered_wave`` (learning.wave_search.export_wave): the steered
     ``base_gait`` with the fixed wave correction ``x`` that a CMA-ES search found, stored as the

@@ -130,6 +130,19 @@ def test_cobra_policies_names_another_policies_folder(tmp_path, monkeypatch):
         library.policies_dir()
 
 
+def test_linked_policies_runs_a_policy_not_shipped_beside_the_shipped_ones(tmp_path, monkeypatch):
+    from cobra_local_nav import library
+    shipped, ours, linked = tmp_path / "shipped", tmp_path / "ours", tmp_path / "linked"
+    for folder in (shipped, ours, linked):
+        folder.mkdir()
+    ship(shipped, "M1", 6, "wave")
+    ship(shipped, "M2", 6, "wave")
+    ship(ours, "M2", 6, "wave")
+    monkeypatch.setenv(library.POLICIES_ENV, str(shipped))
+    assert library.linked_policies(linked, {"M2": ours / "M2", "M7": ours / "M2"}) == linked
+    assert {f.name: f.resolve() for f in linked.iterdir()} == {"M1": shipped / "M1", "M2": ours / "M2",
+                                                              "M7": ours / "M2"}
+
 def test_a_residual_gait_actor_runs_as_its_training_env_does(tmp_path):
     """A residual library gait (action: residual) gives /local_nav the CPG inputs its env
     computed in training: the steered base from the pose and goal, plus the actor's correction."""
