@@ -176,9 +176,9 @@ class TiltSwitch:
     one policy step to the next, |tilt - last tilt|, smoothed by ``roughness_smoothing`` (a
     smooth descent's force leans the same way step after step, a ridged one's swings; screened
     and dropped: results/adaptors_patch4/rough_screen/). With ``hysteresis_deg`` h > 0 a joint
-    turns to ``tilted`` only past threshold + h and back only below threshold - h (it keeps its gait between). With ``dwell_steps`` n > 1 a joint
-    changes its gait only once the other one has been called for n policy steps in a row (a call
-    that flips back restarts the count). With ``consensus_deg`` c > 0 every joint's threshold
+    turns to ``tilted`` only past threshold + h and back only below threshold - h (it keeps its
+    gait between). With ``dwell_steps`` n > 1 a joint changes its gait only once the other one
+    has been called for n policy steps in a row (a call that flips back restarts the count). With ``consensus_deg`` c > 0 every joint's threshold
     leans by c toward the body's majority, threshold - c (2 f - 1), with f the fraction of joints
     on ``tilted`` at the last step (of the others' choices, what the shared CPG bank's one
     frequency, the mean of the joints' gaits' omegas, carries to each joint when the two gaits'
