@@ -190,14 +190,14 @@ def patches(p, args) -> int:
                 "--winners are for generalization")
     bootstrap()
     from cobra_local_nav.library import NEXT_LIBRARY, policies_dir
-    from cobra_sim.worlds import adaptation_terrain_names, seed_range
+    from cobra_sim.worlds import adaptation_terrain_names, patchwork_names, seed_range
     library = args.library or list(NEXT_LIBRARY)
     missing = [g for g in library if not (policies_dir() / g / "manifest.json").is_file()]
     terrains = args.terrains or adaptation_terrain_names()
-    bad = [t for t in terrains if t not in adaptation_terrain_names()]
+    bad = [t for t in terrains if t not in patchwork_names()]
     if missing or bad or not 1 <= args.episodes <= 1000 or not 1 <= args.workers <= 64 or args.seeds < 0:
-        p.error(f"patches: --library gaits must be shipped (not: {missing}), --terrains among "
-                f"{adaptation_terrain_names()} (not: {bad}), --episodes in 1..1000, --workers in 1..64, --seeds >= 0")
+        p.error(f"patches: --library gaits must be shipped (not: {missing}), --terrains among the patchworks "
+                f"{patchwork_names()} (not: {bad}), --episodes in 1..1000, --workers in 1..64, --seeds >= 0")
     import multiprocessing as mp
     import numpy as np
     from cobra_bringup.evaluation.generalization import paired_table, table

@@ -89,6 +89,9 @@ def _check_kinds(what: str, spec: dict, curriculum: dict) -> tuple[list, list, t
     if unknown or not level:
         raise ParamError(f"{what}: patch kinds must be curriculum terrains {list(curriculum)}, "
                          f"with at least one level kind; got level {level}, descent {descent}")
+    nested = [k for k in level + descent if "patch" in curriculum[k]]
+    if nested:
+        raise ParamError(f"{what}: patch kinds must be plain terrains, {nested} are patchworks themselves")
     flat = [k for k in descent if not curriculum[k]["tilt_deg"]]
     if flat:
         raise ParamError(f"{what}: descent kinds need a tilt_deg, {flat} have none")

@@ -128,7 +128,7 @@ def _worlds_schema() -> dict:
     phase2 = {"if": {"required": ["patch"]}, "then": patchwork, "else": terrain}
     return record({
         "cell": number(0.0, 10.0, exclusive_lo=True), "terrain_size": number(0.0, 1000.0, exclusive_lo=True),
-        "terrains": mapping_of(terrain),
+        "terrains": mapping_of(phase2),
         "cave": record({"width": number(0.0, exclusive_lo=True), "height": number(0.0, exclusive_lo=True),
                         "block": number(0.0, exclusive_lo=True), "wall_fill": fraction, "ca_iterations": integer(0, 100),
                         "min_free_fraction": fraction, "wall_height": number(0.0, exclusive_lo=True),
@@ -201,6 +201,13 @@ def adaptation_terrain_names() -> list[str]:
     return list(world_config().get("adaptation_terrains", {}))
 
 
+def patchwork_names() -> list[str]:
+    """The terrains made of patches (cobra_sim.patchwork), where a per-patch oracle exists: the
+    phase-2 P1.. and the held-out T7 and T8."""
+    cfg = world_config()
+    return [n for n, p in {**cfg["terrains"], **cfg.get("adaptation_terrains", {})}.items() if "patch" in p]
+
+
 def check_seed(seed, name: str = "seed") -> int:
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
         raise ParamError(f"{name}: expected a non-negative integer, got {type(seed).__name__} {seed!r}")
@@ -234,7 +241,8 @@ def _layers(shape, cell, layers, rng) -> np.ndarray:
 
 def make_terrain(name: str, seed: int = 0) -> World:
     """Terrain ``name``: a curriculum one (T1..T8) or a phase-2 one (P1..), centred on the
-    world origin."""
+    world origin. A preset with a ``patch`` key (P1.., and the held-out T7 and T8) is a patchwork
+    of the plain curriculum terrains."""
     cfg = world_config()
     presets = {**cfg["terrains"], **cfg.get("adaptation_terrains", {})}
     if name not in presets:

@@ -7,8 +7,8 @@
 # ground: isolated stones or mounds up to amplitude) and step (m: the layer rounded to
 # terraces with risers that high). friction is the ground's sliding friction (it wins over
 # the shell's).
-# T1-T6 train the gait library (one gait each); T7 and T8 are held out for evaluation and
-# mix features that no single T1-T6 has.
+# T1-T6 train the gait library (one gait each); T7 and T8 are held out for evaluation:
+# patchworks of T1-T6 in combinations no training terrain has (below).
 # Each curriculum terrain's measured winner among the scripted gaits is noted beside it, with
 # its paired lead over the runner-up on the held-out fields (40 episodes). T2, T3, T5 and T6
 # were redesigned so that the six have three different best gaits, each ahead by at least 2
@@ -72,20 +72,30 @@ terrains:
     tilt_deg: 0.0
     layers:
       - {amplitude: 0.03, wavelength: 3.0, octaves: 2, ridged: false}
+  # T7 and T8 are held out, as in the paper ("two entirely new test environments beyond the two
+  # training phases"): patchworks (cobra_sim.patchwork) of the curriculum terrains in combinations
+  # that neither phase trains on, so that, as on P1-P6, the best gait changes along an episode and
+  # touch can pay. Until session 36 they were uniform mixtures (rolling hills with fine roughness;
+  # ridges on a 6 degree incline, low friction: results/terrain_design/worlds_before_t7t8_patchwork.yaml),
+  # where no single gait's lead could change along the way, and the Adaptors were level with the
+  # best single gait of the library (0.98 and 0.96x). Chosen by the premise alone (no single gait
+  # of the library within 10 % of the per-patch oracle), on diagnostic fields 200000-200039 among
+  # four drafts (results/terrain_design/t7t8_patchwork/); with 3.2 m patches, or level T2 and T6
+  # between T3 and T5 descents, one gait came within 10 % of the oracle.
   T7:
-    description: "held out: rolling hills covered in fine roughness, medium friction"
-    friction: 0.6
-    tilt_deg: 0.0
-    layers:
-      - {amplitude: 0.40, wavelength: 6.0, octaves: 2, ridged: false}
-      - {amplitude: 0.05, wavelength: 0.6, octaves: 2, ridged: false}
+    description: "held out: patchwork of 4 m patches, smooth ground (T1) and fine roughness (T4) on the level, T3 descents, the goal downhill"
+    patch: 4.0
+    level: [T1, T4]
+    descent: [T3]
+    descent_fraction: 0.5
+    goal: downhill
   T8:
-    description: "held out: ridges on a 6 degree incline, low friction"
-    friction: 0.4
-    tilt_deg: 6.0
-    layers:
-      - {amplitude: 0.15, wavelength: 2.5, octaves: 2, ridged: true}
-
+    description: "held out: patchwork of 8 m patches, fine roughness (T4) and low friction (T6) on the level, T3 and T5 descents, the goal downhill"
+    patch: 8.0
+    level: [T4, T6]
+    descent: [T3, T5]
+    descent_fraction: 0.5
+    goal: downhill
 
 # Phase 2 (the tactile Adaptors) trains on these (paper section 3.3: "multiple new terrains not
 # in the curriculum"): patchworks of the curriculum terrains (cobra_sim.patchwork), 4 m patches,

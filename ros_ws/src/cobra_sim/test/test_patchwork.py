@@ -75,6 +75,12 @@ def test_a_patchwork_that_does_not_fit_is_refused(phase2):
     phase2({"X1": {**MIXED, "descent": ["T1"]}})
     with pytest.raises(ParamError, match="tilt_deg"):
         worlds.make_terrain("X1")
+    phase2({"X1": MIXED, "X2": {**MIXED, "level": ["T1", "X1"]}})
+    with pytest.raises(ParamError, match="curriculum terrains"):
+        worlds.make_terrain("X2")            # a phase-2 patchwork is no curriculum kind
+    phase2({"X1": {**MIXED, "level": ["T1", "T7"]}})
+    with pytest.raises(ParamError, match=r"\['T7'\] are patchworks themselves"):
+        worlds.make_terrain("X1")            # nor is a held-out one
     phase2({"X1": {**MIXED, "frction": 0.5}})
     with pytest.raises(ConfigError, match="frction"):
         worlds.make_terrain("X1")

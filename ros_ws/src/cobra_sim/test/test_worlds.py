@@ -30,6 +30,19 @@ def test_presets_have_their_character():
     assert len({w.friction for w in t.values()}) >= 3
 
 
+def test_held_out_T7_and_T8_are_patchworks_unlike_any_phase2_terrain():
+    from cobra_sim.worlds import adaptation_terrain_names, patchwork_names, world_config
+    cfg = world_config()
+    combo = lambda p: (frozenset(p["level"]), frozenset(p.get("descent", [])), p["patch"])   # noqa: E731
+    phase2 = {combo(cfg["adaptation_terrains"][n]) for n in adaptation_terrain_names()}
+    curriculum = {f"T{i}" for i in range(1, 7)}
+    for name in ("T7", "T8"):
+        w = make_terrain(name, 100000)
+        assert name in patchwork_names() and w.patches is not None
+        assert set(w.patches.kinds) <= curriculum and len(w.patches.kinds) >= 3    # level and descents
+        assert w.meta["goal"] == "downhill" and combo(cfg["terrains"][name]) not in phase2      # unseen
+
+
 def test_bad_terrain_input():
     with pytest.raises(ParamError, match="unknown preset 'T9'"):
         make_terrain("T9")

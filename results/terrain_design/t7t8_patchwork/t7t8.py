@@ -1,0 +1,52 @@
+"""T7 and T8 redesigned as held-out patchworks (session 36): the premise (no single gait of the
+library within 10 % of the per-patch oracle) on four drafts, on diagnostic fields, and then on
+the chosen T7 and T8 at 80 paired held-out episodes.
+
+The drafts D1-D4 (worlds_draft.yaml's adaptation_terrains; D1 became T7, D4 became T8), 40
+episodes each on diagnostic fields 200000-200039, reset seeds 50000-50039 (6-7 min a pair on one
+core):
+
+    COBRA_WORLDS=results/terrain_design/t7t8_patchwork/worlds_draft.yaml python3 scripts/evaluate.py patches \\
+        --terrains D1 D2 --episodes 40 --seeds 50000 --terrain-seeds 200000 200039 --workers 1 --json > premise_diag_D1D2.json
+
+(the same with D3 D4). T7 and T8 of worlds.yaml on the held-out fields 100000-100039, reset seeds
+30000-30039 and 30040-30079:
+
+    python3 scripts/evaluate.py patches --terrains T7 T8 --episodes 40 --seeds S --workers 1 --json > premise_T78_S.json
+
+Then:
+
+    .venv/bin/python results/terrain_design/t7t8_patchwork/t7t8.py
+"""
+import json
+from pathlib import Path
+
+from cobra_bringup.evaluation.patches import premise_table
+from cobra_local_nav.learning.episodes import summary
+
+HERE = Path(__file__).resolve().parent
+
+
+def load(name: str) -> dict:
+    return json.loads((HERE / name).read_text())
+
+
+def pooled(first: dict, second: dict) -> dict:
+    """{method: {terrain: summary}} over both sets, episode by episode."""
+    if first["library"] != second["library"]:
+        raise SystemExit("the two sets ran different libraries")
+    return {m: {t: summary(list(first["returns"][m][t]["returns"]) + list(second["returns"][m][t]["returns"]))
+                for t in first["returns"][m]} for m in first["returns"]}
+
+
+if __name__ == "__main__":
+    for pair in ("D1D2", "D3D4"):
+        d = load(f"premise_diag_{pair}.json")
+        print(f"drafts {pair[:2]} and {pair[2:]}, diagnostic fields, 40 episodes:\n"
+              + premise_table(d["returns"], d["library"], sorted(d["returns"]["oracle"])) + "\n")
+    a, b = load("premise_T78_30000.json"), load("premise_T78_30040.json")
+    cells = pooled(a, b)
+    print("T7 and T8 (worlds.yaml), held-out fields, 80 episodes:\n" + premise_table(cells, a["library"], ["T7", "T8"]))
+    print("\nevery method's mean, 80 episodes:")
+    for m, c in cells.items():
+        print(f"  {m:18s} " + "  ".join(f"{t} {c[t]['mean']:6.1f} ± {c[t]['sem']:.1f}" for t in sorted(c)))
