@@ -14,17 +14,25 @@ core):
 
     python3 scripts/evaluate.py patches --terrains T7 T8 --episodes 40 --seeds S --workers 1 --json > premise_T78_S.json
 
+The shipped Adaptors there, with touch and with its mean, on the same episodes (3 min a set
+on one core):
+
+    python3 scripts/evaluate.py touch --methods adaptive sac --terrains T7 T8 --episodes 40 --seeds S --workers 1 --json > touch_T78_S.json
+
 Then:
 
     .venv/bin/python results/terrain_design/t7t8_patchwork/t7t8.py
 """
 import json
+import sys
 from pathlib import Path
 
 from cobra_bringup.evaluation.patches import premise_table
 from cobra_local_nav.learning.episodes import summary
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parents[1] / "adaptors_patch4"))
+from summary80 import table  # noqa: E402
 
 
 def load(name: str) -> dict:
@@ -50,3 +58,6 @@ if __name__ == "__main__":
     print("\nevery method's mean, 80 episodes:")
     for m, c in cells.items():
         print(f"  {m:18s} " + "  ".join(f"{t} {c[t]['mean']:6.1f} ± {c[t]['sem']:.1f}" for t in sorted(c)))
+    ta, tb = load("touch_T78_30000.json"), load("touch_T78_30040.json")
+    for method in ("adaptive", "sac"):
+        print(f"\n{method} on T7 and T8, 80 episodes:\n" + table(ta, tb, method, cells, a["library"], a["episodes"] + b["episodes"]))
