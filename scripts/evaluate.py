@@ -35,7 +35,7 @@ instead of shipping it) as NAME, the other methods as shipped. ``caves`` writes 
 unless --out says where (results/caves/ holds the report's runs, which only ``all`` writes: a cave
 run on a draft worlds.yaml or with other planner parameters never lands among them). ``--wave NAME=RESULT`` (generalization) adds the method NAME: the steered
 wave that a CMA-ES search found (``train.py wave``'s result.json; learning/wave_search.py).
-``patches`` runs, on the patchwork terrains P1.. in the Adaptors' env, each gait of --library
+``patches`` runs, on the patchwork terrains (P1.. by default, and the held-out T7 and T8) in the Adaptors' env, each gait of --library
 alone and the per-patch oracle that knows which curriculum terrain each patch is
 (cobra_bringup.evaluation.patches): phase 2's premise is that no single gait comes within 10 %
 of the oracle. Where the library has its two gaits, the tilt switch (learning/oracle.TILT_SWITCH:
