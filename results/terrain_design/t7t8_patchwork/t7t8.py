@@ -19,6 +19,13 @@ on one core):
 
     python3 scripts/evaluate.py touch --methods adaptive sac --terrains T7 T8 --episodes 40 --seeds S --workers 1 --json > touch_T78_S.json
 
+C2 on T7 and T8 as Table 1 runs it (each library gait as its own policy in the terrain env, not
+inside the Adaptors' library as above), at 80 episodes: the report's 40 (`gen_T78_30000.json`,
+its cells copied out of results/evaluation.json by the commit that added it) and 40 more (4 min):
+
+    python3 scripts/evaluate.py generalization --methods adaptive sac dr residual_T1 residual_T2 sidewave_T3 \
+        residual_T4 wave_T5 residual_T6 --terrains T7 T8 --episodes 40 --seeds 30040 --workers 1 --json > gen_T78_30040.json
+
 Then:
 
     .venv/bin/python results/terrain_design/t7t8_patchwork/t7t8.py
@@ -28,7 +35,7 @@ import sys
 from pathlib import Path
 
 from cobra_bringup.evaluation.patches import premise_table
-from cobra_local_nav.learning.episodes import summary
+from cobra_local_nav.learning.episodes import paired, summary
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1] / "adaptors_patch4"))
@@ -58,6 +65,23 @@ if __name__ == "__main__":
     print("\nevery method's mean, 80 episodes:")
     for m, c in cells.items():
         print(f"  {m:18s} " + "  ".join(f"{t} {c[t]['mean']:6.1f} ± {c[t]['sem']:.1f}" for t in sorted(c)))
+    ga, gb = load("gen_T78_30000.json"), load("gen_T78_30040.json")
+    table1 = pooled(dict(ga, library=a["library"]), dict(gb, library=a["library"]))
+    print("\nC2 as Table 1 runs it (each gait its own policy), 80 episodes:\n"
+          "| terrain | method | mean | / DR | z | best Mi | / best Mi | - best Mi | z |\n|---|---|---|---|---|---|---|---|---|")
+    for t in ("T7", "T8"):
+        best = max(a["library"], key=lambda g: table1[g][t]["mean"])
+        for m in ("adaptive", "sac"):
+            c = table1[m][t]
+            d_dr, d_mi = (paired(c["returns"], table1[o][t]["returns"]) for o in ("dr", best))
+            print(f"| {t} | {m} | {c['mean']:.1f} | {c['mean'] / table1['dr'][t]['mean']:.2f} | {d_dr['z']:.1f} | "
+                  f"{best} ({table1[best][t]['mean']:.1f}) | {c['mean'] / table1[best][t]['mean']:.2f} | "
+                  f"{d_mi['diff']:+.1f} ± {d_mi['sem']:.1f} | {d_mi['z']:.1f} |")
+    print("\neach library gait, its own policy (Table 1) - inside the library (the premise), the same 80 episodes:")
+    for g in a["library"]:
+        print("  " + g.ljust(12) + "  ".join(
+            f"{t} {paired(table1[g][t]['returns'], cells[g][t]['returns'])['diff']:+5.1f} ± "
+            f"{paired(table1[g][t]['returns'], cells[g][t]['returns'])['sem']:.1f}" for t in ("T7", "T8")))
     ta, tb = load("touch_T78_30000.json"), load("touch_T78_30040.json")
     for method in ("adaptive", "sac"):
         print(f"\n{method} on T7 and T8, 80 episodes:\n" + table(ta, tb, method, cells, a["library"], a["episodes"] + b["episodes"]))
