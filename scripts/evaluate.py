@@ -31,13 +31,14 @@ method across each cave through the stack's cores in process (cobra_bringup.eval
 {"runs": [{"cave_seed", "method", "success", "time_s", "path_m", "falls"}]}); ``all`` runs every
 step and writes REPORT.md (cobra_bringup.evaluation.run_all, README "Evaluation"). ``--policy NAME=DIR``
 (generalization, mixing, touch, caves) runs the policy folder DIR (a run's ``policy/``, before or
-instead of shipping it) as NAME, the other methods as shipped. ``caves`` writes each run to out/caves
-unless --out says where (results/caves/ holds the report's runs, which only ``all`` writes: a cave
-run on a draft worlds.yaml or with other planner parameters never lands among them). ``--wave NAME=RESULT`` (generalization) adds the method NAME: the steered
-wave that a CMA-ES search found (``train.py wave``'s result.json; learning/wave_search.py).
-``patches`` runs, on the patchwork terrains (P1.. by default, and the held-out T7 and T8) in the Adaptors' env, each gait of --library
-alone and the per-patch oracle that knows which curriculum terrain each patch is
-(cobra_bringup.evaluation.patches): phase 2's premise is that no single gait comes within 10 %
+instead of shipping it) as NAME, the other methods as shipped. ``caves`` writes each run to
+out/caves unless --out says where (results/caves/ holds the report's runs, which only ``all``
+writes: a cave run on a draft worlds.yaml or with other planner parameters never lands among
+them). ``--wave NAME=RESULT`` (generalization) adds the method NAME: the steered wave that a
+CMA-ES search found (``train.py wave``'s result.json; learning/wave_search.py). ``patches``
+runs, on the patchwork terrains (P1.. by default, and the held-out T7 and T8) in the Adaptors'
+env, each gait of --library alone and the per-patch oracle that knows which curriculum terrain
+each patch is (cobra_bringup.evaluation.patches): phase 2's premise is that no single gait comes within 10 %
 of the oracle. Where the library has its two gaits, the tilt switch (learning/oracle.TILT_SWITCH:
 no map, the body's tilt alone) runs beside them.
 """

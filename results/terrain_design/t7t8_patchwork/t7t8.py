@@ -21,7 +21,8 @@ on one core):
 
 C2 on T7 and T8 as Table 1 runs it (each library gait as its own policy in the terrain env, not
 inside the Adaptors' library as above), at 80 episodes: the report's 40 (`gen_T78_30000.json`,
-its cells copied out of results/evaluation.json by the commit that added it) and 40 more (4 min):
+its T7 and T8 cells of these methods, copied out of the report of session 36 by `.venv/bin/python
+results/terrain_design/t7t8_patchwork/t7t8.py extract results/evaluation.json`) and 40 more (4 min):
 
     python3 scripts/evaluate.py generalization --methods adaptive sac dr residual_T1 residual_T2 sidewave_T3 \
         residual_T4 wave_T5 residual_T6 --terrains T7 T8 --episodes 40 --seeds 30040 --workers 1 --json > gen_T78_30040.json
@@ -54,7 +55,27 @@ def pooled(first: dict, second: dict) -> dict:
                 for t in first["returns"][m]} for m in first["returns"]}
 
 
-if __name__ == "__main__":
+TABLE1_METHODS = ["adaptive", "sac", "dr", "residual_T1", "residual_T2", "sidewave_T3", "residual_T4", "wave_T5",
+                  "residual_T6"]
+
+
+def extract(report_json: str) -> None:
+    """gen_T78_30000.json: the T7 and T8 cells of TABLE1_METHODS out of an evaluate.py all's
+    evaluation.json, with its episodes spelt out as the second set's are."""
+    ev = json.loads(Path(report_json).read_text())
+    g = ev["generalization"]
+    first = (g["terrain_seeds"][0], g["seeds"][0])
+    count = g["terrain_seeds"][1] - g["terrain_seeds"][0] + 1
+    out = {"source": f"{report_json}: its T7 and T8 cells of these methods", "header": ev["header"],
+           "returns": {m: {t: g["returns"][m][t] for t in ("T7", "T8")} for m in TABLE1_METHODS},
+           "seeds": g["seeds"], "terrain_seeds": g["terrain_seeds"],
+           "episodes": [[first[0] + k % count, first[1] + k] for k in range(g["episodes"])]}
+    (HERE / "gen_T78_30000.json").write_text(json.dumps(out, indent=1))
+
+
+if __name__ == "__main__" and sys.argv[1:2] == ["extract"]:
+    extract(sys.argv[2])
+elif __name__ == "__main__":
     for pair in ("D1D2", "D3D4"):
         d = load(f"premise_diag_{pair}.json")
         print(f"drafts {pair[:2]} and {pair[2:]}, diagnostic fields, 40 episodes:\n"
@@ -82,6 +103,11 @@ if __name__ == "__main__":
         print("  " + g.ljust(12) + "  ".join(
             f"{t} {paired(table1[g][t]['returns'], cells[g][t]['returns'])['diff']:+5.1f} ± "
             f"{paired(table1[g][t]['returns'], cells[g][t]['returns'])['sem']:.1f}" for t in ("T7", "T8")))
+    residual = [g for g in a["library"] if g.startswith("residual_")]
+    own, inside = ([v for g in residual for t in ("T7", "T8") for v in c[g][t]["returns"]] for c in (table1, cells))
+    d = paired(own, inside)
+    print(f"  pooled over the residual sidewinders ({', '.join(residual)}): {d['diff']:+.1f} ± {d['sem']:.1f} "
+          f"(z {d['z']:.1f})")
     ta, tb = load("touch_T78_30000.json"), load("touch_T78_30040.json")
     for method in ("adaptive", "sac"):
         print(f"\n{method} on T7 and T8, 80 episodes:\n" + table(ta, tb, method, cells, a["library"], a["episodes"] + b["episodes"]))

@@ -182,6 +182,7 @@ def linked_policies(root: Path, chosen: dict) -> Path:
         (root / name).symlink_to(folder, target_is_directory=True)
     return root
 
+
 def steered_wave(kwargs: dict, tensors: dict, n: int = N_JOINTS) -> tuple[ResidualWave, np.ndarray]:
     """A policy of action kind ``steered_wave`` (learning.wave_search.export_wave): the steered
     ``base_gait`` with the fixed wave correction ``x`` that a CMA-ES search found, stored as the

@@ -143,6 +143,7 @@ def test_linked_policies_runs_a_policy_not_shipped_beside_the_shipped_ones(tmp_p
     assert {f.name: f.resolve() for f in linked.iterdir()} == {"M1": shipped / "M1", "M2": ours / "M2",
                                                               "M7": ours / "M2"}
 
+
 def test_a_residual_gait_actor_runs_as_its_training_env_does(tmp_path):
     """A residual library gait (action: residual) gives /local_nav the CPG inputs its env
     computed in training: the steered base from the pose and goal, plus the actor's correction."""

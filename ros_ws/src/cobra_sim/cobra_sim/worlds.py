@@ -201,11 +201,16 @@ def adaptation_terrain_names() -> list[str]:
     return list(world_config().get("adaptation_terrains", {}))
 
 
+def _presets(cfg: dict) -> dict:
+    """Every terrain preset of worlds.yaml by name: the curriculum's T1..T8, then phase 2's P1..
+    (their order mixes into each heightfield's seed: make_terrain)."""
+    return {**cfg["terrains"], **cfg.get("adaptation_terrains", {})}
+
+
 def patchwork_names() -> list[str]:
     """The terrains made of patches (cobra_sim.patchwork), where a per-patch oracle exists: the
     phase-2 P1.. and the held-out T7 and T8."""
-    cfg = world_config()
-    return [n for n, p in {**cfg["terrains"], **cfg.get("adaptation_terrains", {})}.items() if "patch" in p]
+    return [n for n, p in _presets(world_config()).items() if "patch" in p]
 
 
 def check_seed(seed, name: str = "seed") -> int:
@@ -244,7 +249,7 @@ def make_terrain(name: str, seed: int = 0) -> World:
     world origin. A preset with a ``patch`` key (P1.., and the held-out T7 and T8) is a patchwork
     of the plain curriculum terrains."""
     cfg = world_config()
-    presets = {**cfg["terrains"], **cfg.get("adaptation_terrains", {})}
+    presets = _presets(cfg)
     if name not in presets:
         raise ParamError(f"terrain: unknown preset {name!r}; choose one of {list(presets)}")
     seed = check_seed(seed, "terrain_seed")

@@ -178,11 +178,11 @@ class TiltSwitch:
     and dropped: results/adaptors_patch4/rough_screen/). With ``hysteresis_deg`` h > 0 a joint
     turns to ``tilted`` only past threshold + h and back only below threshold - h (it keeps its
     gait between). With ``dwell_steps`` n > 1 a joint changes its gait only once the other one
-    has been called for n policy steps in a row (a call that flips back restarts the count). With ``consensus_deg`` c > 0 every joint's threshold
-    leans by c toward the body's majority, threshold - c (2 f - 1), with f the fraction of joints
-    on ``tilted`` at the last step (of the others' choices, what the shared CPG bank's one
-    frequency, the mean of the joints' gaits' omegas, carries to each joint when the two gaits'
-    omegas differ). With ``reach`` r > 0 (source
+    has been called for n policy steps in a row (a call that flips back restarts the count).
+    With ``consensus_deg`` c > 0 every joint's threshold leans by c toward the body's majority,
+    threshold - c (2 f - 1), with f the fraction of joints on ``tilted`` at the last step (of the
+    others' choices, what the shared CPG bank's one frequency, the mean of the joints' gaits'
+    omegas, carries to each joint when the two gaits' omegas differ). With ``reach`` r > 0 (source
     ``skin_joint`` only) a joint reads links j - r .. j + 1 + r (skin_tilt): an Adaptor whose patch
     of skin is wider than its own two links. Stateful: ``reset()`` per episode."""
 
