@@ -76,24 +76,18 @@ def teacher_switch() -> None:
     runs = [("step 45000", "30000", "joint_B_t17_reach1_rsw45.json"),
             ("step 100000", "30000", "joint_B_t17_reach1_rsw100.json"),
             ("step 100000", "30040", "joint_B_t17_reach1_rsw100_seeds30040.json")]
-    pooled = {}
+    shipped = ([], [])                  # the shipped actor's episodes over both seed sets
     for actor, seeds, name in runs:
-        path = DATA / name
-        if not path.is_file():
-            continue
-        ours = switch_cells(path)
+        ours = switch_cells(DATA / name)
         for terrain in sorted(ours):
             print(row(f"{terrain} ({actor}, {seeds})", ours[terrain], before[seeds][terrain]))
         a = [r for t in sorted(ours) for r in ours[t]]
         b = [r for t in sorted(ours) for r in before[seeds][t]]
         print(row(f"pooled ({actor}, {seeds})", a, b))
-        pooled.setdefault(actor, ([], []))
-        pooled[actor][0].extend(a)
-        pooled[actor][1].extend(b)
-    for actor, (a, b) in pooled.items():
-        if len(a) > 240:
-            print(row(f"pooled over both seed sets ({actor})", a, b))
-
+        if actor == "step 100000":
+            shipped[0].extend(a)
+            shipped[1].extend(b)
+    print(row("pooled over both seed sets (step 100000)", *shipped))
 
 if __name__ == "__main__":
     own_policies()
