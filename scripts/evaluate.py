@@ -142,10 +142,12 @@ def caves(p, args) -> int:
     from cobra_bringup.evaluation.caves import ORACLES
     oracles = list(ORACLES)
     methods = args.methods or CAVES
-    bad = [m for m in methods if m not in SCRIPTED + LEARNED + oracles or m == "adaptive_softmax"]
-    if bad:        # a cave run is /local_nav's policy; the softmax ablation is not one of its names
+    # a cave run is /local_nav's policy; the softmax ablation is not one of its names
+    cave_methods = [m for m in SCRIPTED + LEARNED + oracles if m != "adaptive_softmax"]
+    bad = [m for m in methods if m not in cave_methods]
+    if bad:
         p.error(f"--methods: {bad} are not cave methods (/local_nav policies, or the oracles on patched caves); "
-                f"choose from {SCRIPTED + LEARNED[:-1] + oracles}")
+                f"choose from {cave_methods}")
     from cobra_sim.worlds import seed_list
     args.cave_seeds = args.cave_seeds or seed_list("cave_eval")
     use_policies(p, args.policy)

@@ -65,7 +65,9 @@ def planner(tmp_path):
                 return True
         return False
 
-    assert spin_until(lambda: node.count_subscribers("/odom") > 0 and node.count_subscribers("/map") > 0, 30), \
+    # /odom and /goal_pose are sent once (volatile): each waits until the planner's subscription is in
+    assert spin_until(lambda: all(node.count_subscribers(t) > 0 for t in ("/odom", "/map", "/goal_pose"))
+                      and all(p.get_subscription_count() > 0 for p in pubs.values()), 30), \
         (tmp_path / "planner.log").read_text()
     yield node, pubs, got, spin_until, proc, tmp_path
     executor.shutdown()

@@ -26,9 +26,9 @@ def test_realtime_stack_moves_the_robot(tmp_path):
     # The scripted gait, which reads the pose alone: a learned default also waits for /imu/data
     # and holds when it comes late, which on a loaded 2-core machine took a 6 s run's path
     # below 1 m once in three fresh-clone runs (session 16's note).
-    proc = start_stack(tmp_path, "--mode", "realtime", "--rtf", 1.0, "--sim-time", 6, "--timeout", 60,
+    proc = start_stack(tmp_path, "--mode", "realtime", "--rtf", 1.0, "--sim-time", 6, "--timeout", 180,
                        "--policy", "scripted_sidewinding", dom=domain(8))
-    out, _ = proc.communicate(timeout=120)
+    out, _ = proc.communicate(timeout=240)
     assert "sim time limit" in out, out
     rows = list(csv.DictReader(open(tmp_path / "trajectory.csv")))
     # The CoM's path, not its net displacement: in the first seconds the steered gait may go

@@ -31,8 +31,11 @@ def stack(tmp_path_factory):
     env = dict(os.environ, ROS_DOMAIN_ID=str(dom))
     deadline = time.monotonic() + 120
     while True:                              # until the robot is moving
-        echo = ros2(env, "topic", "echo", "/odom", "--once", "--field", "header.stamp.sec", timeout=30)
-        if echo.returncode == 0 and int(echo.stdout.split()[0]) >= 2:
+        try:
+            echo = ros2(env, "topic", "echo", "/odom", "--once", "--field", "header.stamp.sec", timeout=30)
+        except subprocess.TimeoutExpired:    # (a loaded machine, the sim still starting): try again
+            echo = None
+        if echo is not None and echo.returncode == 0 and int(echo.stdout.split()[0]) >= 2:
             break
         assert time.monotonic() < deadline and proc.poll() is None, "the stack did not come up"
     yield env

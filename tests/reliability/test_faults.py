@@ -67,9 +67,9 @@ def test_joint_ctrl_commands_zero_effort_and_reports_error_when_joint_states_sto
         feed(1.5)
         assert level_of(probe, "joint_ctrl") == OK, probe.health("joint_ctrl")
         assert max(abs(e) for e in probe.got["/joint_commands"][-1][1].effort) > 1.0     # it drives to 0.3 rad
-        probe.got["/joint_commands"].clear()
         assert probe.spin_until(lambda: level_of(probe, "joint_ctrl") == ERROR, 5), (tmp_path / "ctrl.log").read_text()
         assert "no /joint_states" in probe.health("joint_ctrl").message
+        probe.got["/joint_commands"].clear()   # (PID answers to the last states may come until the ERROR)
         assert probe.spin_until(lambda: len(probe.got["/joint_commands"]) >= 3, 5)
         assert all(e == 0.0 for _, m in probe.got["/joint_commands"] for e in m.effort)   # zero effort
         feed(1.5)                                                                        # the data returns

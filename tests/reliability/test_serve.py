@@ -76,7 +76,12 @@ def test_serve_mode_outlives_failed_and_hostile_goals(tmp_path):
         text, _ = proc.communicate(timeout=60)
     assert proc.returncode == 0, text
     outcomes = [json.loads(line) for line in (tmp_path / "goals.jsonl").read_text().splitlines()]
+    # Lines come in the order the goals closed. A malformed goal is closed as it arrives, while
+    # the reached goal's "goal reached" comes on another topic (/navigation/status) and may be
+    # taken after it: so the goals are compared in the order they were sent.
+    outcomes.sort(key=lambda g: g["sent_sim_time_s"])
     assert [g["outcome"] for g in outcomes] == ["reached", "refused", "refused", "failed", "failed"], outcomes
+    assert outcomes[0]["goal"] == list(near) and outcomes[1]["reason"] == "the pose is not finite", outcomes
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["serve"] and summary["reason"] == "SIGTERM" and summary["success"]
     assert summary["goals"]["current_goal"]["goal"] == list(world.default_start())

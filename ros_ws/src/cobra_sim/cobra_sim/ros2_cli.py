@@ -30,6 +30,8 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 UNKNOWN_NODE = "_NODE_NAME_UNKNOWN_"   # what rmw reports for a node whose name has not arrived yet
 DISCOVERY_WAIT = 1.5      # s to let discovery settle before listing the graph
+SERVICE_WAIT = 10.0       # s for a node's parameter service to come up, and then to answer (a node
+                          # that is busy in lockstep on a loaded machine answers late, not never)
 
 
 def message_class(type_name: str):
@@ -233,7 +235,13 @@ def cmd_node_list(cli, args):
     return 0
 
 
-def call(cli, srv_type, name, request, timeout=5.0):
+class NoAnswer(RuntimeError):
+    """A service that is there but did not answer in time (a busy or stalled node)."""
+
+
+def call(cli, srv_type, name, request, timeout=SERVICE_WAIT):
+    """The service's response; None when no such service comes up within ``timeout`` s (no such
+    node); NoAnswer when it is there but its answer does not come within ``timeout`` s."""
     client = cli.create_client(srv_type, name)
     if not client.wait_for_service(timeout_sec=timeout):
         return None
@@ -241,6 +249,8 @@ def call(cli, srv_type, name, request, timeout=5.0):
     end = time.monotonic() + timeout
     while not future.done() and time.monotonic() < end:
         rclpy.spin_once(cli, timeout_sec=0.05)
+    if not future.done():
+        raise NoAnswer(f"{name} is there but did not answer within {timeout:.0f} s (the node is busy or stalled)")
     return future.result()
 
 
@@ -344,6 +354,9 @@ def main(argv=None) -> int:
     cli = Cli()
     try:
         return args.func(cli, args)
+    except NoAnswer as exc:
+        print(exc, file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         return 0
     finally:
