@@ -59,6 +59,21 @@ TABLE1_METHODS = ["adaptive", "sac", "dr", "residual_T1", "residual_T2", "sidewa
                   "residual_T6"]
 
 
+def c2_table(table1: dict, library) -> str:
+    """C2 on T7 and T8: each Adaptor against DR and the best library gait, each its own policy
+    (``table1``: {method: {terrain: summary}} of evaluate.py generalization, the same episodes)."""
+    lines = ["| terrain | method | mean | / DR | z | best Mi | / best Mi | - best Mi | z |", "|---" * 9 + "|"]
+    for t in ("T7", "T8"):
+        best = max(library, key=lambda g: table1[g][t]["mean"])
+        for m in ("adaptive", "sac"):
+            c = table1[m][t]
+            d_dr, d_mi = (paired(c["returns"], table1[o][t]["returns"]) for o in ("dr", best))
+            lines.append(f"| {t} | {m} | {c['mean']:.1f} | {c['mean'] / table1['dr'][t]['mean']:.2f} | {d_dr['z']:.1f} | "
+                         f"{best} ({table1[best][t]['mean']:.1f}) | {c['mean'] / table1[best][t]['mean']:.2f} | "
+                         f"{d_mi['diff']:+.1f} ± {d_mi['sem']:.1f} | {d_mi['z']:.1f} |")
+    return "\n".join(lines)
+
+
 def extract(report_json: str) -> None:
     """gen_T78_30000.json: the T7 and T8 cells of TABLE1_METHODS out of an evaluate.py all's
     evaluation.json, with its episodes spelt out as the second set's are."""
@@ -88,16 +103,7 @@ elif __name__ == "__main__":
         print(f"  {m:18s} " + "  ".join(f"{t} {c[t]['mean']:6.1f} ± {c[t]['sem']:.1f}" for t in sorted(c)))
     ga, gb = load("gen_T78_30000.json"), load("gen_T78_30040.json")
     table1 = pooled(dict(ga, library=a["library"]), dict(gb, library=a["library"]))
-    print("\nC2 as Table 1 runs it (each gait its own policy), 80 episodes:\n"
-          "| terrain | method | mean | / DR | z | best Mi | / best Mi | - best Mi | z |\n|---|---|---|---|---|---|---|---|---|")
-    for t in ("T7", "T8"):
-        best = max(a["library"], key=lambda g: table1[g][t]["mean"])
-        for m in ("adaptive", "sac"):
-            c = table1[m][t]
-            d_dr, d_mi = (paired(c["returns"], table1[o][t]["returns"]) for o in ("dr", best))
-            print(f"| {t} | {m} | {c['mean']:.1f} | {c['mean'] / table1['dr'][t]['mean']:.2f} | {d_dr['z']:.1f} | "
-                  f"{best} ({table1[best][t]['mean']:.1f}) | {c['mean'] / table1[best][t]['mean']:.2f} | "
-                  f"{d_mi['diff']:+.1f} ± {d_mi['sem']:.1f} | {d_mi['z']:.1f} |")
+    print("\nC2 as Table 1 runs it (each gait its own policy), 80 episodes:\n" + c2_table(table1, a["library"]))
     print("\neach library gait, its own policy (Table 1) - inside the library (the premise), the same 80 episodes:")
     for g in a["library"]:
         print("  " + g.ljust(12) + "  ".join(
