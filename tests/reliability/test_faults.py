@@ -56,16 +56,21 @@ def test_joint_ctrl_commands_zero_effort_and_reports_error_when_joint_states_sto
         assert probe.spin_until(lambda: probe.node.count_subscribers("/joint_states") > 0, 30)
         t = 0.0
 
-        def feed(seconds):
+        def feed(seconds, until=lambda: False):
+            """Feed targets and states for ``seconds`` s, or until ``until()``; what it says then."""
             nonlocal t
             for _ in range(int(seconds / 0.01)):
                 t += 0.01
                 targets.publish(stamp(JointState(name=NAMES, position=[0.3] * 11), t))
                 states.publish(joint_state(t))
                 probe.spin(0.01)
+                if until():
+                    return True
+            return until()
 
+        healthy = lambda: level_of(probe, "joint_ctrl") == OK   # noqa: E731  (/diagnostics comes once a second)
         feed(1.5)
-        assert level_of(probe, "joint_ctrl") == OK, probe.health("joint_ctrl")
+        assert feed(10.0, until=healthy), probe.health("joint_ctrl")
         assert max(abs(e) for e in probe.got["/joint_commands"][-1][1].effort) > 1.0     # it drives to 0.3 rad
         assert probe.spin_until(lambda: level_of(probe, "joint_ctrl") == ERROR, 5), (tmp_path / "ctrl.log").read_text()
         assert "no /joint_states" in probe.health("joint_ctrl").message
@@ -73,7 +78,7 @@ def test_joint_ctrl_commands_zero_effort_and_reports_error_when_joint_states_sto
         assert probe.spin_until(lambda: len(probe.got["/joint_commands"]) >= 3, 5)
         assert all(e == 0.0 for _, m in probe.got["/joint_commands"] for e in m.effort)   # zero effort
         feed(1.5)                                                                        # the data returns
-        assert level_of(probe, "joint_ctrl") == OK and ctrl.poll() is None
+        assert feed(10.0, until=healthy) and ctrl.poll() is None, probe.health("joint_ctrl")
         assert max(abs(e) for e in probe.got["/joint_commands"][-1][1].effort) > 1.0
     finally:
         probe.close()
@@ -119,7 +124,8 @@ def test_local_nav_holds_the_posture_when_waypoints_stop_and_resumes_when_they_r
         assert probe.spin_until(lambda: probe.node.count_subscribers("/waypoint") > 0, 30)
         t = 0.0
 
-        def run(seconds, with_waypoint):
+        def run(seconds, with_waypoint, until=lambda: False):
+            """Feed the inputs for ``seconds`` s, or until ``until()``; what it says then."""
             nonlocal t
             for _ in range(int(round(seconds / 0.01))):
                 t = round(t + 0.01, 2)
@@ -129,17 +135,26 @@ def test_local_nav_holds_the_posture_when_waypoints_stop_and_resumes_when_they_r
                     if with_waypoint:
                         pubs["waypoint"].publish(waypoint(t, 5.0, 0.0))
                 probe.spin(0.01)
+                if until():
+                    return True
+            return until()
+
+        def holding():
+            s = probe.health("local_nav")
+            return s is not None and s.level == WARN and "no fresh /waypoint" in s.message
 
         run(3.0, True)
         moving = np.array([m.position for _, m in probe.got["/joint_targets"][-50:]])
         assert moving.std(axis=0).max() > 0.05                       # the gait runs
         run(2.0, False)                                             # the planner goes quiet
-        status = probe.health("local_nav")
-        assert status.level == WARN and "no fresh /waypoint" in status.message, status
+        assert run(10.0, False, until=holding), probe.health("local_nav")
+        run(1.0, False)
         held = np.array([m.position for _, m in probe.got["/joint_targets"][-50:]])
         assert np.allclose(held, posture)                            # it holds the measured posture
         run(2.0, True)
-        assert level_of(probe, "local_nav") == OK and nav.poll() is None
+        assert run(10.0, True, until=lambda: level_of(probe, "local_nav") == OK) and nav.poll() is None, \
+            probe.health("local_nav")
+        run(1.0, True)
         again = np.array([m.position for _, m in probe.got["/joint_targets"][-50:]])
         assert again.std(axis=0).max() > 0.05                        # and walks on
     finally:
@@ -167,12 +182,16 @@ def test_planner_reports_a_goal_in_a_wall_and_lost_localization_and_recovers(tmp
         assert probe.spin_until(lambda: probe.node.count_subscribers("/odom") > 0, 30)
         t = 0.0
 
-        def feed(seconds, x=3.0, y=3.0):
+        def feed(seconds, x=3.0, y=3.0, until=lambda: False):
+            """Feed /odom for ``seconds`` s, or until ``until()``; what it says then."""
             nonlocal t
             for _ in range(int(seconds / 0.05)):
                 t += 0.05
                 odom_pub.publish(odom(t, x, y))
                 probe.spin(0.05)
+                if until():
+                    return True
+            return until()
 
         def status():
             return probe.got["/navigation/status"][-1][1] if probe.got["/navigation/status"] else None
@@ -185,12 +204,11 @@ def test_planner_reports_a_goal_in_a_wall_and_lost_localization_and_recovers(tmp
         assert probe.spin_until(lambda: status() is not None and status().level == ERROR, 10)
         assert code(status()) == "206" and "is lethal" in status().message, status()   # GOAL_OCCUPIED
         goal.publish(waypoint(0, 35.0, 15.0))                        # a free cell
-        feed(1.0)
-        assert status().level == OK and status().message.startswith(("following", "planning")), status()
+        assert feed(10.0, until=lambda: status().level == OK and status().message.startswith(("following", "planning"))), \
+            status()
         assert probe.spin_until(lambda: status().level == ERROR, 5)  # /odom stops
         assert code(status()) == "214" and "localization lost" in status().message
-        feed(1.0)
-        assert status().level == OK and planner.poll() is None, status()
+        assert feed(10.0, until=lambda: status().level == OK) and planner.poll() is None, status()
     finally:
         probe.close()
         stop(planner)

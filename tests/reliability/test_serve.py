@@ -48,10 +48,12 @@ def test_serve_mode_outlives_failed_and_hostile_goals(tmp_path):
         # the planner and run_stack's observer both listen
         assert probe.spin_until(lambda: probe.node.count_subscribers("/goal_pose") >= 2, 90), proc.poll()
 
-        def said(prefix, timeout):
+        def said(prefix, timeout, naming=""):
+            """A status that starts with ``prefix`` (and holds ``naming``) comes within ``timeout`` s.
+            (The planner says its last outcome again once a second: ``naming`` tells two failures apart.)"""
             probe.got["/navigation/status"].clear()
-            return probe.spin_until(lambda: any(m.message.startswith(prefix) for _, m in probe.got["/navigation/status"]),
-                                    timeout)
+            return probe.spin_until(lambda: any(m.message.startswith(prefix) and naming in m.message
+                                                for _, m in probe.got["/navigation/status"]), timeout)
 
         assert said("waiting for a goal", 30)
         send.publish(goal(*near))
@@ -61,9 +63,9 @@ def test_serve_mode_outlives_failed_and_hostile_goals(tmp_path):
         send.publish(goal(10.0, 10.0, frame="odom"))                       # not in the map frame: refused
         assert said("refused a goal", 10)
         send.publish(goal(*wall))                                          # in a wall: fails, the robot holds
-        assert said("failed", 10)
+        assert said("failed", 10, naming="is lethal")
         send.publish(goal(1e4, -1e4))                                      # off the map: fails
-        assert said("failed", 10)
+        assert said("failed", 10, naming="outside the")
         assert proc.poll() is None                                         # the stack lives on
         probe.got["/odom"].clear()
         send.publish(goal(*world.default_start()))                         # and follows the next goal
