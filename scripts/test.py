@@ -30,8 +30,8 @@ def main() -> int:
                              "--base-paths", "src", *pytest_args], cwd=WS)
     results = subprocess.run(["colcon", "test-result", "--verbose"], cwd=WS)
     say("pytest tests/ (cross-package and end-to-end tests)")
-    e2e = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
-                          str(ROOT / "tests"), *extra], cwd=ROOT)
+    e2e = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "--durations=15",
+                          str(ROOT / "tests"), *extra], cwd=ROOT)      # the 15 slowest, for a slow machine
     failed = [name for name, rc in (("colcon test", colcon.returncode),
                                     ("colcon test-result", results.returncode),
                                     ("pytest tests/", e2e.returncode)) if rc != 0]

@@ -1,6 +1,6 @@
 """A flood at the running stack, in lockstep and in realtime: at least 50,000 hostile messages
 over at least 10 s (5,000 a second on a quiet machine; a busy one takes longer to send them,
-up to 40 s), spread over every subscription of every node, with well-formed stale ones mixed in. Afterwards every node is alive, every tick topic advances again (waited for as an
+up to 120 s: a fresh machine in session 41 sent 950 a second in realtime mode), spread over every subscription of every node, with well-formed stale ones mixed in. Afterwards every node is alive, every tick topic advances again (waited for as an
 event: within 1 s on a quiet machine), no callback failed, and /diagnostics is OK. Then a stall (/joint_ctrl stopped for 3 s
 with SIGSTOP) is WARN on /diagnostics while it lasts and OK after it, and the ticks go on.
 
@@ -27,7 +27,7 @@ from conftest import changes
 from harness import Probe, domain, start_node, stop
 from test_fuzz import GOAL, NAMES, NODES, SUBSCRIPTIONS, goal_pose
 
-FLOOD_S, MIN_COUNT, FLOOD_MAX_S = 10.0, 50_000, 40.0     # the flood: this long and this many, at most this long
+FLOOD_S, MIN_COUNT, FLOOD_MAX_S = 10.0, 50_000, 120.0     # the flood: this long and this many, at most this long
 TICK_TOPICS = ("/joint_states", "/joint_targets", "/joint_commands", "/odom")
 FAR = 2**30                      # s: far ahead of any clock
 
