@@ -1,6 +1,6 @@
 """A flood at the running stack, in lockstep and in realtime: at least 50,000 hostile messages
 over at least 10 s (5,000 a second on a quiet machine; a busy one takes longer to send them,
-up to 120 s: a fresh machine in session 41 sent 950 a second in realtime mode), spread over every subscription of every node, with well-formed stale ones mixed in. Afterwards every node is alive, every tick topic advances again (waited for as an
+up to 120 s: a fresh machine in session 42 sent 950 a second in realtime mode), spread over every subscription of every node, with well-formed stale ones mixed in. Afterwards every node is alive, every tick topic advances again (waited for as an
 event: within 1 s on a quiet machine), no callback failed, and /diagnostics is OK. Then a stall (/joint_ctrl stopped for 3 s
 with SIGSTOP) is WARN on /diagnostics while it lasts and OK after it, and the ticks go on.
 
