@@ -49,6 +49,13 @@ def run(terrain: str, method: str, k: int) -> list[float]:
     return cell((method, terrain, episodes()))[2]
 
 
+def ratio_interval(a, b, n: int = 2000) -> tuple[float, float]:
+    """The 2.5 and 97.5 percentiles of mean(a) / mean(b) over the episodes resampled in pairs
+    (a bootstrap of n draws, generator 0)."""
+    idx = np.random.default_rng(0).integers(0, len(a), (n, len(a)))
+    return tuple(np.percentile(a[idx].mean(axis=1) / b[idx].mean(axis=1), [2.5, 97.5]))
+
+
 def report() -> str:
     from cobra_local_nav.learning.episodes import paired
     from many import recorded
@@ -70,11 +77,13 @@ def report() -> str:
         means = {m: np.mean([d[k] for k in sorted(d)], axis=0) for m, d in cells.items()}   # per episode, over the draws
         if "adaptive" in means:
             lines += ["", f"C2 on {terrain} over the draws (each episode's return averaged over a method's draws):", "",
-                      "| Mi | draws | decSAC / Mi | decSAC - Mi ± sem | z |", "|---|---|---|---|---|"]
+                      "| Mi | draws | decSAC / Mi | its 95 % interval (episodes resampled) | decSAC - Mi ± sem | z |",
+                      "|---|---|---|---|---|---|"]
             for m in sorted(set(means) - {"adaptive"}, key=lambda m: -means[m].mean()):
                 p = paired(means["adaptive"], means[m])
+                lo, hi = ratio_interval(means["adaptive"], means[m])
                 lines.append(f"| {m} | {len(cells[m])} (decSAC {len(cells['adaptive'])}) | {p['ratio']:.3f} | "
-                             f"{p['diff']:+.1f} ± {p['sem']:.1f} | {p['z']:.1f} |")
+                             f"{lo:.2f}-{hi:.2f} | {p['diff']:+.1f} ± {p['sem']:.1f} | {p['z']:.1f} |")
         lines.append("")
     return "\n".join(lines)
 

@@ -7,7 +7,7 @@ setup): its own env, inside the library as shipped, and inside with trace.py's t
 
 The own and as-shipped runs must give the returns of ../gen_T78_*.json and ../premise_T78_*.json
 episode by episode; the report then says on how many episodes each aligned run equals the own run
-and pairs every run against it.
+and pairs every run against it, and gives the own-inside gap of every gait cell on T7 and T8.
 """
 import json
 import sys
@@ -53,6 +53,13 @@ def report() -> str:
         sem = r.std(ddof=1) / np.sqrt(len(r))
         z = d["diff"] / d["sem"] if d["sem"] > 0 else float("nan")
         lines.append(f"| {m} | {r.mean():.1f} ± {sem:.1f} | {eq} of {len(r)} | {d['diff']:+.1f} ± {d['sem']:.1f} | {z:.1f} |")
+    library = json.loads((HERE.parent / f"premise_T78_{SETS[0]}.json").read_text())["library"]
+    lines += ["", "Every gait cell of the committed files, own - inside (why residual_T6 on T7 was traced):", "",
+              "| terrain | gait | own - inside ± sem | z |", "|---|---|---|---|"]
+    for terrain in ("T7", "T8"):
+        for g in library:
+            d = paired(recorded("gen", g, terrain), recorded("premise", g, terrain))
+            lines.append(f"| {terrain} | {g} | {d['diff']:+.1f} ± {d['sem']:.1f} | {d['z']:.1f} |")
     return "\n".join(lines)
 
 
