@@ -31,9 +31,9 @@ from cobra_common.tick_sync import stamp_ns
 from cobra_common.spin_ros import LATCHED_QOS, TICK_QOS, executor_kind, make_executor
 from cobra_bringup.stack_processes import NodeProcesses
 from cobra_bringup.stack_recorder import CONTRACT_TOPICS, RunTaps  # noqa: F401  (CONTRACT_TOPICS: the tests read it here)
-from cobra_bringup.stack_watch import GoalBook, StallMeter, choose_goal
+from cobra_bringup.stack_watch import GoalBook, GoalGate, StallMeter, choose_goal
 
-LISTEN_WAIT = 30.0               # wall s the observer waits to hear every node before it sends the goal
+LISTEN_WAIT = 30.0               # wall s the observer waits to hear every node before it sends the goal (GoalGate)
 LOCALIZATION_LOST = "214"        # cobra_planner's PlanError: not the end of a run (the sim is watched itself)
 TRAJECTORY_COLUMNS = ["time", "com_x", "com_y", "com_z", "yaw", "waypoint_x", "waypoint_y", "waypoint", "gait_selection"]
 
@@ -244,31 +244,20 @@ class StackRun:
 
     def follow(self) -> None:
         self.wall_start = time.monotonic()
-        self.ready_since, self.warned_unheard = None, False
-        last_goal, last_print, last_save = 0.0, 0.0, time.monotonic()
+        gate = GoalGate(self.wall_start, listen_wait=LISTEN_WAIT)
+        last_print, last_save = 0.0, time.monotonic()
         while self.stop_reason is None:
             self.executor.spin_once(timeout_sec=0.05)
             now = time.monotonic()
             status = self.obs.status
-            # In lockstep the stack rests at t = 0 until the goal: send it only once this
-            # observer sees /odom and the planner listens, and once each of its subscriptions
-            # (the trajectory's, the bag's) has a publisher matched, so the trajectory and the
-            # bag start at t = 0 (up to LISTEN_WAIT s: then it goes on, naming what it misses).
             ready = self.obs.count_publishers("/odom") > 0 and self.obs.count_subscribers("/goal_pose") > 0
-            unheard = self.obs.unheard() if ready else []
-            if unheard and now - self.wall_start < LISTEN_WAIT:
-                ready = False
-            elif unheard and not self.warned_unheard:
-                print(f"run_stack: no publisher matched yet on {', '.join(unheard)} after {LISTEN_WAIT:.0f} s; "
-                      "the run goes on, and their first messages may be missing from it", flush=True)
-                self.warned_unheard = True
-            if ready and self.ready_since is None:
-                self.ready_since = now
-            if self.goal is not None and self.ready_since is not None and now - self.ready_since > 0.5 \
-                    and (status is None or status.message.startswith(("waiting", "planning: waiting"))) \
-                    and now - last_goal > 1.0:
+            waiting = self.goal is not None and (
+                status is None or status.message.startswith(("waiting", "planning: waiting")))
+            send, warning = gate.update(now, ready, self.obs.unheard() if ready else [], waiting)
+            if warning:
+                print(f"run_stack: {warning}", flush=True)
+            if send:
                 self.obs.send_goal(*self.goal)
-                last_goal = now
             dead = self.nodes.poll()
             self.obs.stalls.tick(now, active=self.obs.first_tick_wall is not None)
             if dead:

@@ -4,6 +4,12 @@
   its ``lockstep_warn_after`` for a tick's inputs says "stalled: waiting for X"
   (cobra_common.tick_sync.StallClock); the progress line shows that instead of a sinking
   real-time factor, and summary.json counts the stalls and their wall time.
+- ``GoalGate``: when run_stack sends its own goal. In lockstep the stack rests at t = 0 until
+  the goal comes, so the goal waits until the stack is ready (the observer sees /odom, the
+  planner listens) and every subscription of the observer (the trajectory's, the bag's) has a
+  publisher matched, so that the trajectory and the bag start at t = 0; past ``listen_wait``
+  wall seconds it goes on anyway, once naming what it misses. It is sent again each
+  ``resend`` s while the planner still says it waits (a first goal can be lost to discovery).
 - ``GoalBook``: the goals of a serve-mode run (``run_stack.py --serve``), taken from /goal_pose
   whoever sent them, each closed by the planner's /navigation/status ("goal reached", a
   failure), by the next goal, or refused at once when malformed, as the planner refuses it.
@@ -40,6 +46,39 @@ def choose_goal(world, which, start_xy=None) -> tuple[float, float]:
     cell = next(c for c in cells if dist[c] >= 4) if which == "near" else cells[-1]
     astar(np.where(free, 1.0, np.inf), start, cell)      # reachable by the planner's moves too
     return world.block_center(*cell)
+
+
+class GoalGate:
+    """The goal-sending schedule of StackRun.follow behind one ``update()``."""
+
+    def __init__(self, start: float, listen_wait: float = 30.0, settle: float = 0.5, resend: float = 1.0):
+        if not (listen_wait >= 0.0 and settle >= 0.0 and resend > 0.0):
+            raise ValueError(f"GoalGate: listen_wait {listen_wait}, settle {settle} >= 0 and resend {resend} > 0 expected")
+        self.start, self.listen_wait, self.settle, self.resend = start, listen_wait, settle, resend
+        self.ready_since: float | None = None   # when the stack was first ready (wall s)
+        self.last_sent = -math.inf
+        self.warned = False
+
+    def update(self, now: float, ready: bool, unheard: list[str], waiting: bool) -> tuple[bool, str | None]:
+        """One spin of the observer at wall time ``now``: ``ready``, the stack can take a goal;
+        ``unheard``, the observer's topics with no publisher matched yet; ``waiting``, there is a
+        goal to send and the planner has none yet. Returns (send the goal now, a warning to
+        print once)."""
+        warning = None
+        if ready and unheard:
+            if now - self.start < self.listen_wait:
+                ready = False
+            elif not self.warned:
+                self.warned = True
+                warning = (f"no publisher matched yet on {', '.join(unheard)} after {self.listen_wait:.0f} s; "
+                           "the run goes on, and their first messages may be missing from it")
+        if ready and self.ready_since is None:
+            self.ready_since = now
+        send = (waiting and self.ready_since is not None and now - self.ready_since > self.settle
+                and now - self.last_sent > self.resend)
+        if send:
+            self.last_sent = now
+        return send, warning
 
 
 STALLED = "stalled"

@@ -3,7 +3,9 @@
 import json
 import math
 
-from cobra_bringup.stack_watch import ERROR, OK, WARN, GoalBook, StallMeter
+import pytest
+
+from cobra_bringup.stack_watch import ERROR, OK, WARN, GoalBook, GoalGate, StallMeter
 
 
 def test_a_stall_is_what_a_node_says_and_it_is_counted_with_its_wall_time():
@@ -89,3 +91,27 @@ def test_a_goals_outcome_that_comes_before_the_goal_itself_is_its_own(tmp_path):
     lines = [json.loads(line) for line in (tmp_path / "goals.jsonl").read_text().splitlines()]
     assert [(g["goal"], g["outcome"]) for g in lines] == [([5.0, 5.0], "reached"), ([1e4, -1e4], "failed"),
                                                          ([6.0, 6.0], "replaced")]
+
+
+def test_the_goal_waits_for_a_ready_stack_and_its_listeners_then_is_sent_again_while_the_planner_waits():
+    gate = GoalGate(start=100.0, listen_wait=30.0, settle=0.5, resend=1.0)
+    assert gate.update(100.0, False, [], True) == (False, None)          # no /odom yet
+    assert gate.update(101.0, True, ["/tactile"], True) == (False, None)  # a tap has no publisher yet
+    assert gate.update(102.0, True, [], True) == (False, None)           # ready now: it settles first
+    assert gate.update(102.4, True, [], True) == (False, None)
+    assert gate.update(102.6, True, [], True) == (True, None)            # sent
+    assert gate.update(103.0, True, [], True) == (False, None)           # not again within a second
+    assert gate.update(103.7, True, [], True) == (True, None)            # the planner still waits: again
+    assert gate.update(105.0, True, [], False) == (False, None)          # it took the goal
+    assert gate.update(106.0, False, [], True)[0]                        # readiness, once seen, is kept
+
+
+def test_past_the_listen_wait_the_goal_goes_anyway_and_what_it_misses_is_named_once():
+    gate = GoalGate(start=0.0, listen_wait=30.0, settle=0.5, resend=1.0)
+    assert gate.update(29.0, True, ["/tactile", "/odom"], True) == (False, None)
+    send, warning = gate.update(30.0, True, ["/tactile", "/odom"], True)
+    assert not send and "/tactile, /odom" in warning and "30 s" in warning
+    assert gate.update(30.6, True, ["/tactile"], True) == (True, None)   # the warning is not said again
+    assert gate.update(40.0, True, ["/tactile"], False) == (False, None)  # serve mode: no goal of its own
+    with pytest.raises(ValueError, match="resend"):
+        GoalGate(start=0.0, resend=0.0)
