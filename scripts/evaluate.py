@@ -48,7 +48,6 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-import time
 from pathlib import Path
 
 from _bootstrap import ROOT, bootstrap
@@ -151,8 +150,8 @@ def caves(p, args) -> int:
     from cobra_sim.worlds import seed_list
     args.cave_seeds = args.cave_seeds or seed_list("cave_eval")
     use_policies(p, args.policy)
-    import multiprocessing as mp
     from cobra_bringup.evaluation.caves import run_job, write_run
+    from cobra_bringup.evaluation.pool import finished, spawn_pool
     from cobra_local_nav.policy_registry import PolicyError, make_policy
     from cobra_sim.worlds import world_config
     if set(methods) & set(oracles) and "patches" not in world_config()["cave"]:
@@ -169,14 +168,12 @@ def caves(p, args) -> int:
           f"about {len(jobs) * args.time_limit / 30 / args.workers / 60:.0f} min at most, at ~30x real time)",
           file=sys.stderr)
     args.out.mkdir(parents=True, exist_ok=True)
-    runs, t0 = [], time.monotonic()
-    with mp.get_context("spawn").Pool(args.workers) as pool:
-        for k, run in enumerate(pool.imap_unordered(run_job, jobs), 1):
+    runs = []
+    with spawn_pool(args.workers) as pool:
+        for run in finished(pool, run_job, jobs, lambda r: f"{r['method']} in cave {r['cave_seed']}: {r['reason']} "
+                            f"after {r['time_s']:.0f} s, {r['path_m']:.0f} m"):
             write_run(args.out, run)
             runs.append({key: run[key] for key in ("cave_seed", "method", "success", "time_s", "path_m", "falls")})
-            print(f"[{k}/{len(jobs)}] {run['method']} in cave {run['cave_seed']}: {run['reason']} after "
-                  f"{run['time_s']:.0f} s, {run['path_m']:.0f} m ({time.monotonic() - t0:.0f} s)",
-                  file=sys.stderr, flush=True)
     runs.sort(key=lambda r: (r["cave_seed"], methods.index(r["method"])))
     if args.json:
         print(json.dumps({"runs": runs, "time_limit_s": args.time_limit}, indent=1))
@@ -202,9 +199,9 @@ def patches(p, args) -> int:
     if missing or bad or not 1 <= args.episodes <= 1000 or not 1 <= args.workers <= 64 or args.seeds < 0:
         p.error(f"patches: --library gaits must be shipped (not: {missing}), --terrains among the patchworks "
                 f"{patchwork_names()} (not: {bad}), --episodes in 1..1000, --workers in 1..64, --seeds >= 0")
-    import multiprocessing as mp
     import numpy as np
     from cobra_bringup.evaluation.generalization import paired_table, table
+    from cobra_bringup.evaluation.pool import by_cell, episodes_json, run_jobs
     from cobra_bringup.evaluation.patches import ORACLES, patch_cell, premise_table, switches_for
     from cobra_local_nav.learning.episodes import episode_pairs, summary
     terrain_seeds = tuple(args.terrain_seeds) if args.terrain_seeds else seed_range("terrain_eval")
@@ -212,15 +209,10 @@ def patches(p, args) -> int:
     methods = list(library) + list(ORACLES) + switches_for(library)
     jobs = [(m, t, seeds, tuple(library)) for m in methods for t in terrains]
     print(f"{len(jobs)} cells x {args.episodes} episodes on {args.workers} processes", file=sys.stderr)
-    results, t0 = {}, time.monotonic()
-    with mp.get_context("spawn").Pool(args.workers) as pool:
-        for k, (m, t, out) in enumerate(pool.imap_unordered(patch_cell, jobs), 1):
-            results.setdefault(m, {})[t] = summary(out)
-            print(f"[{k}/{len(jobs)}] {m} on {t}: {np.mean(out):.1f} ({time.monotonic() - t0:.0f} s)",
-                  file=sys.stderr, flush=True)
+    results = by_cell(run_jobs(patch_cell, jobs, args.workers, lambda o: f"{o[0]} on {o[1]}: {np.mean(o[2]):.1f}"),
+                      summary)
     if args.json:
-        print(json.dumps({"returns": results, "library": library, "seeds": [seeds[0][1], seeds[-1][1]],
-                          "terrain_seeds": list(terrain_seeds), "episodes": seeds}, indent=1))
+        print(episodes_json("returns", results, seeds, terrain_seeds, library=library))
     else:
         print(table(results, methods, terrains), paired_table(results, methods, terrains, "oracle"),
               premise_table(results, library, terrains), sep="\n\n")
@@ -320,9 +312,9 @@ def main(argv=None) -> int:
         p.error(f"--against: a method of --methods, for generalization (got {args.against!r})")
     bootstrap()
     use_policies(p, args.policy)
-    import multiprocessing as mp
     from cobra_bringup.evaluation.generalization import (cell, mixing_cell, mixing_table, paired_table, table,
                                                          touch_cell, touch_table, winners_table)
+    from cobra_bringup.evaluation.pool import by_cell, episodes_json, run_jobs
     import numpy as np
     from cobra_sim.worlds import adaptation_terrain_names, terrain_names
     known = terrain_names() + adaptation_terrain_names()
@@ -347,37 +339,21 @@ def main(argv=None) -> int:
     print(f"{len(jobs)} cells x {args.episodes} episodes on {args.workers} processes "
           f"(about {len(jobs) * args.episodes * (4.0 if args.what == 'touch' else 2.0) / args.workers / 60:.0f} min "
           f"at ~2 s an episode{', each run twice' if args.what == 'touch' else ''})", file=sys.stderr)
-    results, t0 = {}, time.monotonic()
-    with mp.get_context("spawn").Pool(args.workers) as pool:
-        worker = {"generalization": cell, "mixing": mixing_cell, "touch": touch_cell}[args.what]
-        for k, (m, t, out) in enumerate(pool.imap_unordered(worker, jobs), 1):
-            if args.what == "touch":
-                results.setdefault(m, {})[t] = out
-                print(f"[{k}/{len(jobs)}] {m} on {t}: {np.mean(out['as_is']):.1f} as is, {np.mean(out['mean_touch']):.1f} "
-                      f"with mean touch ({time.monotonic() - t0:.0f} s)", file=sys.stderr, flush=True)
-                continue
-            if args.what == "mixing":
-                results.setdefault(m, {})[t] = out
-                print(f"[{k}/{len(jobs)}] {m} on {t}: weight entropy {out['entropy_over_log_m']:.2f} log m "
-                      f"({time.monotonic() - t0:.0f} s)", file=sys.stderr, flush=True)
-                continue
-            results.setdefault(m, {})[t] = summary(out)
-            print(f"[{k}/{len(jobs)}] {m} on {t}: {np.mean(out):.1f} ({time.monotonic() - t0:.0f} s)",
-                  file=sys.stderr, flush=True)
-    if args.what == "touch":
-        print(json.dumps({"touch": results, "seeds": [seeds[0][1], seeds[-1][1]], "terrain_seeds": list(terrain_seeds),
-                          "episodes": seeds}, indent=1) if args.json else touch_table(results, methods, args.terrains))
-        return 0
-    if args.what == "mixing":
+    worker, say, value = {
+        "generalization": (cell, lambda o: f"{o[0]} on {o[1]}: {np.mean(o[2]):.1f}", summary),
+        "mixing": (mixing_cell, lambda o: f"{o[0]} on {o[1]}: weight entropy {o[2]['entropy_over_log_m']:.2f} log m",
+                   None),
+        "touch": (touch_cell, lambda o: f"{o[0]} on {o[1]}: {np.mean(o[2]['as_is']):.1f} as is, "
+                  f"{np.mean(o[2]['mean_touch']):.1f} with mean touch", None)}[args.what]
+    results = by_cell(run_jobs(worker, jobs, args.workers, say), value or (lambda out: out))
+    if args.what in ("touch", "mixing"):
         if args.json:
-            print(json.dumps({"mixing": results, "seeds": [seeds[0][1], seeds[-1][1]],
-                              "terrain_seeds": list(terrain_seeds), "episodes": seeds}, indent=1))
+            print(episodes_json(args.what, results, seeds, terrain_seeds))
         else:
-            print(mixing_table(results, methods, args.terrains))
+            print((touch_table if args.what == "touch" else mixing_table)(results, methods, args.terrains))
         return 0
     if args.json:
-        print(json.dumps({"returns": results, "seeds": [seeds[0][1], seeds[-1][1]],
-                          "terrain_seeds": list(terrain_seeds), "episodes": seeds}, indent=1))
+        print(episodes_json("returns", results, seeds, terrain_seeds))
     else:
         print(table(results, args.methods, args.terrains))
         if args.against:

@@ -50,13 +50,13 @@ def _commit(root: Path, git_commit) -> str:
 
 
 def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
-    import multiprocessing as mp
     from cobra_local_nav.policy_files import git_commit
     from cobra_local_nav.policy_registry import PolicyError, make_policy
     from cobra_sim.worlds import make_world, terrain_names
     from cobra_bringup.evaluation import figures, report
     from cobra_bringup.evaluation.caves import ros_check, run_job, write_run
     from cobra_bringup.evaluation.generalization import cell, mixing_cell
+    from cobra_bringup.evaluation.pool import by_cell, finished, spawn_pool
     t_start = time.monotonic()
     commit = _commit(root, git_commit)          # the code the run starts from (its workers import it now)
     out = Path(args.report)
@@ -98,25 +98,20 @@ def run_all(args, methods_all: list[str], root: Path, command: str) -> int:
         f"{len(cave_jobs)} cave runs (<= {time_limit:.0f} sim s each), then the ROS check, figures and the "
         f"simulator speed, on {args.workers} processes: about {est + (2 if q else 12):.0f} min")
     res = {"unavailable": unavailable}
-    with mp.get_context("spawn").Pool(args.workers) as pool:
-        returns = {}
-        for k, (m, t, r) in enumerate(pool.imap_unordered(cell, gen_jobs), 1):
-            returns.setdefault(m, {})[t] = summary(r)
-            log(f"generalization [{k}/{len(gen_jobs)}] {m} on {t}: {np.mean(r):.1f}")
+    with spawn_pool(args.workers) as pool:
+        returns = by_cell(finished(pool, cell, gen_jobs, lambda o: f"{o[0]} on {o[1]}: {np.mean(o[2]):.1f}",
+                                   "[evaluate all] generalization "), summary)
         res["generalization"] = {"returns": returns, "methods": gen_methods, "terrains": terrains,
                                  "episodes": episodes, "seeds": [seeds[0][1], seeds[-1][1]],
                                  "terrain_seeds": list(terrain_seeds)}
-        mixing = {}
-        for m, t, c in pool.imap_unordered(mixing_cell, mix_jobs):
-            mixing.setdefault(m, {})[t] = c
-        res["mixing"] = mixing
+        res["mixing"] = by_cell(finished(pool, mixing_cell, mix_jobs, lambda o: f"{o[0]} on {o[1]}",
+                                         "[evaluate all] mixing "))
         runs, full = [], {}
-        for k, run in enumerate(pool.imap_unordered(run_job, cave_jobs), 1):
+        for run in finished(pool, run_job, cave_jobs, lambda r: f"{r['method']} in cave {r['cave_seed']}: "
+                            f"{r['reason']} after {r['time_s']:.0f} s", "[evaluate all] caves "):
             write_run(out / "caves", run)
             full[(run["cave_seed"], run["method"])] = run
             runs.append({key: run[key] for key in ("cave_seed", "method", "success", "time_s", "path_m", "falls")})
-            log(f"caves [{k}/{len(cave_jobs)}] {run['method']} in cave {run['cave_seed']}: {run['reason']} "
-                f"after {run['time_s']:.0f} s")
     all_cave_methods = ["scripted_sidewinding", "adaptive"] if q else list(args.cave_methods)
     runs.sort(key=lambda r: (r["cave_seed"], all_cave_methods.index(r["method"])))
     res["caves"] = {"runs": runs, "methods": all_cave_methods, "cave_seeds": cave_seeds, "time_limit_s": time_limit}

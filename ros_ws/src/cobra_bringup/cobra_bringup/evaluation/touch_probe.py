@@ -93,8 +93,8 @@ def collect(terrains, steps: int, terrain_seeds, seed: int, library, noise: floa
     if workers == 1:
         parts = [_collect_job(j) for j in jobs]
     else:
-        import multiprocessing as mp
-        with mp.get_context("spawn").Pool(workers) as pool:
+        from cobra_bringup.evaluation.pool import spawn_pool
+        with spawn_pool(workers) as pool:
             parts = pool.map(_collect_job, jobs)
     for w, part in enumerate(parts):
         part["episode"] = part["episode"] + w * steps            # episodes of different workers differ
