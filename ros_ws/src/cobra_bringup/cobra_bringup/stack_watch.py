@@ -128,6 +128,7 @@ def goal_problem(frame_id: str, values) -> str | None:
 
 class GoalBook:
     TERMINAL = ("goal reached", "failed")
+    EARLY_KEPT = 16                    # outcomes kept for goals not yet here (the oldest go first)
 
     def __init__(self, path: Path | None = None):
         self.path = Path(path) if path is not None else None
@@ -136,7 +137,7 @@ class GoalBook:
         self.previous: dict | None = None   # the goal a new one replaced, until its fate is known
         self.armed = False             # a status of the current goal's own has come
         self.last_terminal = None      # (level, message) of the last terminal status
-        self.early = None              # (goal, level, message, sim time): an outcome that came before its goal
+        self.early: dict = {}          # (x, y) -> (level, message, sim time): outcomes that came before their goal
 
     def goal(self, x: float, y: float, frame_id: str, values, sim_time: float) -> None:
         """A /goal_pose came (``values``: the fields the planner checks for finiteness)."""
@@ -147,10 +148,9 @@ class GoalBook:
             return
         if self.current is not None and self.current["goal"] == [x, y]:
             return                     # the same goal again (sent until the planner listens)
-        if self.early is not None and self.early[0] == [x, y]:
+        if (x, y) in self.early:
             # its outcome came first (two topics, either order): the goal is over as it arrives
-            _, level, message, when = self.early
-            self.early = None
+            level, message, when = self.early.pop((x, y))
             self._replaced()
             if self.current is not None:
                 self.previous = dict(self.current, replaced_sim_time_s=round(sim_time, 3))
@@ -179,7 +179,9 @@ class GoalBook:
             return None
         if goal is not None and (self.current is None or list(goal) != self.current["goal"]):
             if terminal and not any(g["goal"] == list(goal) for g in self.closed[-3:]):
-                self.early = (list(goal), level, message, sim_time)    # its goal may still be on its way
+                self.early[tuple(goal)] = (level, message, sim_time)    # its goal may still be on its way
+                while len(self.early) > self.EARLY_KEPT:
+                    self.early.pop(next(iter(self.early)))
             return None                # about a goal that is over, or not yet here
         self._replaced()       # the planner is on the current goal: the one before was replaced
         if not terminal:

@@ -93,6 +93,22 @@ def test_a_goals_outcome_that_comes_before_the_goal_itself_is_its_own(tmp_path):
                                                          ([6.0, 6.0], "replaced")]
 
 
+def test_outcomes_of_several_goals_that_come_before_them_are_each_kept_for_their_own_goal(tmp_path):
+    """Two goals sent back to back, both failed at once, both statuses ahead of both goals:
+    each goal closes with its own outcome as it arrives."""
+    book = GoalBook(tmp_path / "goals.jsonl")
+    assert book.status(ERROR, "failed: goal cell (-1, 310) is outside the map", 1.0, goal=(1e4, -1e4)) is None
+    assert book.status(ERROR, "failed: the goal cell (20, 20) is lethal", 1.1, goal=(99.0, 99.0)) is None
+    book.goal(1e4, -1e4, "map", (1e4, -1e4, 0.0, 1.0), 1.2)
+    book.goal(99.0, 99.0, "map", (99.0, 99.0, 0.0, 1.0), 1.3)
+    assert book.current is None
+    assert [(g["goal"], g["reason"]) for g in book.closed] == [
+        ([1e4, -1e4], "failed: goal cell (-1, 310) is outside the map"), ([99.0, 99.0], "failed: the goal cell (20, 20) is lethal")]
+    for k in range(GoalBook.EARLY_KEPT + 5):          # a flood of outcomes for goals that never come is bounded
+        book.status(ERROR, "failed: lethal", 2.0 + k, goal=(float(k), 0.0))
+    assert len(book.early) == GoalBook.EARLY_KEPT and (0.0, 0.0) not in book.early
+
+
 def test_the_goal_waits_for_a_ready_stack_and_its_listeners_then_is_sent_again_while_the_planner_waits():
     gate = GoalGate(start=100.0, listen_wait=30.0, settle=0.5, resend=1.0)
     assert gate.update(100.0, False, [], True) == (False, None)          # no /odom yet
