@@ -11,7 +11,10 @@ lockstep stack from about 4x to about 7x real time (``scripts/bench.py stack`` m
 side by side). It is the default. In this rclpy build (7.1.6) its ``spin()`` busy-waits and
 never fires timers, while ``spin_once(timeout)`` works; so the loop below drives it with
 ``spin_once``, which also lets SIGINT/SIGTERM end the loop. ``COBRA_EXECUTOR=single`` selects
-the SingleThreadedExecutor.
+the SingleThreadedExecutor. A ``spin_once`` that has not come back for ``HANG_DUMP_S`` prints
+every thread's traceback to stderr (the node's log; faulthandler, which needs no GIL): once in
+a while under a flood /local_nav has gone silent with no log line, and the dump says where
+(docs/failure_behaviour.md).
 
 A node that cannot start (a bad parameter, or a parameter name it does not declare, from a
 params file or a ``-p`` override: a typo would otherwise be ignored) prints why and exits
@@ -20,9 +23,12 @@ with status 2; Ctrl-C and SIGTERM end it with status 0.
 
 from __future__ import annotations
 
+import faulthandler
+import math
 import os
 import sys
 import threading
+import time
 
 import rclpy
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
@@ -42,6 +48,7 @@ LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=R
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
 EXECUTORS = ("events", "single")
 TEARDOWN_S = 5.0
+HANG_DUMP_S = 30.0       # wall s a spin_once may take before every thread's traceback is dumped
 
 
 def executor_kind() -> str:
@@ -58,18 +65,30 @@ def make_executor(kind: str, context=None):
     return SingleThreadedExecutor(context=context)
 
 
-def spin(executor, kind: str) -> None:
+def spin(executor, kind: str, hang_dump_s: float | None = None, ok=None) -> None:
+    """Spin ``executor`` until the context ends (``ok``, default rclpy.ok); a spin_once that has
+    not come back in ``hang_dump_s`` (default HANG_DUMP_S) dumps every thread's traceback to stderr."""
     if kind == "single":
         executor.spin()
         return
-    while rclpy.ok():                      # see the module docstring: spin_once, not spin
-        try:
-            executor.spin_once(timeout_sec=0.1)
-        except RuntimeError:
-            # SIGINT/SIGTERM shut the context down under a spin_once in flight: it then fails
-            # to hand its event to Python. Anything else is a real error.
-            if rclpy.ok():
-                raise
+    ok = ok or rclpy.ok
+    hang_dump_s = HANG_DUMP_S if hang_dump_s is None else hang_dump_s
+    armed = -math.inf
+    try:
+        while ok():                        # see the module docstring: spin_once, not spin
+            now = time.monotonic()
+            if now - armed > min(1.0, hang_dump_s / 2):     # re-armed about once a second
+                faulthandler.dump_traceback_later(hang_dump_s, exit=False)
+                armed = now
+            try:
+                executor.spin_once(timeout_sec=0.1)
+            except RuntimeError:
+                # SIGINT/SIGTERM shut the context down under a spin_once in flight: it then fails
+                # to hand its event to Python. Anything else is a real error.
+                if ok():
+                    raise
+    finally:
+        faulthandler.cancel_dump_traceback_later()
 
 
 def run(factory, name: str, startup_errors: tuple = (ValueError,)) -> None:
