@@ -339,13 +339,13 @@ def main(argv=None) -> int:
     print(f"{len(jobs)} cells x {args.episodes} episodes on {args.workers} processes "
           f"(about {len(jobs) * args.episodes * (4.0 if args.what == 'touch' else 2.0) / args.workers / 60:.0f} min "
           f"at ~2 s an episode{', each run twice' if args.what == 'touch' else ''})", file=sys.stderr)
-    worker, say, value = {
-        "generalization": (cell, lambda o: f"{o[0]} on {o[1]}: {np.mean(o[2]):.1f}", summary),
-        "mixing": (mixing_cell, lambda o: f"{o[0]} on {o[1]}: weight entropy {o[2]['entropy_over_log_m']:.2f} log m",
-                   None),
+    worker, say = {
+        "generalization": (cell, lambda o: f"{o[0]} on {o[1]}: {np.mean(o[2]):.1f}"),
+        "mixing": (mixing_cell, lambda o: f"{o[0]} on {o[1]}: weight entropy {o[2]['entropy_over_log_m']:.2f} log m"),
         "touch": (touch_cell, lambda o: f"{o[0]} on {o[1]}: {np.mean(o[2]['as_is']):.1f} as is, "
-                  f"{np.mean(o[2]['mean_touch']):.1f} with mean touch", None)}[args.what]
-    results = by_cell(run_jobs(worker, jobs, args.workers, say), value or (lambda out: out))
+                  f"{np.mean(o[2]['mean_touch']):.1f} with mean touch")}[args.what]
+    outs = run_jobs(worker, jobs, args.workers, say)
+    results = by_cell(outs, summary) if args.what == "generalization" else by_cell(outs)
     if args.what in ("touch", "mixing"):
         if args.json:
             print(episodes_json(args.what, results, seeds, terrain_seeds))

@@ -2,7 +2,7 @@
 # Session 43: the library's diagonal and the 1.15x target at 160 held-out episodes a cell
 # (fields 100000-100039 four times over, reset seeds 30000-30159; the first 40 are
 # ../heldout_library_40.json's episodes and repeat its returns to the digit). Each terrain: the
-# six gaits of the library and its best scripted gait. 47 min on two cores, 1 session.
+# six gaits of the library and its best scripted gait. 45 min on two cores, 1 session.
 # Run from the repository root: bash results/library/lib160/run.sh; then
 #   .venv/bin/python results/library/summarize.py --library residual_T1 residual_T2 sidewave_T3 residual_T4 \
 #       wave_T5 residual_T6 --data results/library/lib160/T1.json --cells results/library/lib160/T{2,3,4,5,6}.json
