@@ -51,6 +51,9 @@ def parse(argv=None):
                         "baseline: the paper's baselines; wave: CMA-ES over a steered gait's wave on a "
                         "terrain (learning/wave_search.py: a residual gait's base_offset)")
     p.add_argument("--base", default="sidewinding", help="wave: the scripted gait the search starts from")
+    p.add_argument("--over", default=None, metavar="GAIT",
+                   help="wave: search the base_offset of this shipped residual gait, its trained actor on top "
+                        "(--base is then that gait's own base)")
     p.add_argument("--generations", type=int, default=20, help="wave: CMA-ES generations")
     p.add_argument("--popsize", type=int, default=10, help="wave: candidates per generation")
     p.add_argument("--episodes", type=int, default=8, help="wave: episodes per candidate and generation")
@@ -172,6 +175,16 @@ def wave(parser, args) -> int:
     searchable = CURRICULUM + adaptation_terrain_names()
     if args.terrain not in searchable:
         parser.error(f"--terrain: a wave searches on a curriculum or phase-2 terrain {searchable}, got {args.terrain!r}")
+    if args.over is not None:
+        from cobra_local_nav.library import policies_dir
+        from cobra_local_nav.policy_files import PolicyFileError, load_policy
+        try:
+            kwargs = load_policy(policies_dir() / args.over, {"kind": "gait"})[1]["env"]["kwargs"]
+        except (PolicyFileError, KeyError, TypeError) as exc:
+            parser.error(f"--over: {args.over!r} is no shipped gait ({exc})")
+        if kwargs.get("action") != "residual":
+            parser.error(f"--over: {args.over!r} is no residual gait (its action is {kwargs.get('action')!r})")
+        args.base = kwargs["base_gait"]
     if args.base not in gait_names():
         parser.error(f"--base: unknown gait {args.base!r}; choose one of {gait_names()}")
     x0 = None
@@ -187,16 +200,17 @@ def wave(parser, args) -> int:
     try:
         cfg = SearchConfig(terrain=args.terrain, base_gait=args.base, generations=args.generations,
                            popsize=args.popsize, episodes=args.episodes, sigma0=args.sigma0,
-                           seed=args.seed, stds=tuple(args.stds) if args.stds else None, x0=x0).check()
+                           seed=args.seed, stds=tuple(args.stds) if args.stds else None, x0=x0,
+                           over=args.over).check()
     except ValueError as exc:
         parser.error(str(exc))
-    out = args.out or ROOT / "out" / "wave" / f"{args.terrain}_{args.base}_seed{args.seed}"
+    out = args.out or ROOT / "out" / "wave" / f"{args.terrain}_{args.over or args.base}_seed{args.seed}"
     if args.scan is not None:
         print(f"the {args.base} preset on {args.terrain}, each wave field at +-{args.scan} (of its half range), "
               f"{cfg.episodes} paired episodes each; folder {out}", flush=True)
         scan(cfg, out, seed_range("terrain_train"), args.scan)
         return 0
-    print(f"CMA-ES over the {args.base} wave on {args.terrain}: {cfg.generations} generations x {cfg.popsize} "
+    print(f"CMA-ES over the {args.base} wave" + (f" under {args.over}'s actor" if args.over else "") + f" on {args.terrain}: {cfg.generations} generations x {cfg.popsize} "
           f"candidates x {cfg.episodes} episodes (about {cfg.generations * (cfg.popsize + 1) * cfg.episodes * 2 / 60:.0f} "
           f"min at ~2 s an episode); folder {out}", flush=True)
     result = search(cfg, out, seed_range("terrain_train"))

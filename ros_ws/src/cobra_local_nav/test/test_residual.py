@@ -150,6 +150,33 @@ def test_the_wave_scan_pairs_each_field_with_the_preset(tmp_path):
         scan(cfg, tmp_path, (0, 9), 0.0)
 
 
+def test_a_wave_search_under_a_trained_gait_moves_its_base_offset(tmp_path):
+    """SearchConfig.over: each candidate is the shipped residual gait with x as its base offset,
+    its actor on top; "preset" is the gait as shipped, on the episode the evaluation would run it
+    (learning.rollout.shipped_worker, the field from the seed within the range). A steered wave
+    has no actor to search under, and such a search is not exported as a steered wave."""
+    import csv
+    from cobra_local_nav.learning.episodes import run_episodes
+    from cobra_local_nav.learning.rollout import deterministic, shipped_worker
+    from cobra_local_nav.learning.wave_search import SearchConfig, WaveEpisodes, export_wave, search
+    cfg = SearchConfig(terrain="T1", generations=1, popsize=2, episodes=1, episode_time=1.0, over="residual_T6")
+    result = search(cfg, tmp_path / "a", (0, 9), log=lambda *_: None)
+    assert result["config"]["over"] == "residual_T6" and len(result["x"]) == RESIDUAL_DIM
+    row = next(csv.DictReader(open(tmp_path / "a" / "search.csv")))
+    worker, _ = shipped_worker("residual_T6", "T1", 1.0)
+    seed = 1_000_000                                  # generation 0, episode 0 of seed 0: field 0 of (0, 9)
+    shipped = run_episodes(worker.env, deterministic(worker), [(seed % 10, seed)])[0]["return"]
+    assert float(row["preset"]) == pytest.approx(shipped, abs=1e-3) and row["start"] == row["preset"]
+    runner = WaveEpisodes(cfg, (0, 9))
+    assert runner.origin.tolist() == [0.0] * RESIDUAL_DIM          # residual_T6 ships with no offset
+    moved = runner.returns(np.full(RESIDUAL_DIM, 0.3), [seed])[0]
+    assert moved != pytest.approx(shipped) and runner.wave.offset.tolist() == [0.3] * RESIDUAL_DIM
+    with pytest.raises(ValueError, match="residual gait"):
+        WaveEpisodes(SearchConfig(terrain="T1", over="wave_T5", episode_time=1.0), (0, 9))
+    with pytest.raises(ValueError, match="base_offset"):
+        export_wave([tmp_path / "a"], tmp_path / "w", "w")
+
+
 def test_an_exported_wave_runs_as_its_search_ran_it(tmp_path):
     """train.py wave --export: a chain of searches (the second carried on from the first's mean)
     becomes a policy folder with no network, whose one tensor is the last search's x. /local_nav's

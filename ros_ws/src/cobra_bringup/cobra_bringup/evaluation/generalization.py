@@ -8,20 +8,10 @@ EPISODE = {"episode_time": 30.0}
 
 
 def load_worker(method: str, terrain: str):
-    """A rollout worker with the shipped policy ``method`` in its training env on ``terrain``."""
-    from cobra_local_nav.policy_files import load_policy
-    from cobra_local_nav.learning.rollout import RolloutWorker
-    from cobra_local_nav.library import policies_dir
-    tensors, manifest = load_policy(policies_dir() / method)
-    if manifest["kind"] == "adaptors":             # refused over another library
-        from cobra_local_nav.library import adaptor_library
-        adaptor_library(manifest)
-    kwargs = {k: v for k, v in manifest["env"]["kwargs"].items() if k not in ("terrain", "randomize", "terrain_seed")}
-    kwargs.pop("terrain_seeds", None)            # the evaluation names each episode's field
-    spec = {"id": manifest["env"]["id"], "kwargs": {**kwargs, "terrain": terrain, "terrain_seed": 0, **EPISODE}}
-    worker = RolloutWorker(spec, manifest.get("actor", {"kind": "gaussian", "hidden": manifest["hidden"]}), seed=0)
-    worker.set_weights(tensors, 0)
-    return worker, kwargs
+    """A rollout worker with the shipped policy ``method`` in its training env on ``terrain``,
+    and the env's kwargs (learning.rollout.shipped_worker, 30 s episodes)."""
+    from cobra_local_nav.learning.rollout import shipped_worker
+    return shipped_worker(method, terrain, EPISODE["episode_time"])
 
 
 def shipped_wave(method: str):
@@ -37,10 +27,9 @@ def shipped_wave(method: str):
 
 
 def deterministic(worker):
-    """The worker's actor as a run_episodes policy: its most likely action, in env units."""
-    from cobra_local_nav.learning.rollout import flatten_obs
-    space = worker.env.observation_space
-    return lambda env, obs: worker.env_action(worker.policy_action(flatten_obs(space, obs), deterministic=True))
+    """The worker's actor as a run_episodes policy (learning.rollout.deterministic)."""
+    from cobra_local_nav.learning import rollout
+    return rollout.deterministic(worker)
 
 
 def cell(job: tuple) -> tuple:

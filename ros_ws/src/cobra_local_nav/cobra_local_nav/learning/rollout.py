@@ -247,3 +247,29 @@ class RolloutWorker:
             returns.append(total)
         self._reset()                                               # back to collecting
         return returns
+
+
+def shipped_worker(method: str, terrain: str, episode_time: float = 30.0):
+    """(worker, env kwargs): a rollout worker with the shipped policy ``method`` in its training
+    env on ``terrain`` (field 0 until an episode names its own: learning.episodes.run_episodes).
+    The evaluation (cobra_bringup.evaluation) and the wave search over a trained gait
+    (learning.wave_search, ``over``) run it."""
+    from cobra_local_nav.library import policies_dir
+    from cobra_local_nav.policy_files import load_policy
+    tensors, manifest = load_policy(policies_dir() / method)
+    if manifest["kind"] == "adaptors":             # refused over another library
+        from cobra_local_nav.library import adaptor_library
+        adaptor_library(manifest)
+    kwargs = {k: v for k, v in manifest["env"]["kwargs"].items() if k not in ("terrain", "randomize", "terrain_seed")}
+    kwargs.pop("terrain_seeds", None)            # the evaluation names each episode's field
+    spec = {"id": manifest["env"]["id"], "kwargs": {**kwargs, "terrain": terrain, "terrain_seed": 0,
+                                                    "episode_time": episode_time}}
+    worker = RolloutWorker(spec, manifest.get("actor", {"kind": "gaussian", "hidden": manifest["hidden"]}), seed=0)
+    worker.set_weights(tensors, 0)
+    return worker, kwargs
+
+
+def deterministic(worker):
+    """The worker's actor as a run_episodes policy: its most likely action, in env units."""
+    space = worker.env.observation_space
+    return lambda env, obs: worker.env_action(worker.policy_action(flatten_obs(space, obs), deterministic=True))

@@ -9,10 +9,16 @@ the steered wave on ``episodes`` episodes of the training fields; every generati
 episodes (seeds from the generation number), the same for all its candidates (common random
 numbers: candidates are ranked on the same episodes). The result is a wave for a gaits.yaml
 entry or a residual run's base, and the search's log (one row per generation).
+
+With ``over`` (a shipped residual gait), the search is over that gait's ``base_offset`` with
+its trained actor on top: x is the fixed correction under the learned one (residual.ResidualWave's
+offset), x0 defaults to the gait's own offset, and "preset" is the gait as shipped. It asks
+whether a terrain wants a wave of its own under a gait that was trained elsewhere.
 """
 
 from __future__ import annotations
 
+import copy
 import csv
 import json
 from dataclasses import asdict, dataclass
@@ -37,6 +43,7 @@ class SearchConfig:
                                            # sigma0 (cma's CMA_stds): small where a scan found a sharp field
     x0: tuple | None = None                # where the search starts (None: the preset, x = 0); a previous
                                            # search's mean carries that search on (with a new seed)
+    over: str | None = None                # a shipped residual gait: search its base_offset under its actor
 
     def check(self) -> "SearchConfig":
         if not (self.generations >= 1 and self.popsize >= 2 and self.episodes >= 1 and 0 < self.sigma0 <= 1):
@@ -92,24 +99,52 @@ def load_wave(path) -> tuple[str, np.ndarray]:
 
 
 class WaveEpisodes:
-    """The steered wave ``x`` as a policy on CobraCPG-v0 (the 43 CPG inputs): its mean return."""
+    """The steered wave ``x`` as a policy on CobraCPG-v0 (the 43 CPG inputs): its mean return.
+    With ``cfg.over``, the shipped residual gait with ``x`` as its base offset (its actor on top)."""
 
     def __init__(self, cfg: SearchConfig, terrain_seeds: tuple[int, int]):
-        from cobra_local_nav.learning.rollout import make_env
+        from cobra_local_nav.learning.rollout import deterministic, make_env, shipped_worker
         from cobra_local_nav.residual import ResidualWave
-        self.env = make_env({"id": "CobraCPG-v0", "kwargs": {"tactile": False, "action": "full", "terrain": cfg.terrain,
-                                                             "terrain_seeds": list(terrain_seeds),
-                                                             "episode_time": cfg.episode_time}})
-        self.base_gait = cfg.base_gait
-        self.wave = ResidualWave(cfg.base_gait, scale=1.0, yaw_offset=YAW_OFFSET)
-
+        self.terrain_seeds = tuple(int(v) for v in terrain_seeds)
+        if cfg.over is not None:
+            from cobra_local_nav.library import policies_dir
+            from cobra_local_nav.policy_files import load_policy
+            action = load_policy(policies_dir() / cfg.over, {"kind": "gait"})[1]["env"]["kwargs"].get("action")
+            if action != "residual":
+                raise ValueError(f"wave search over {cfg.over!r}: a residual gait is searched over "
+                                 f"(its env action 'residual'), not action {action!r}")
+            worker, _ = shipped_worker(cfg.over, cfg.terrain, cfg.episode_time)
+            self.env, self.policy = worker.env, deterministic(worker)
+            self.wave = self.env.get_wrapper_attr("residual")          # the env's ResidualWave: its offset is x
+            self.origin = np.array(self.wave.offset, float)
+        else:
+            self.env = make_env({"id": "CobraCPG-v0", "kwargs": {"tactile": False, "action": "full", "terrain": cfg.terrain,
+                                                                 "terrain_seeds": list(terrain_seeds),
+                                                                 "episode_time": cfg.episode_time}})
+            self.wave = ResidualWave(cfg.base_gait, scale=1.0, yaw_offset=YAW_OFFSET)
+            self.origin = np.zeros(RESIDUAL_DIM)
+        self.base_gait, self.over = cfg.base_gait, cfg.over
         self.env_steps = 0                          # policy steps run, over all candidates
 
     def returns(self, x: np.ndarray, seeds) -> list[float]:
         from cobra_local_nav.learning.episodes import run_episodes
-        episodes = run_episodes(self.env, wave_policy(self.base_gait, x), seeds)
+        if self.over is None:
+            episodes = run_episodes(self.env, wave_policy(self.base_gait, x), seeds)
+        else:                                       # the field of each episode from its seed, in the range
+            self.wave.offset = np.clip(np.asarray(x, float), -1.0, 1.0)
+            lo, hi = self.terrain_seeds
+            episodes = run_episodes(self.env, self.policy, [(lo + s % (hi - lo + 1), s) for s in seeds])
         self.env_steps += sum(e["length"] for e in episodes)
         return [e["return"] for e in episodes]
+
+    def inputs_going_left(self, x: np.ndarray):
+        """(R, omega, theta, delta) of the wave ``x`` (the learned correction at 0), goal to the left."""
+        if self.over is None:
+            return self.wave.inputs(self.wave.base(0, 0, 0, 0, 1), x)
+        wave = copy.deepcopy(self.wave)
+        wave.offset = np.asarray(x, float)
+        wave.reset()
+        return wave.inputs(wave.base(0, 0, 0, 0, 1), np.zeros(RESIDUAL_DIM))
 
 
 def search(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], log=print) -> dict:
@@ -124,7 +159,7 @@ def search(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], log=pri
     options = {"bounds": [-1.0, 1.0], "popsize": cfg.popsize, "seed": cfg.seed + 1, "verbose": -9}
     if cfg.stds is not None:
         options["CMA_stds"] = list(cfg.stds)
-    start = np.zeros(RESIDUAL_DIM) if cfg.x0 is None else np.asarray(cfg.x0, float)
+    start = runner.origin if cfg.x0 is None else np.asarray(cfg.x0, float)
     es = cma.CMAEvolutionStrategy(start, cfg.sigma0, options)
     rows, best = [], (-np.inf, start)
     with open(out / "search.csv", "w", newline="") as f:
@@ -134,7 +169,7 @@ def search(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], log=pri
             seeds = [1_000_000 * (cfg.seed + 1) + g * cfg.episodes + k for k in range(cfg.episodes)]
             xs = es.ask()
             scores = [float(np.mean(runner.returns(np.asarray(x), seeds))) for x in xs]
-            preset = float(np.mean(runner.returns(np.zeros(RESIDUAL_DIM), seeds)))   # the preset, same episodes
+            preset = float(np.mean(runner.returns(runner.origin, seeds)))   # the preset (or gait), same episodes
             at_start = preset if cfg.x0 is None else float(np.mean(runner.returns(start, seeds)))   # and x0
             es.tell(xs, [-s for s in scores])
             i = int(np.argmax(scores))
@@ -159,7 +194,7 @@ def write_result(out: Path, cfg: SearchConfig, terrain_seeds, runner: WaveEpisod
     ``done`` generations. Written after every generation (atomically), so that a search cut off
     by a session's end leaves a wave that ``x0`` carries on from."""
     x = np.asarray(mean)
-    R, omega, theta, delta = runner.wave.inputs(runner.wave.base(0, 0, 0, 0, 1), x)
+    R, omega, theta, delta = runner.inputs_going_left(x)
     result = {"config": asdict(cfg), "terrain_seeds": list(terrain_seeds), "generations_done": done,
               "env_steps": runner.env_steps, "wall_s": round(wall_s, 1), "x": [float(v) for v in x],
               "best_draw": {"return": best[0], "x": [float(v) for v in best[1]]},
@@ -184,12 +219,12 @@ def scan(cfg: SearchConfig, out: Path, terrain_seeds: tuple[int, int], step: flo
     out.mkdir(parents=True, exist_ok=True)
     runner = WaveEpisodes(cfg, terrain_seeds)
     seeds = [1_000_000 * (cfg.seed + 1) + k for k in range(cfg.episodes)]
-    preset = runner.returns(np.zeros(RESIDUAL_DIM), seeds)
+    preset = runner.returns(runner.origin, seeds)
     rows = []
     for k, field in enumerate(list(FIELDS) + ["yaw_offset"]):
         for sign in (1.0, -1.0):
-            x = np.zeros(RESIDUAL_DIM)
-            x[k] = sign * step
+            x = runner.origin.copy()
+            x[k] = np.clip(x[k] + sign * step, -1.0, 1.0)
             d = paired(runner.returns(x, seeds), preset)
             rows.append({"field": field, "x": round(sign * step, 4), "return": round(float(np.mean(preset)) + d["diff"], 3),
                          "preset": round(float(np.mean(preset)), 3), "diff": round(d["diff"], 3),
@@ -243,6 +278,9 @@ def export_wave(searches: list, dest: Path, name: str) -> dict:
         base, x = load_wave(folder / "result.json")
         result = json.loads((folder / "result.json").read_text())
         cfg = {"x0": None, **result["config"]}            # searches before x0 existed started at the preset
+        if cfg.get("over"):
+            raise ValueError(f"{folder}: a search under the trained gait {cfg['over']!r}; its wave is that gait's "
+                             "base_offset (result.json 'x'), not a steered wave of its own")
         done = result.get("generations_done", cfg["generations"])      # written once, at the end, before it existed
         result["config"] = cfg
         if results:
