@@ -158,10 +158,14 @@ def wave(parser, args) -> int:
     from cobra_local_nav.learning.wave_search import SearchConfig, scan, search
     from cobra_sim.worlds import adaptation_terrain_names, seed_range
     if args.export is not None:
-        from cobra_local_nav.learning.wave_search import export_wave
+        from cobra_local_nav.learning.wave_search import export_offset, export_wave
         dest = args.out or ROOT / "out" / "wave" / args.export
         try:
-            manifest = export_wave(args.searches, dest, args.export)
+            over = json.loads((Path(args.searches[-1]) / "result.json").read_text())["config"].get("over")
+            if over and len(args.searches) > 1:
+                raise ValueError("a search under a trained gait is exported alone")
+            manifest = (export_offset(args.searches[0], dest, args.export) if over
+                        else export_wave(args.searches, dest, args.export))
         except (OSError, ValueError, KeyError) as exc:
             parser.error(f"--searches: {exc}")
         print(json.dumps({k: manifest[k] for k in ("name", "terrains", "episodes", "steps", "wall_s")}

@@ -158,7 +158,8 @@ def test_a_wave_search_under_a_trained_gait_moves_its_base_offset(tmp_path):
     import csv
     from cobra_local_nav.learning.episodes import run_episodes
     from cobra_local_nav.learning.rollout import deterministic, shipped_worker
-    from cobra_local_nav.learning.wave_search import SearchConfig, WaveEpisodes, export_wave, search
+    from cobra_local_nav.learning.wave_search import SearchConfig, WaveEpisodes, export_offset, export_wave, search
+    from cobra_local_nav.library import GaitActor
     cfg = SearchConfig(terrain="T1", generations=1, popsize=2, episodes=1, episode_time=1.0, over="residual_T6")
     result = search(cfg, tmp_path / "a", (0, 9), log=lambda *_: None)
     assert result["config"]["over"] == "residual_T6" and len(result["x"]) == RESIDUAL_DIM
@@ -175,6 +176,15 @@ def test_a_wave_search_under_a_trained_gait_moves_its_base_offset(tmp_path):
         WaveEpisodes(SearchConfig(terrain="T1", over="wave_T5", episode_time=1.0), (0, 9))
     with pytest.raises(ValueError, match="base_offset"):
         export_wave([tmp_path / "a"], tmp_path / "w", "w")
+    manifest = export_offset(tmp_path / "a", tmp_path / "spec", "residual_T6_T1")    # the gait, its offset moved
+    assert manifest["terrains"] == ["T1"] and manifest["teacher"] == "residual_T6" and manifest["sessions"] == 2
+    assert manifest["env"]["kwargs"]["base_offset"] == result["x"] and manifest["steps"] > result["env_steps"]
+    assert GaitActor(tmp_path / "spec").residual.offset.tolist() == pytest.approx(result["x"])
+    assert (tmp_path / "spec" / "curves.png").stat().st_size > 0
+    (tmp_path / "plain").mkdir()
+    (tmp_path / "plain" / "result.json").write_text('{"config": {"over": null}}')    # a steered wave's search
+    with pytest.raises(ValueError, match="--over"):
+        export_offset(tmp_path / "plain", tmp_path / "x", "x")
 
 
 def test_an_exported_wave_runs_as_its_search_ran_it(tmp_path):

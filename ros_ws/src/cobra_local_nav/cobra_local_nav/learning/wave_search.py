@@ -280,7 +280,7 @@ def export_wave(searches: list, dest: Path, name: str) -> dict:
         cfg = {"x0": None, **result["config"]}            # searches before x0 existed started at the preset
         if cfg.get("over"):
             raise ValueError(f"{folder}: a search under the trained gait {cfg['over']!r}; its wave is that gait's "
-                             "base_offset (result.json 'x'), not a steered wave of its own")
+                             "base_offset, exported with the gait (export_offset), not a steered wave of its own")
         done = result.get("generations_done", cfg["generations"])      # written once, at the end, before it existed
         result["config"] = cfg
         if results:
@@ -317,4 +317,46 @@ def export_wave(searches: list, dest: Path, name: str) -> dict:
         writer.writerows(rows)
     (dest / "config.yaml").write_text(yaml.safe_dump({"wave_searches": [r["config"] for r in results]}, sort_keys=False))
     plot_search(rows, dest / "curves.png", f"{name}: CMA-ES over the {cfg['base_gait']} wave on {cfg['terrain']}")
+    return json.loads((dest / "manifest.json").read_text())
+
+
+def export_offset(search_dir: Path, dest: Path, name: str) -> dict:
+    """A search under a trained gait (``over``) as a policy folder ``dest``: that gait's actor and
+    weights, with the search's mean x as its env's ``base_offset`` and the search's terrain as its
+    own; progress.csv and curves.png are the search's log, config.yaml its config. The gait's
+    training is counted in (steps, wall time, sessions) and the search beside it. Returns the
+    manifest; what justifies shipping it is measured apart, on held-out fields."""
+    import shutil
+    import yaml
+    from cobra_local_nav.library import policies_dir
+    from cobra_local_nav.policy_files import load_policy, save_policy
+    search_dir, dest = Path(search_dir), Path(dest)
+    result = json.loads((search_dir / "result.json").read_text())
+    cfg = result["config"]
+    if not cfg.get("over"):
+        raise ValueError(f"{search_dir}: not a search under a trained gait (train.py wave --over)")
+    tensors, gait = load_policy(policies_dir() / cfg["over"], {"kind": "gait"})
+    log = list(csv.DictReader(open(search_dir / "search.csv")))
+    if len(log) != result["generations_done"]:
+        raise ValueError(f"{search_dir}: search.csv has {len(log)} generations, result.json {result['generations_done']}")
+    search = {"over": cfg["over"], "generations_done": result["generations_done"],
+              "episodes_run": result["generations_done"] * (cfg["popsize"] + 1 + (cfg["x0"] is not None)) * cfg["episodes"],
+              "env_steps": result["env_steps"], "wall_s": result["wall_s"]}
+    kwargs = {**gait["env"]["kwargs"], "terrain": cfg["terrain"], "base_offset": [float(v) for v in result["x"]]}
+    manifest = {k: v for k, v in gait.items() if k not in ("commit", "date", "sha256", "test")}
+    manifest.update({"name": name, "terrains": [cfg["terrain"]], "teacher": cfg["over"], "env": {**gait["env"], "kwargs": kwargs},
+                     "steps": (gait.get("steps") or 0) + result["env_steps"],
+                     "final_eval_return": float(log[-1]["mean"]),          # the last generation's mean candidate
+                     "wall_s": round(float(gait.get("wall_s") or 0.0) + result["wall_s"], 1),
+                     "sessions": int(gait.get("sessions") or 1) + 1, "offset_search": search})   # the search: one more
+    if dest.exists():
+        shutil.rmtree(dest)
+    save_policy(dest, tensors, manifest)
+    rows = [{"search": 0, **r} for r in log]
+    with open(dest / "progress.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    (dest / "config.yaml").write_text(yaml.safe_dump({"wave_searches": [cfg]}, sort_keys=False))
+    plot_search(rows, dest / "curves.png", f"{name}: CMA-ES over {cfg['over']}'s base offset on {cfg['terrain']}")
     return json.loads((dest / "manifest.json").read_text())
