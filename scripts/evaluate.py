@@ -55,7 +55,7 @@ from _bootstrap import ROOT, bootstrap
 LIBRARY = [f"M{i}" for i in range(1, 7)]
 LEARNED = LIBRARY + ["cpg", "dr", "rj", "tac", "sac", "adaptive", "adaptive_softmax", "residual_T1", "residual_T2",
                      "residual_T3", "residual_T4", "residual_T6", "wave_T3", "wave_T5", "sidewave_T3",
-                     "residual_sidewave_T3"]
+                     "residual_sidewave_T3", "residual_T6_offset_T1"]
 SCRIPTED = ["scripted_sidewinding", "scripted_lateral_rolling", "scripted_helical_rolling", "scripted_tumbling"]
 MIXING = ["adaptive", "sac", "adaptive_softmax"]
 # Fig. 10's methods, and residual_T1 (/local_nav's default before sac, the fastest in the caves then)

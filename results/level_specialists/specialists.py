@@ -8,7 +8,7 @@
         episodes (paired). Training fields (terrain_train 2000-2039, reset seeds 40000+).
         Writes scan_<GAIT>_<OFFSET>.json and prints the table.
     heldout RESULT.json [...] [--terrains T..] [--episodes N] [--workers W] [--out FILE]
-        Each search (train.py wave --over GAIT --terrain Ti) as the method GAIT+Ti: the gait with
+        Each search (train.py wave --over GAIT --terrain Ti) as the method GAIT+Ti (then --suffix): the gait with
         the search's mean x as its base offset, on the held-out episodes of the library's tables
         (fields 100000-100039, reset seeds 30000+; default 160 a cell, T1-T6), written as
         evaluate.py generalization --json writes them, so that results/library/summarize.py
@@ -86,6 +86,7 @@ def heldout(argv):
     p.add_argument("--episodes", type=int, default=160)
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--out", type=Path, default=HERE / "heldout160.json")
+    p.add_argument("--suffix", default="", help="after each method's name GAIT+Ti (e.g. a second stage's /2)")
     args = p.parse_args(argv)
     fields = (100000, 100039)
     seeds = episode_pairs(30000, args.episodes, fields)
@@ -95,7 +96,7 @@ def heldout(argv):
         cfg = result["config"]
         if not cfg.get("over"):
             p.error(f"{path}: not a search under a trained gait (train.py wave --over)")
-        label = f"{cfg['over']}+{cfg['terrain']}"
+        label = f"{cfg['over']}+{cfg['terrain']}{args.suffix}"
         jobs += [(label, cfg["over"], t, result["x"], seeds) for t in args.terrains]
     outs = run_jobs(cell, jobs, args.workers, lambda o: f"{o[0]} on {o[1]}: {sum(o[2]) / len(o[2]):.1f}")
     results = by_cell(outs, summary)

@@ -17,7 +17,8 @@ follows, given the robot's pose and the waypoint. Names (BRIEF §3):
   T2, T4 and T6, anchored at its start) and ``wave_T3``, ``wave_T5`` (steered lateral rolling
   with the wave a CMA-ES search found on T3, T5; no network), ``sidewave_T3`` (steered sidewinding
   with the wave a CMA-ES search with its lags held found on T3), ``residual_sidewave_T3`` (the
-  residual recipe over sidewave_T3, trained on T3): the trained policies
+  residual recipe over sidewave_T3, trained on T3), ``residual_T6_offset_T1`` (residual_T6's actor
+  over the base offset a CMA-ES search found under it on T1): the trained policies
   (cobra_local_nav.trained), loaded
   from the shipped policies folder. A missing, corrupt or mismatched file is refused with the
   reason (and /local_nav keeps its running policy). ``rj`` answers joint targets (no CPG)
@@ -37,7 +38,7 @@ from cobra_local_nav.gaits import gait_names, get_gait
 
 TRAINED = ("adaptive", "sac", "cpg", "dr", "rj", "tac", "M1", "M2", "M3", "M4", "M5", "M6", "residual_T1",
            "residual_T2", "residual_T3", "residual_T4", "residual_T6", "wave_T3", "wave_T5", "sidewave_T3",
-           "residual_sidewave_T3")
+           "residual_sidewave_T3", "residual_T6_offset_T1")
 
 
 class PolicyError(ValueError):

@@ -348,7 +348,8 @@ def export_offset(search_dir: Path, dest: Path, name: str) -> dict:
                      "steps": (gait.get("steps") or 0) + result["env_steps"],
                      "final_eval_return": float(log[-1]["mean"]),          # the last generation's mean candidate
                      "wall_s": round(float(gait.get("wall_s") or 0.0) + result["wall_s"], 1),
-                     "sessions": int(gait.get("sessions") or 1) + 1, "offset_search": search})   # the search: one more
+                     "sessions": int(gait.get("sessions") or 1) + 1, "offset_search": search,   # the search: one more
+                     "episodes": search["episodes_run"]})          # the search's (the gait's own are in its steps)
     if dest.exists():
         shutil.rmtree(dest)
     save_policy(dest, tensors, manifest)
