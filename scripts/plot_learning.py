@@ -23,9 +23,20 @@ from pathlib import Path
 from _bootstrap import ROOT
 
 POLICIES = ROOT / "ros_ws" / "src" / "cobra_local_nav" / "policies"
-LEFT = [f"M{i}" for i in range(1, 7)] + sorted(d.name for d in POLICIES.glob("residual_*") if d.is_dir())
-WAVES = sorted(d.name for d in POLICIES.glob("wave_*") if d.is_dir())   # CMA-ES waves: a table row, no curve
-                                                                         # (their log is per generation: curves.png)
+
+
+def search_log(folder: Path) -> bool:
+    """Whether a policy's progress.csv is a CMA-ES search's log (one row per generation, from
+    wave_search.export_wave or export_offset), not a training curve over env steps."""
+    path = folder / "progress.csv"
+    return path.is_file() and path.open().readline().startswith("search,")
+
+
+RESIDUALS = sorted(d for d in POLICIES.glob("residual_*") if d.is_dir())
+LEFT = [f"M{i}" for i in range(1, 7)] + [d.name for d in RESIDUALS if not search_log(d)]
+# CMA-ES waves, and a residual gait's offset found by one: a table row, no curve (their log is per
+# generation: their own curves.png)
+WAVES = sorted(d.name for d in POLICIES.glob("wave_*") if d.is_dir()) + [d.name for d in RESIDUALS if search_log(d)]
 RIGHT = ["adaptive", "sac", "cpg", "dr", "tac", "rj", "adaptive_softmax"]
 LABEL = {"adaptive": "decSAC (ours)", "sac": "SAC (centralized)", "adaptive_softmax": "softmax mixture",
          "rj": "RJ (summed over 0.1 s steps: 5x the r1 terms)"}
